@@ -1,0 +1,1 @@
+//! The pipeline: a scene in, an RGBA frame out.
