@@ -1,6 +1,9 @@
 //! illume's developer tasks (`cargo xtask <task>`).
 
+mod bless;
 mod mesa;
+mod render;
+mod test;
 
 use std::path::PathBuf;
 
@@ -16,6 +19,34 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Task {
+    /// Render a scene file to a PNG with illume.
+    Render {
+        /// The scene file.
+        scene: PathBuf,
+        /// The PNG to write (written only when the render succeeds).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Override `[output] width`.
+        #[arg(long)]
+        width: Option<u32>,
+        /// Override `[output] height`.
+        #[arg(long)]
+        height: Option<u32>,
+        /// Render N more frames and print the time per frame (rendering only).
+        #[arg(long, value_name = "N")]
+        time: Option<u32>,
+    },
+    /// Regenerate the reference images in tests/reference/ through Mesa.
+    Bless {
+        /// Only scenes whose name contains this.
+        filter: Option<String>,
+    },
+    /// Install what the test suite needs (Mesa) and run it: fmt, clippy, cargo test.
+    Test {
+        /// Only `cargo test --workspace` (skip fmt and clippy).
+        #[arg(long)]
+        quick: bool,
+    },
     /// Render a scene with Mesa's OpenGL (llvmpipe through OSMesa): the reference backend.
     Mesa {
         /// The scene file.
@@ -53,18 +84,22 @@ fn main() -> std::process::ExitCode {
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.task {
+        Task::Render { scene, output, width, height, time } => {
+            render::run(&scene, &output, width, height, time)
+        }
+        Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
+        Task::Test { quick } => test::run(quick),
         Task::Mesa { scene, output, width, height } => {
-            let mut s = illume::scene::load(&scene).map_err(|e| anyhow::anyhow!("{}", e.message))?;
-            if let Some(w) = width {
-                s.output.width = w;
-            }
-            if let Some(h) = height {
-                s.output.height = h;
-            }
+            let s = render::load_scene(&scene, width, height)?;
             let img = mesa::render_scene(&s)?;
             img.save(&output).with_context(|| format!("writing {}", output.display()))?;
             Ok(())
         }
         Task::MesaLit { output, cases } => mesa::write_lit_table(&output, cases),
     }
+}
+
+/// The workspace root (xtask's parent directory).
+fn workspace_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().map(PathBuf::from).unwrap_or_default()
 }

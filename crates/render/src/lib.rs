@@ -1,1 +1,3 @@
 //! The pipeline: a scene in, an RGBA frame out.
+
+pub mod compare;
