@@ -1,4 +1,75 @@
 //! A triangle rasterizer with llvmpipe's exact coverage rules. It knows nothing of lighting.
+//!
+//! It takes vertices in homogeneous clip space carrying an opaque
+//! [`Varying`], and calls back once per fragment that passes the stencil and
+//! depth tests; the callback returns the fragment's RGBA colour.
+//!
+//! Conventions (GL-REFERENCE.md section 4, measured on Mesa 22.3 llvmpipe):
+//!
+//! 1. **Window coordinates are GL's**: origin bottom-left, y up; pixel `(x, y)`
+//!    has its centre at `(x + 0.5, y + 0.5)`. The viewport is the whole
+//!    framebuffer (`glViewport(0, 0, W, H)`), depth range [0, 1]:
+//!    `z_w = 0.5 z_ndc + 0.5`.
+//! 2. **Clipping** against the full view volume `-w <= x, y, z <= w`, no guard
+//!    band, in Mesa's plane order and arithmetic; attributes are interpolated
+//!    linearly in clip space; only `w > 0` survives. Non-finite clip
+//!    coordinates drop the triangle.
+//! 3. **Snapping** to 1/256 pixel, `round_half_even((x_w - 0.5) * 256)`, done
+//!    for y in llvmpipe's y-down space and mirrored (see [`setup_each`]).
+//!    Exact i64 edge functions; a centre exactly on an edge belongs to a left
+//!    edge or a horizontal bottom edge, never to a right or horizontal top
+//!    edge, so triangles sharing an edge never both cover a pixel and closed
+//!    meshes leave no gaps. Zero snapped area: dropped. Facing: positive
+//!    snapped area (counter-clockwise) is front; [`CullFace`] uses it.
+//! 4. **Attributes** come from the *unsnapped* positions, evaluated in f64 at
+//!    the pixel centre: varyings perspective-correct (`a/w` and `1/w`
+//!    interpolated, then divided), window z linear in screen space.
+//! 5. **Depth** is 24-bit: [`depth24`]`(z) = round_half_even(z * 16777215)`,
+//!    compared as integers with `GL_LESS`, cleared to [`DEPTH_MAX`].
+//!    **Colour** is RGBA8: [`unorm8`]`(c) = round_half_even(clamp(c) * 255)`,
+//!    NaN to 0; blending is llvmpipe's 8-bit arithmetic ([`blend_src_alpha`]).
+//!    **Stencil** is 8-bit with GL's functions and operations.
+//! 6. **Fragment order** per pixel: scissor, stencil test, depth test,
+//!    stencil update, depth write, shader, blend, colour write. The shader runs
+//!    only for fragments that pass both tests (an early test, equivalent to
+//!    GL's late one because shaders neither discard nor write depth).
+//! 7. **Tiling**: [`setup`] once per triangle, then [`rasterize`] it into any
+//!    rectangle or band ([`Framebuffer::bands`]); edge functions are exact
+//!    and attributes are evaluated from absolute pixel coordinates, so the
+//!    output does not depend on the tiling. No allocation and no dynamic
+//!    dispatch per pixel; the work per triangle is its clamped bounding box.
+//!
+//! ```
+//! use illume_math::Vec4;
+//! use illume_raster::{draw, DrawState, Framebuffer, Vertex};
+//!
+//! let mut fb = Framebuffer::new(8, 8);
+//! fb.clear(Vec4::new(0.0, 0.0, 0.0, 1.0));
+//! let tri = [
+//!     Vertex { clip: Vec4::new(-1.0, -1.0, 0.0, 1.0), varying: Vec4::new(1.0, 0.0, 0.0, 1.0) },
+//!     Vertex { clip: Vec4::new(1.0, -1.0, 0.0, 1.0), varying: Vec4::new(0.0, 1.0, 0.0, 1.0) },
+//!     Vertex { clip: Vec4::new(-1.0, 1.0, 0.0, 1.0), varying: Vec4::new(0.0, 0.0, 1.0, 1.0) },
+//! ];
+//! draw(&mut fb, &DrawState::default(), &tri, &[[0, 1, 2]], |f| f.varying);
+//! assert_ne!(fb.color_at(0, 0), Some([0, 0, 0, 255])); // bottom-left is covered
+//! assert_eq!(fb.color_at(7, 7), Some([0, 0, 0, 255])); // top-right is not
+//! let png_bytes = fb.to_rgba8_top_down();
+//! assert_eq!(png_bytes.len(), 8 * 8 * 4);
+//! ```
+
+mod framebuffer;
+mod raster;
+mod state;
+mod varying;
+
+pub use framebuffer::{
+    DEPTH_MAX, Framebuffer, MAX_DIMENSION, Rect, Target, depth24, rgba8, unorm8,
+};
+pub use raster::{
+    Fragment, SUBPIXEL_BITS, SetupTriangle, Vertex, draw, rasterize, setup, setup_each,
+};
+pub use state::{DrawState, StencilFunc, StencilOp, StencilState, blend_src_alpha};
+pub use varying::Varying;
 
 /// Which faces `glCullFace` discards (front faces wind counter-clockwise in window coordinates).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -11,3 +82,20 @@ pub enum CullFace {
     /// `GL_FRONT`.
     Front,
 }
+
+impl CullFace {
+    /// Whether a triangle with this facing is discarded: `Back` discards back faces, `Front` front faces.
+    #[must_use]
+    pub fn discards(self, front_facing: bool) -> bool {
+        match self {
+            CullFace::None => false,
+            CullFace::Back => !front_facing,
+            CullFace::Front => front_facing,
+        }
+    }
+}
+
+/// The README's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

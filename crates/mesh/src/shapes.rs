@@ -1,0 +1,293 @@
+//! The scene format's analytic shapes: sphere, plane, cube and torus.
+//!
+//! [`sphere`], [`cube`] and [`torus`] reproduce freeglut 3.x's
+//! `fg_geometry.c` (`fghGenerateSphere`, `fghCube`, `fghGenerateTorus` and
+//! their triangle strips), including its `fghCircleTable`: angles
+//! `a = k * PI_f32 / n` (`2 * PI_f32` for full circles) in `f32`, `sin`/`cos`
+//! evaluated in `f64` and rounded to `f32`, entry 0 exactly `(sin 0, cos 0) =
+//! (0, 1)`. Strips are unrolled with GL's rule (see `push_strip`), so every
+//! triangle keeps GL's vertex order and provoking vertex.
+
+use crate::{Mesh, push_strip};
+use illume_math::Vec3;
+
+/// Most vertices a shape may have (indices are `u32`); larger requests give an empty mesh.
+const MAX_VERTICES: u64 = 1 << 31;
+
+/// freeglut's `fghCircleTable(n, half)`: `|n| + 1` samples of `(sin, cos)` of
+/// `k * a`, `a = (half ? 1 : 2) * PI_f32 / n`; the last entry closes the loop
+/// (`(0, -1)` for a half circle, entry 0 again for a full one). A negative `n`
+/// runs clockwise.
+fn circle_table(n: i64, half: bool) -> (Vec<f32>, Vec<f32>) {
+    let size = n.unsigned_abs() as usize;
+    let turns: f32 = if half { 1.0 } else { 2.0 };
+    let angle = turns * std::f32::consts::PI / (if n == 0 { 1 } else { n }) as f32;
+    let mut sin = vec![0f32; size + 1];
+    let mut cos = vec![0f32; size + 1];
+    cos[0] = 1.0;
+    for i in 1..size {
+        let a = f64::from(angle * i as f32);
+        sin[i] = a.sin() as f32;
+        cos[i] = a.cos() as f32;
+    }
+    if half {
+        sin[size] = 0.0;
+        cos[size] = -1.0;
+    } else {
+        sin[size] = sin[0];
+        cos[size] = cos[0];
+    }
+    (sin, cos)
+}
+
+/// A UV sphere centred on the origin, exactly `glutSolidSphere(radius, slices, stacks)` of freeglut 3.x.
+///
+/// The **z axis is the pole** (as for `glutSolidSphere` and `gluSphere`; rotate
+/// the object for a y-up pole). Layout:
+///
+/// - vertex 0 is the north pole `(0, 0, radius)`, normal `+z`; then for stack
+///   `i = 1..stacks` and slice `j = 0..slices` the vertex
+///   `1 + (i-1)*slices + j` at `radius * (cos t_j sin s_i, sin t_j sin s_i, cos s_i)`
+///   with normal `(cos t_j sin s_i, sin t_j sin s_i, cos s_i)`, where
+///   `s_i = i*PI/stacks` and `t_j = -j*2PI/slices` (slices run clockwise seen
+///   from +z); the last vertex is the south pole `(0, 0, -radius)`, normal `-z`;
+///   `slices*(stacks-1) + 2` vertices;
+/// - triangles: the top fan `(ring_j, pole, ring_j+1)`, the bands as
+///   freeglut's strips `(lower_j, upper_j, lower_j+1, upper_j+1, ...)`, the
+///   bottom fan; `2*slices*(stacks-1)` triangles, counter-clockwise seen from
+///   outside, normals unit and outward.
+///
+/// `slices == 0` or `stacks < 2` gives an empty mesh (as in freeglut); so does
+/// a request for more than 2^31 vertices.
+///
+/// ```
+/// let s = illume_mesh::sphere(2.0, 16, 8);
+/// assert_eq!(s.positions.len(), 16 * 7 + 2);
+/// assert_eq!(s.triangles.len(), 2 * 16 * 7);
+/// ```
+#[doc(alias = "glutSolidSphere")]
+pub fn sphere(radius: f32, slices: u32, stacks: u32) -> Mesh {
+    let n_vert = u64::from(slices) * u64::from(stacks.saturating_sub(1)) + 2;
+    if slices == 0 || stacks < 2 || n_vert > MAX_VERTICES {
+        return Mesh::default();
+    }
+    let (sl, st) = (slices as usize, stacks as usize);
+    let (sint1, cost1) = circle_table(-i64::from(slices), false);
+    let (sint2, cost2) = circle_table(i64::from(stacks), true);
+    let mut positions = Vec::with_capacity(n_vert as usize);
+    let mut normals = Vec::with_capacity(n_vert as usize);
+    positions.push(Vec3::new(0.0, 0.0, radius));
+    normals.push(Vec3::Z);
+    for i in 1..st {
+        for j in 0..sl {
+            let x = cost1[j] * sint2[i];
+            let y = sint1[j] * sint2[i];
+            let z = cost2[i];
+            positions.push(Vec3::new(x * radius, y * radius, z * radius));
+            normals.push(Vec3::new(x, y, z));
+        }
+    }
+    positions.push(Vec3::new(0.0, 0.0, -radius));
+    normals.push(Vec3::NEG_Z);
+
+    let last = (n_vert - 1) as u32;
+    let mut triangles = Vec::with_capacity(2 * sl * (st - 1));
+    let mut strip = Vec::with_capacity((sl + 1) * 2);
+    // Top stack.
+    for j in 0..slices {
+        strip.extend_from_slice(&[j + 1, 0]);
+    }
+    strip.extend_from_slice(&[1, 0]);
+    push_strip(&strip, &mut triangles);
+    // Middle stacks.
+    for i in 0..stacks.saturating_sub(2) {
+        strip.clear();
+        let offset = 1 + i * slices;
+        for j in 0..slices {
+            strip.extend_from_slice(&[offset + j + slices, offset + j]);
+        }
+        strip.extend_from_slice(&[offset + slices, offset]);
+        push_strip(&strip, &mut triangles);
+    }
+    // Bottom stack.
+    strip.clear();
+    let offset = 1 + (stacks - 2) * slices;
+    for j in 0..slices {
+        strip.extend_from_slice(&[last, offset + j]);
+    }
+    strip.extend_from_slice(&[last, offset]);
+    push_strip(&strip, &mut triangles);
+    Mesh {
+        positions,
+        normals,
+        triangles,
+    }
+}
+
+/// The format's plane in y = 0.
+///
+/// A square from `-size/2` to `size/2` in x and z, normal `+y`, divided into
+/// `divisions x divisions` quads with shared vertices:
+///
+/// - vertex `iz*(d+1) + ix` (`d = divisions`, `ix, iz` in `0..=d`) is
+///   `(c_ix, 0, c_iz)` with `c_k = (size/2) * ((2k - d) / d)` (so the
+///   edges are exactly `+-size/2` and the grid is symmetric about 0);
+/// - quad `(ix, iz)`, taken row by row (`iz` outer, `ix` inner), is
+///   `[x0, x1] x [z0, z1]` and gives the triangles `(x0,z0) (x0,z1) (x1,z1)`
+///   and `(x0,z0) (x1,z1) (x1,z0)`, counter-clockwise seen from +y.
+///
+/// `(d+1)^2` vertices, `2 d^2` triangles; `divisions == 0` (or more than
+/// 46340 divisions, whose vertices would not fit `u32` indices) gives an empty mesh.
+///
+/// ```
+/// let p = illume_mesh::plane(12.0, 2);
+/// assert_eq!(p.positions.len(), 9);
+/// assert_eq!(p.triangles[0], [0, 3, 4]);
+/// assert_eq!(p.positions[0], illume_math::Vec3::new(-6.0, 0.0, -6.0));
+/// ```
+pub fn plane(size: f32, divisions: u32) -> Mesh {
+    if divisions == 0 || divisions > 46340 {
+        return Mesh::default();
+    }
+    let d = divisions;
+    let half = size * 0.5;
+    let coord = |k: u32| half * ((2 * i64::from(k) - i64::from(d)) as f32 / d as f32);
+    let row = d + 1;
+    let count = (row as usize) * (row as usize);
+    let mut positions = Vec::with_capacity(count);
+    for iz in 0..=d {
+        for ix in 0..=d {
+            positions.push(Vec3::new(coord(ix), 0.0, coord(iz)));
+        }
+    }
+    let normals = vec![Vec3::Y; count];
+    let mut triangles = Vec::with_capacity(2 * (d as usize) * (d as usize));
+    for iz in 0..d {
+        for ix in 0..d {
+            let x0z0 = iz * row + ix;
+            let x1z0 = x0z0 + 1;
+            let x0z1 = x0z0 + row;
+            let x1z1 = x0z1 + 1;
+            triangles.push([x0z0, x0z1, x1z1]);
+            triangles.push([x0z0, x1z1, x1z0]);
+        }
+    }
+    Mesh {
+        positions,
+        normals,
+        triangles,
+    }
+}
+
+/// A cube centred on the origin with face normals, exactly `glutSolidCube(size)` of freeglut 3.x.
+///
+/// Edge length `size` (corners at `+-size/2`, computed as `size * 0.5`).
+/// Faces in freeglut's order `+z, +x, +y, -x, -y, -z`; face `f` owns
+/// vertices `4f..4f+4` (a counter-clockwise quad seen from outside, all with
+/// the face's normal) and the triangles `(4f, 4f+1, 4f+2)`, `(4f, 4f+2, 4f+3)`:
+/// 24 vertices, 12 triangles.
+///
+/// ```
+/// let c = illume_mesh::cube(2.0);
+/// assert_eq!((c.positions.len(), c.triangles.len()), (24, 12));
+/// assert_eq!(c.positions[0], illume_math::Vec3::ONE);
+/// ```
+#[doc(alias = "glutSolidCube")]
+pub fn cube(size: f32) -> Mesh {
+    const V: [[f32; 3]; 8] = [
+        [0.5, 0.5, 0.5],
+        [-0.5, 0.5, 0.5],
+        [-0.5, -0.5, 0.5],
+        [0.5, -0.5, 0.5],
+        [0.5, -0.5, -0.5],
+        [0.5, 0.5, -0.5],
+        [-0.5, 0.5, -0.5],
+        [-0.5, -0.5, -0.5],
+    ];
+    const N: [Vec3; 6] = [
+        Vec3::Z,
+        Vec3::X,
+        Vec3::Y,
+        Vec3::NEG_X,
+        Vec3::NEG_Y,
+        Vec3::NEG_Z,
+    ];
+    const FACES: [[usize; 4]; 6] = [
+        [0, 1, 2, 3],
+        [0, 3, 4, 5],
+        [0, 5, 6, 1],
+        [1, 6, 7, 2],
+        [7, 4, 3, 2],
+        [4, 7, 6, 5],
+    ];
+    let mut m = Mesh::default();
+    for (f, (face, n)) in FACES.iter().zip(N).enumerate() {
+        for &v in face {
+            let [x, y, z] = V[v];
+            m.positions.push(Vec3::new(size * x, size * y, size * z));
+            m.normals.push(n);
+        }
+        let b = 4 * f as u32;
+        m.triangles.push([b, b + 1, b + 2]);
+        m.triangles.push([b, b + 2, b + 3]);
+    }
+    m
+}
+
+/// `glutSolidTorus(inner, outer, sides, rings)`.
+///
+/// Exactly freeglut 3.x's torus around the **z axis**: `inner` is the tube
+/// radius, `outer` the distance from the origin to the tube's centre line.
+/// Layout:
+///
+/// - vertex `j*sides + i` (ring `j` in `0..rings`, side `i` in `0..sides`) is
+///   `(cos p_j (outer + cos f_i inner), sin p_j (outer + cos f_i inner), sin f_i inner)`
+///   with normal `(cos p_j cos f_i, sin p_j cos f_i, sin f_i)`, where
+///   `p_j = j*2PI/rings` (counter-clockwise around +z) and `f_i = -i*2PI/sides`;
+/// - for each side `i`, freeglut's strip `(j*sides + i, j*sides + i')` over
+///   `j = 0..rings` closed by ring 0 again, `i' = i + 1` (0 for the last
+///   side): `2*sides*rings` triangles, counter-clockwise seen from outside.
+///
+/// `sides < 2` or `rings < 2` gives an empty mesh (as in freeglut); so does a
+/// request for more than 2^31 vertices.
+///
+/// ```
+/// let t = illume_mesh::torus(0.25, 1.0, 8, 16);
+/// assert_eq!(t.positions.len(), 128);
+/// assert_eq!(t.triangles.len(), 256);
+/// ```
+#[doc(alias = "glutSolidTorus")]
+pub fn torus(inner: f32, outer: f32, sides: u32, rings: u32) -> Mesh {
+    let n_vert = u64::from(sides) * u64::from(rings);
+    if sides < 2 || rings < 2 || n_vert > MAX_VERTICES {
+        return Mesh::default();
+    }
+    let (spsi, cpsi) = circle_table(i64::from(rings), false);
+    let (sphi, cphi) = circle_table(-i64::from(sides), false);
+    let mut positions = Vec::with_capacity(n_vert as usize);
+    let mut normals = Vec::with_capacity(n_vert as usize);
+    for j in 0..rings as usize {
+        for i in 0..sides as usize {
+            let r = outer + cphi[i] * inner;
+            positions.push(Vec3::new(cpsi[j] * r, spsi[j] * r, sphi[i] * inner));
+            normals.push(Vec3::new(cpsi[j] * cphi[i], spsi[j] * cphi[i], sphi[i]));
+        }
+    }
+    let mut triangles = Vec::with_capacity(2 * n_vert as usize);
+    let mut strip = Vec::with_capacity((rings as usize + 1) * 2);
+    for i in 0..sides {
+        strip.clear();
+        let next = if i == sides - 1 { 0 } else { i + 1 };
+        for j in 0..rings {
+            let offset = j * sides;
+            strip.extend_from_slice(&[offset + i, offset + next]);
+        }
+        strip.extend_from_slice(&[i, next]);
+        push_strip(&strip, &mut triangles);
+    }
+    Mesh {
+        positions,
+        normals,
+        triangles,
+    }
+}

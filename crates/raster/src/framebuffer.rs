@@ -1,0 +1,336 @@
+//! The framebuffer: RGBA8 colour, 24-bit depth and 8-bit stencil, rows bottom-up as in GL.
+
+use illume_math::Vec4;
+
+/// The largest framebuffer width or height accepted (llvmpipe's own limit is 16384).
+///
+/// It bounds the snapped coordinates to 2^23 and so every edge-function
+/// product to well under 2^63.
+pub const MAX_DIMENSION: u32 = 16384;
+
+/// The cleared (farthest) 24-bit depth value, `2^24 - 1`: depth 1.0.
+#[doc(alias = "GL_DEPTH_CLEAR_VALUE")]
+pub const DEPTH_MAX: u32 = 0x00FF_FFFF;
+
+/// A float colour component to 8 bits: `round_half_even(clamp(c, 0, 1) * 255)` in f32; NaN gives 0.
+///
+/// This is llvmpipe's conversion (its "magic bias" trick equals this exactly).
+///
+/// ```
+/// use illume_raster::unorm8;
+/// assert_eq!(unorm8(0.5), 128); // 127.5 rounds to even
+/// assert_eq!(unorm8(1.5 / 255.0), 2);
+/// assert_eq!(unorm8(f32::NAN), 0);
+/// assert_eq!(unorm8(-3.0), 0);
+/// assert_eq!(unorm8(f32::INFINITY), 255);
+/// ```
+#[inline]
+#[must_use]
+pub fn unorm8(c: f32) -> u8 {
+    if c.is_nan() {
+        return 0;
+    }
+    // The clamp keeps the product in 0..=255, so the cast is exact.
+    (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
+}
+
+/// A float RGBA colour to 8 bits per channel with [`unorm8`].
+#[inline]
+#[must_use]
+pub fn rgba8(c: Vec4) -> [u8; 4] {
+    [unorm8(c.x), unorm8(c.y), unorm8(c.z), unorm8(c.w)]
+}
+
+/// A window depth to the 24-bit depth buffer: `round_half_even(clamp(z, 0, 1) * 16777215)` in f32; NaN gives 0.
+///
+/// The f32 product is llvmpipe's (`float * 0xffffff`, then round to nearest even).
+///
+/// ```
+/// use illume_raster::depth24;
+/// assert_eq!(depth24(1.0), 0xFF_FFFF);
+/// assert_eq!(depth24(0.0), 0);
+/// assert_eq!(depth24(0.5), 8_388_608); // 8388607.5 rounds to even
+/// ```
+#[inline]
+#[must_use]
+pub fn depth24(z: f32) -> u32 {
+    if z.is_nan() {
+        return 0;
+    }
+    (z.clamp(0.0, 1.0) * 16_777_215.0).round_ties_even() as u32
+}
+
+/// A half-open rectangle of pixels `[x0, x1) x [y0, y1)` in GL window coordinates (origin bottom-left, y up).
+///
+/// Used for scissor rectangles and render tiles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub struct Rect {
+    /// First column.
+    pub x0: u32,
+    /// First row (bottom).
+    pub y0: u32,
+    /// One past the last column.
+    pub x1: u32,
+    /// One past the last row.
+    pub y1: u32,
+}
+
+impl Rect {
+    /// The rectangle `[x0, x1) x [y0, y1)`.
+    #[must_use]
+    pub const fn new(x0: u32, y0: u32, x1: u32, y1: u32) -> Self {
+        Rect { x0, y0, x1, y1 }
+    }
+
+    /// The whole of a `width` x `height` framebuffer: `[0, width) x [0, height)`.
+    #[must_use]
+    pub const fn full(width: u32, height: u32) -> Self {
+        Rect::new(0, 0, width, height)
+    }
+
+    /// True when the rectangle holds no pixel (`x0 >= x1` or `y0 >= y1`).
+    #[must_use]
+    pub const fn is_empty(&self) -> bool {
+        self.x0 >= self.x1 || self.y0 >= self.y1
+    }
+
+    /// The common part of two rectangles (possibly empty).
+    #[must_use]
+    pub fn intersect(&self, other: &Rect) -> Rect {
+        Rect::new(
+            self.x0.max(other.x0),
+            self.y0.max(other.y0),
+            self.x1.min(other.x1),
+            self.y1.min(other.y1),
+        )
+    }
+
+    /// The `size` x `size` tiles covering `self`, row by row from the bottom (the last ones clipped to `self`).
+    ///
+    /// A `size` of 0 is taken as 1.
+    ///
+    /// ```
+    /// use illume_raster::Rect;
+    /// let tiles: Vec<Rect> = Rect::full(100, 70).tiles(64).collect();
+    /// assert_eq!(tiles, vec![
+    ///     Rect::new(0, 0, 64, 64), Rect::new(64, 0, 100, 64),
+    ///     Rect::new(0, 64, 64, 70), Rect::new(64, 64, 100, 70),
+    /// ]);
+    /// ```
+    pub fn tiles(&self, size: u32) -> impl Iterator<Item = Rect> + '_ {
+        let size = size.max(1);
+        let r = *self;
+        let (rows, cols) = if r.is_empty() {
+            (0, 0)
+        } else {
+            ((r.y1 - r.y0).div_ceil(size), (r.x1 - r.x0).div_ceil(size))
+        };
+        (0..rows).flat_map(move |j| {
+            (0..cols).map(move |i| {
+                let x0 = r.x0 + i * size;
+                let y0 = r.y0 + j * size;
+                Rect::new(x0, y0, (x0 + size).min(r.x1), (y0 + size).min(r.y1))
+            })
+        })
+    }
+}
+
+/// Colour (RGBA8), depth (24-bit values in a `u32`) and stencil (`u8`) buffers.
+///
+/// Pixel `(x, y)` is GL's window pixel: row 0 is the bottom row, and rows are
+/// stored bottom-up (index `y * width + x`), as GL does.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Framebuffer {
+    width: u32,
+    height: u32,
+    color: Vec<[u8; 4]>,
+    depth: Vec<u32>,
+    stencil: Vec<u8>,
+}
+
+impl Framebuffer {
+    /// A `width` x `height` framebuffer cleared to black (0,0,0,0), depth 1.0 ([`DEPTH_MAX`]), stencil 0.
+    ///
+    /// # Panics
+    /// When `width` or `height` exceeds [`MAX_DIMENSION`].
+    #[must_use]
+    pub fn new(width: u32, height: u32) -> Self {
+        assert!(
+            width <= MAX_DIMENSION && height <= MAX_DIMENSION,
+            "framebuffer {width}x{height} exceeds {MAX_DIMENSION}"
+        );
+        let n = width as usize * height as usize;
+        Framebuffer {
+            width,
+            height,
+            color: vec![[0; 4]; n],
+            depth: vec![DEPTH_MAX; n],
+            stencil: vec![0; n],
+        }
+    }
+
+    /// Width in pixels.
+    #[must_use]
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in pixels.
+    #[must_use]
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// `[0, width) x [0, height)`.
+    #[must_use]
+    pub fn rect(&self) -> Rect {
+        Rect::full(self.width, self.height)
+    }
+
+    /// `glClear` of all three buffers: colour to [`rgba8`]`(color)`, depth to 1.0, stencil to 0.
+    #[doc(alias = "glClear")]
+    pub fn clear(&mut self, color: Vec4) {
+        self.clear_color(color);
+        self.clear_depth();
+        self.clear_stencil();
+    }
+
+    /// Clears the colour buffer to [`rgba8`]`(color)`.
+    pub fn clear_color(&mut self, color: Vec4) {
+        self.color.fill(rgba8(color));
+    }
+
+    /// Clears the depth buffer to 1.0 ([`DEPTH_MAX`]).
+    pub fn clear_depth(&mut self) {
+        self.depth.fill(DEPTH_MAX);
+    }
+
+    /// Clears the stencil buffer to 0.
+    pub fn clear_stencil(&mut self) {
+        self.stencil.fill(0);
+    }
+
+    fn index(&self, x: u32, y: u32) -> Option<usize> {
+        (x < self.width && y < self.height).then(|| y as usize * self.width as usize + x as usize)
+    }
+
+    /// The RGBA8 colour of window pixel `(x, y)`, or `None` outside the framebuffer.
+    #[must_use]
+    pub fn color_at(&self, x: u32, y: u32) -> Option<[u8; 4]> {
+        self.index(x, y).map(|i| self.color[i])
+    }
+
+    /// The 24-bit depth of window pixel `(x, y)`, or `None` outside the framebuffer.
+    #[must_use]
+    pub fn depth_at(&self, x: u32, y: u32) -> Option<u32> {
+        self.index(x, y).map(|i| self.depth[i])
+    }
+
+    /// The stencil value of window pixel `(x, y)`, or `None` outside the framebuffer.
+    #[must_use]
+    pub fn stencil_at(&self, x: u32, y: u32) -> Option<u8> {
+        self.index(x, y).map(|i| self.stencil[i])
+    }
+
+    /// The colour buffer, bottom row first (index `y * width + x`).
+    #[must_use]
+    pub fn color(&self) -> &[[u8; 4]] {
+        &self.color
+    }
+
+    /// The depth buffer, bottom row first.
+    #[must_use]
+    pub fn depth(&self) -> &[u32] {
+        &self.depth
+    }
+
+    /// The stencil buffer, bottom row first.
+    #[must_use]
+    pub fn stencil(&self) -> &[u8] {
+        &self.stencil
+    }
+
+    /// The colour as RGBA8 bytes, top row first, as an image file wants them.
+    ///
+    /// Byte `4 * (r * width + x)` starts image pixel `(x, r)`, which is GL
+    /// window pixel `(x, height - 1 - r)`.
+    #[must_use]
+    pub fn to_rgba8_top_down(&self) -> Vec<u8> {
+        let w = self.width as usize;
+        let mut out = Vec::with_capacity(self.color.len() * 4);
+        if w == 0 {
+            return out;
+        }
+        for row in self.color.chunks_exact(w).rev() {
+            for px in row {
+                out.extend_from_slice(px);
+            }
+        }
+        out
+    }
+
+    /// A mutable view of the whole framebuffer to rasterize into.
+    pub fn target(&mut self) -> Target<'_> {
+        Target {
+            width: self.width,
+            y0: 0,
+            rows: self.height,
+            color: &mut self.color,
+            depth: &mut self.depth,
+            stencil: &mut self.stencil,
+        }
+    }
+
+    /// Disjoint mutable views of consecutive bands of `rows` full-width rows, bottom band first.
+    ///
+    /// For rendering in parallel (e.g. with rayon): each band is rasterized
+    /// independently with [`crate::rasterize`]. The last band may be shorter;
+    /// a `rows` of 0 is taken as 1.
+    pub fn bands(&mut self, rows: u32) -> Vec<Target<'_>> {
+        let rows = rows.max(1);
+        let w = self.width as usize;
+        let chunk = (w * rows as usize).max(1);
+        let mut out = Vec::new();
+        if w == 0 {
+            return out;
+        }
+        let iter = self
+            .color
+            .chunks_mut(chunk)
+            .zip(self.depth.chunks_mut(chunk))
+            .zip(self.stencil.chunks_mut(chunk));
+        for (i, ((color, depth), stencil)) in iter.enumerate() {
+            out.push(Target {
+                width: self.width,
+                y0: i as u32 * rows,
+                rows: (color.len() / w) as u32,
+                color,
+                depth,
+                stencil,
+            });
+        }
+        out
+    }
+}
+
+/// A mutable view of the full-width rows `[y0, y0 + rows)` of a [`Framebuffer`].
+///
+/// Rasterizing into a target touches only its rows; targets from
+/// [`Framebuffer::bands`] are disjoint and can be filled in parallel.
+#[derive(Debug)]
+pub struct Target<'a> {
+    pub(crate) width: u32,
+    pub(crate) y0: u32,
+    pub(crate) rows: u32,
+    pub(crate) color: &'a mut [[u8; 4]],
+    pub(crate) depth: &'a mut [u32],
+    pub(crate) stencil: &'a mut [u8],
+}
+
+impl Target<'_> {
+    /// The pixels this target covers: `[0, width) x [y0, y0 + rows)`.
+    #[must_use]
+    pub fn rect(&self) -> Rect {
+        Rect::new(0, self.y0, self.width, self.y0 + self.rows)
+    }
+}

@@ -1,0 +1,644 @@
+//! Clipping, setup and the per-pixel loop.
+
+use illume_math::Vec4;
+
+use crate::framebuffer::{Rect, Target, depth24, rgba8};
+use crate::{CullFace, DrawState, Framebuffer, Varying, blend_src_alpha};
+
+/// Number of fractional bits of snapped window coordinates (1/256 pixel), llvmpipe's `FIXED_ORDER`.
+pub const SUBPIXEL_BITS: u32 = 8;
+const FIXED_ONE: i64 = 1 << SUBPIXEL_BITS;
+
+/// A vertex in homogeneous clip space with its varying.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Vertex<V> {
+    /// Clip coordinates `(x, y, z, w)`: the view volume is `-w <= x, y, z <= w`.
+    pub clip: Vec4,
+    /// Data interpolated over the triangle (perspective-correct).
+    pub varying: V,
+}
+
+/// What the fragment callback sees for one covered pixel that passed the stencil and depth tests.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fragment<V> {
+    /// Window column; the pixel centre is at `x + 0.5`.
+    pub x: u32,
+    /// Window row in GL coordinates (0 = bottom); the centre is at `y + 0.5`.
+    pub y: u32,
+    /// Window depth in [0, 1] (`z_w = 0.5 z_ndc + 0.5`), interpolated linearly in screen space.
+    pub z: f32,
+    /// The varying, perspective-correct: `sum(b_i a_i / w_i) / sum(b_i / w_i)`.
+    pub varying: V,
+    /// The provoking (last) vertex of the original triangle, unchanged by clipping (flat shading).
+    pub provoking: V,
+    /// Counter-clockwise in window coordinates (positive snapped area).
+    pub front_facing: bool,
+}
+
+/// Window coordinates of one vertex, computed exactly as Mesa's draw module does (f32, no FMA).
+#[derive(Clone, Copy, Debug)]
+struct Window {
+    /// `x_ndc * (W/2) + W/2`, with `x_ndc = x * (1/w)`.
+    x: f32,
+    /// llvmpipe's y-down window y: `y_ndc * (-H/2) + H/2` (GL's `y_w` is `H - y_down`).
+    y_down: f32,
+    /// `z_ndc * 0.5 + 0.5`.
+    z: f32,
+    /// `1/w`.
+    oow: f32,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Viewport {
+    half_w: f32,
+    half_h: f32,
+    height: u32,
+}
+
+impl Viewport {
+    fn new(width: u32, height: u32) -> Self {
+        Viewport {
+            half_w: width as f32 * 0.5,
+            half_h: height as f32 * 0.5,
+            height,
+        }
+    }
+
+    #[inline]
+    fn window(&self, c: Vec4) -> Window {
+        let oow = 1.0 / c.w;
+        Window {
+            x: c.x * oow * self.half_w + self.half_w,
+            y_down: c.y * oow * -self.half_h + self.half_h,
+            z: c.z * oow * 0.5 + 0.5,
+            oow,
+        }
+    }
+}
+
+/// Distances to the six view-volume planes in Mesa's order (bit i of the clip mask):
+/// `x <= w`, `x >= -w`, `y <= w`, `y >= -w`, `z >= -w`, `z <= w`; inside when `>= 0`.
+#[inline]
+fn plane_dist(c: Vec4, plane: usize) -> f32 {
+    match plane {
+        0 => c.w - c.x,
+        1 => c.x + c.w,
+        2 => c.w - c.y,
+        3 => c.y + c.w,
+        4 => c.z + c.w,
+        _ => c.w - c.z,
+    }
+}
+
+#[inline]
+fn clip_mask(c: Vec4) -> u8 {
+    let mut m = 0;
+    for p in 0..6 {
+        // NaN counts as outside, as in Mesa's `!(d >= 0)`.
+        let d = plane_dist(c, p);
+        if d < 0.0 || d.is_nan() {
+            m |= 1 << p;
+        }
+    }
+    m
+}
+
+#[inline]
+fn finite4(c: Vec4) -> bool {
+    c.is_finite()
+}
+
+/// A triangle after clipping, snapping and culling, ready to be rasterized into any rectangle.
+///
+/// Produced by [`setup`]; its coverage and attribute planes are fixed, so
+/// rasterizing it tile by tile gives exactly the pixels of one full pass.
+#[derive(Clone, Copy, Debug)]
+pub struct SetupTriangle<V> {
+    /// Snapped vertices `(X, Y)` in 1/256 pixel units relative to pixel centres
+    /// (pixel `(px, py)` has its centre at `(256 px, 256 py)`), counter-clockwise.
+    fx: [i64; 3],
+    fy: [i64; 3],
+    /// `1` for edges that own the pixel centres on them (left or horizontal bottom), else `0`.
+    bias: [i64; 3],
+    /// Inclusive pixel bounds of the snapped triangle, clamped to the framebuffer.
+    bounds: Rect,
+    /// Unsnapped window positions (GL orientation) and attribute data, f64.
+    x0: f64,
+    y0: f64,
+    /// `l1 = a1 dx + b1 dy`, `l2 = a2 dx + b2 dy` with `(dx, dy)` from vertex 0; `None` for a zero float area.
+    bary: Option<[f64; 4]>,
+    z: [f64; 3],
+    oow: [f64; 3],
+    varying: [V; 3],
+    provoking: V,
+    front_facing: bool,
+}
+
+impl<V> SetupTriangle<V> {
+    /// Counter-clockwise in window coordinates (positive snapped area).
+    #[must_use]
+    pub fn front_facing(&self) -> bool {
+        self.front_facing
+    }
+
+    /// The pixels the triangle may cover: its snapped bounding box clamped to the framebuffer.
+    #[must_use]
+    pub fn bounds(&self) -> Rect {
+        self.bounds
+    }
+}
+
+/// A polygon vertex during clipping.
+#[derive(Clone, Copy)]
+struct ClipVert<V> {
+    clip: Vec4,
+    varying: V,
+}
+
+/// Mesa's bound: `2 * (6 + PIPE_MAX_CLIP_PLANES) + 1`; 6 planes need at most 9.
+const MAX_POLY: usize = 16;
+
+/// Clips the triangle against the planes in `mask` (Sutherland-Hodgman, Mesa's `do_clip_tri`).
+///
+/// Returns the polygon length (0 when nothing is left).
+fn clip_polygon<V: Varying>(
+    tri: [ClipVert<V>; 3],
+    mut mask: u8,
+    out: &mut [ClipVert<V>; MAX_POLY],
+) -> usize {
+    let mut a = [tri[0]; MAX_POLY];
+    let mut b = [tri[0]; MAX_POLY];
+    a[..3].copy_from_slice(&tri);
+    let mut n = 3;
+    let (mut inl, mut outl) = (&mut a, &mut b);
+    while mask != 0 && n >= 3 {
+        let plane = mask.trailing_zeros() as usize;
+        mask &= !(1 << plane);
+        inl[n] = inl[0];
+        let mut prev = inl[0];
+        let mut dp_prev = plane_dist(prev.clip, plane);
+        if !dp_prev.is_finite() {
+            return 0;
+        }
+        let mut count = 0;
+        for &vert in &inl[1..=n] {
+            let dp = plane_dist(vert.clip, plane);
+            if !dp.is_finite() {
+                return 0;
+            }
+            let different_sign = if dp_prev >= 0.0 {
+                if count >= MAX_POLY {
+                    return 0;
+                }
+                outl[count] = prev;
+                count += 1;
+                dp < 0.0
+            } else {
+                dp >= 0.0
+            };
+            if different_sign {
+                if count >= MAX_POLY {
+                    return 0;
+                }
+                let denom = dp - dp_prev;
+                // Interpolate from the vertex nearer the plane, as Mesa does, so
+                // that both triangles sharing an edge compute the same point.
+                let (t, from, to) = if dp < 0.0 {
+                    if -dp < dp_prev {
+                        (dp / denom, vert, prev)
+                    } else {
+                        (-dp_prev / denom, prev, vert)
+                    }
+                } else if -dp_prev < dp {
+                    (-dp_prev / denom, prev, vert)
+                } else {
+                    (dp / denom, vert, prev)
+                };
+                outl[count] = interp(t, &from, &to);
+                count += 1;
+            }
+            prev = vert;
+            dp_prev = dp;
+        }
+        core::mem::swap(&mut inl, &mut outl);
+        n = count;
+    }
+    if n < 3 {
+        return 0;
+    }
+    out[..n].copy_from_slice(&inl[..n]);
+    n
+}
+
+/// `out + t (in - out)` for position and varying (Mesa's `interp`).
+#[inline]
+fn interp<V: Varying>(t: f32, out: &ClipVert<V>, inn: &ClipVert<V>) -> ClipVert<V> {
+    let o = out.clip;
+    let i = inn.clip;
+    ClipVert {
+        clip: Vec4::new(
+            o.x + t * (i.x - o.x),
+            o.y + t * (i.y - o.y),
+            o.z + t * (i.z - o.z),
+            o.w + t * (i.w - o.w),
+        ),
+        varying: V::lerp(&out.varying, &inn.varying, t),
+    }
+}
+
+/// `round_half_even((c - 0.5) * 256)` in f32, llvmpipe's `subpixel_snap(v - pixel_offset)`.
+#[inline]
+fn snap(c: f32) -> i64 {
+    ((c - 0.5) * FIXED_ONE as f32).round_ties_even() as i64
+}
+
+#[inline]
+fn floor_div(a: i64, b: i64) -> i64 {
+    a.div_euclid(b)
+}
+
+#[inline]
+fn ceil_div(a: i64, b: i64) -> i64 {
+    -(-a).div_euclid(b)
+}
+
+/// Sets up one post-clip triangle; `None` when it is dropped (non-finite, zero snapped area, culled, off-screen).
+fn setup_one<V: Varying>(
+    vp: &Viewport,
+    width: u32,
+    cull: CullFace,
+    w: [Window; 3],
+    var: [V; 3],
+    provoking: V,
+) -> Option<SetupTriangle<V>> {
+    if w.iter().any(|v| {
+        v.oow <= 0.0
+            || !(v.x.is_finite() && v.y_down.is_finite() && v.z.is_finite() && v.oow.is_finite())
+    }) {
+        return None;
+    }
+    let hmax = (i64::from(vp.height) - 1) * FIXED_ONE;
+    let mut fx = [0i64; 3];
+    let mut fy = [0i64; 3];
+    for i in 0..3 {
+        fx[i] = snap(w[i].x);
+        // Snap in llvmpipe's y-down space, then mirror exactly onto GL rows.
+        fy[i] = hmax - snap(w[i].y_down);
+    }
+    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
+    if area == 0 {
+        return None;
+    }
+    let front_facing = area > 0;
+    if cull.discards(front_facing) {
+        return None;
+    }
+    // Make the order counter-clockwise; for a clockwise triangle swap v0 and v1 (llvmpipe's rotate_fixed_position_01).
+    let order = if front_facing { [0, 1, 2] } else { [1, 0, 2] };
+    let fx = order.map(|i| fx[i]);
+    let fy = order.map(|i| fy[i]);
+    let w = order.map(|i| w[i]);
+    let varying = order.map(|i| var[i]);
+
+    let mut bias = [0i64; 3];
+    for i in 0..3 {
+        let j = (i + 1) % 3;
+        let dx = fx[j] - fx[i];
+        let dy = fy[j] - fy[i];
+        // Counter-clockwise with y up: left edges run downwards, bottom edges run right.
+        bias[i] = i64::from(dy < 0 || (dy == 0 && dx > 0));
+    }
+
+    let min_x = ceil_div(*fx.iter().min()?, FIXED_ONE).max(0);
+    let max_x = floor_div(*fx.iter().max()?, FIXED_ONE).min(i64::from(width) - 1);
+    let min_y = ceil_div(*fy.iter().min()?, FIXED_ONE).max(0);
+    let max_y = floor_div(*fy.iter().max()?, FIXED_ONE).min(i64::from(vp.height) - 1);
+    if min_x > max_x || min_y > max_y {
+        return None;
+    }
+    let bounds = Rect::new(
+        min_x as u32,
+        min_y as u32,
+        max_x as u32 + 1,
+        max_y as u32 + 1,
+    );
+
+    let h = f64::from(vp.height);
+    let px = w.map(|v| f64::from(v.x));
+    let py = w.map(|v| h - f64::from(v.y_down));
+    let (ex1, ey1) = (px[1] - px[0], py[1] - py[0]);
+    let (ex2, ey2) = (px[2] - px[0], py[2] - py[0]);
+    let farea = ex1 * ey2 - ex2 * ey1;
+    let bary = (farea != 0.0 && farea.is_finite()).then(|| {
+        let inv = 1.0 / farea;
+        // l1 = (dx ey2 - dy ex2) / area, l2 = (ex1 dy - ey1 dx) / area.
+        [ey2 * inv, -ex2 * inv, -ey1 * inv, ex1 * inv]
+    });
+    Some(SetupTriangle {
+        fx,
+        fy,
+        bias,
+        bounds,
+        x0: px[0],
+        y0: py[0],
+        bary,
+        z: w.map(|v| f64::from(v.z)),
+        oow: w.map(|v| f64::from(v.oow)),
+        varying,
+        provoking,
+        front_facing,
+    })
+}
+
+/// Per-vertex work shared by all triangles of a draw: clip mask and window coordinates.
+#[derive(Clone, Copy, Debug)]
+struct VertexInfo {
+    finite: bool,
+    mask: u8,
+    window: Window,
+}
+
+/// Clips, snaps and culls an indexed triangle list for a `width` x `height` viewport (`glViewport(0, 0, width, height)`).
+///
+/// Calls `emit` for every resulting triangle in draw order (a clipped
+/// triangle becomes a fan of up to 7). The rules:
+///
+/// 1. A triangle with an index out of range, or with a non-finite clip
+///    coordinate (NaN, infinity) is dropped.
+/// 2. Clipping is against the full view volume `-w <= x, y, z <= w` (no guard
+///    band), planes in Mesa's order (`x <= w`, `x >= -w`, `y <= w`,
+///    `y >= -w`, `z >= -w`, `z <= w`), only the planes some vertex is outside
+///    of; a new vertex is `out + t (in - out)` with `t = d_out / (d_out - d_in)`
+///    taken from the vertex nearer the plane. The polygon `p0..pn` is emitted
+///    as the fan `(p[i-1], p[i], p0)`, and every piece keeps the original
+///    triangle's last vertex as its provoking vertex.
+/// 3. Window coordinates: `x_w = x (1/w) (W/2) + W/2`, `z_w = z (1/w) 0.5 + 0.5`
+///    in f32; `y` is computed in llvmpipe's y-down space
+///    (`y_down = y (1/w) (-H/2) + H/2`, `y_w = H - y_down`) because that is
+///    where llvmpipe snaps. A piece whose `1/w` is not positive and finite is dropped.
+/// 4. Snapping: `X = round_half_even((x_w - 0.5) 256)`, and
+///    `Y = 256 (H - 1) - round_half_even((y_down - 0.5) 256)`: the
+///    same grid as `round_half_even((y_w - 0.5) 256)`, differing only in how
+///    exact half-subpixel ties round.
+/// 5. Zero snapped area: dropped. Facing: positive snapped area (counter-clockwise) is front; `cull` applies to it.
+pub fn setup_each<V: Varying>(
+    width: u32,
+    height: u32,
+    cull: CullFace,
+    vertices: &[Vertex<V>],
+    triangles: &[[u32; 3]],
+    mut emit: impl FnMut(SetupTriangle<V>),
+) {
+    let vp = Viewport::new(width, height);
+    let info: Vec<VertexInfo> = vertices
+        .iter()
+        .map(|v| {
+            let finite = finite4(v.clip);
+            VertexInfo {
+                finite,
+                mask: if finite { clip_mask(v.clip) } else { 0x3F },
+                window: vp.window(v.clip),
+            }
+        })
+        .collect();
+    let mut poly = [ClipVert {
+        clip: Vec4::ZERO,
+        varying: match vertices.first() {
+            Some(v) => v.varying,
+            None => return,
+        },
+    }; MAX_POLY];
+    for t in triangles {
+        let [i0, i1, i2] = t.map(|i| usize::try_from(i).unwrap_or(usize::MAX));
+        if i0.max(i1).max(i2) >= vertices.len() {
+            continue;
+        }
+        let (a, b, c) = (&info[i0], &info[i1], &info[i2]);
+        if !(a.finite && b.finite && c.finite) {
+            continue;
+        }
+        let provoking = vertices[i2].varying;
+        let or = a.mask | b.mask | c.mask;
+        if or == 0 {
+            let var = [
+                vertices[i0].varying,
+                vertices[i1].varying,
+                vertices[i2].varying,
+            ];
+            if let Some(s) = setup_one(
+                &vp,
+                width,
+                cull,
+                [a.window, b.window, c.window],
+                var,
+                provoking,
+            ) {
+                emit(s);
+            }
+            continue;
+        }
+        if a.mask & b.mask & c.mask != 0 {
+            continue;
+        }
+        let tri = [i0, i1, i2].map(|i| ClipVert {
+            clip: vertices[i].clip,
+            varying: vertices[i].varying,
+        });
+        let n = clip_polygon(tri, or, &mut poly);
+        for i in 2..n {
+            let p = [poly[i - 1], poly[i], poly[0]];
+            let win = p.map(|v| vp.window(v.clip));
+            if let Some(s) = setup_one(&vp, width, cull, win, p.map(|v| v.varying), provoking) {
+                emit(s);
+            }
+        }
+    }
+}
+
+/// [`setup_each`] collected into a `Vec`, for rasterizing the same triangles into several tiles.
+#[must_use]
+pub fn setup<V: Varying>(
+    width: u32,
+    height: u32,
+    cull: CullFace,
+    vertices: &[Vertex<V>],
+    triangles: &[[u32; 3]],
+) -> Vec<SetupTriangle<V>> {
+    let mut out = Vec::new();
+    setup_each(width, height, cull, vertices, triangles, |t| out.push(t));
+    out
+}
+
+/// Rasterizes one set-up triangle into the pixels of `rect` that lie in `target`, in GL's fragment order.
+///
+/// Coverage: the pixel centre `(256 px, 256 py)` is inside when each edge
+/// function `E_i = (X_j - X_i)(py - Y_i) - (Y_j - Y_i)(px - X_i)` (exact
+/// i64, counter-clockwise order) is `> 0`, or `= 0` on a left edge or a
+/// horizontal bottom edge. Edge functions are stepped incrementally; the
+/// attributes are evaluated from absolute pixel coordinates, so the result
+/// does not depend on how the framebuffer is cut into rectangles.
+///
+/// Per covered pixel: stencil test, depth test (`GL_LESS` on
+/// [`depth24`]`(z)`), stencil update, depth write; then, only for fragments
+/// that passed both tests, `shader` is called and its colour written
+/// (converted with [`rgba8`], blended when `state.blend`). Calling the shader
+/// after the tests is equivalent to GL's late tests because our shaders
+/// neither discard nor write depth. `state.scissor` is ignored here (pass it
+/// in `rect`); `state.cull` was applied by [`setup`].
+pub fn rasterize<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
+    target: &mut Target<'_>,
+    rect: Rect,
+    tri: &SetupTriangle<V>,
+    state: &DrawState,
+    shader: &mut F,
+) {
+    let r = rect.intersect(&target.rect()).intersect(&tri.bounds);
+    if r.is_empty() {
+        return;
+    }
+    let width = target.width as usize;
+    // Edge functions at the centre of pixel (r.x0, r.y0), and their steps.
+    let mut row = [0i64; 3];
+    let mut step_x = [0i64; 3];
+    let mut step_y = [0i64; 3];
+    let (px0, py0) = (i64::from(r.x0) * FIXED_ONE, i64::from(r.y0) * FIXED_ONE);
+    for i in 0..3 {
+        let j = (i + 1) % 3;
+        let dx = tri.fx[j] - tri.fx[i];
+        let dy = tri.fy[j] - tri.fy[i];
+        // E + bias > 0  <=>  E + bias - 1 >= 0.
+        row[i] = dx * (py0 - tri.fy[i]) - dy * (px0 - tri.fx[i]) + tri.bias[i] - 1;
+        step_x[i] = -dy * FIXED_ONE;
+        step_y[i] = dx * FIXED_ONE;
+    }
+    for y in r.y0..r.y1 {
+        let mut e = row;
+        let base = (y - target.y0) as usize * width;
+        for x in r.x0..r.x1 {
+            if (e[0] | e[1] | e[2]) >= 0 {
+                fragment(target, base + x as usize, x, y, tri, state, shader);
+            }
+            for i in 0..3 {
+                e[i] += step_x[i];
+            }
+        }
+        for i in 0..3 {
+            row[i] += step_y[i];
+        }
+    }
+}
+
+#[inline]
+fn fragment<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
+    target: &mut Target<'_>,
+    idx: usize,
+    x: u32,
+    y: u32,
+    tri: &SetupTriangle<V>,
+    state: &DrawState,
+    shader: &mut F,
+) {
+    let dx = f64::from(x) + 0.5 - tri.x0;
+    let dy = f64::from(y) + 0.5 - tri.y0;
+    let l = match tri.bary {
+        Some([a1, b1, a2, b2]) => {
+            let l1 = a1 * dx + b1 * dy;
+            let l2 = a2 * dx + b2 * dy;
+            [1.0 - l1 - l2, l1, l2]
+        }
+        None => [1.0 / 3.0; 3],
+    };
+    let z = (l[0] * tri.z[0] + l[1] * tri.z[1] + l[2] * tri.z[2]) as f32;
+    let depth = depth24(z);
+
+    if let Some(st) = &state.stencil {
+        let s = target.stencil[idx];
+        if !st.func.passes(st.reference, st.value_mask, s) {
+            target.stencil[idx] = st.update(st.fail, s);
+            return;
+        }
+        if state.depth_test && depth >= target.depth[idx] {
+            target.stencil[idx] = st.update(st.depth_fail, s);
+            return;
+        }
+        target.stencil[idx] = st.update(st.depth_pass, s);
+    } else if state.depth_test && depth >= target.depth[idx] {
+        return;
+    }
+    if state.depth_test && state.depth_write {
+        target.depth[idx] = depth;
+    }
+
+    let q = [l[0] * tri.oow[0], l[1] * tri.oow[1], l[2] * tri.oow[2]];
+    let s = q[0] + q[1] + q[2];
+    let wts = if s > 0.0 && s.is_finite() {
+        let inv = 1.0 / s;
+        [
+            (q[0] * inv) as f32,
+            (q[1] * inv) as f32,
+            (q[2] * inv) as f32,
+        ]
+    } else {
+        [l[0] as f32, l[1] as f32, l[2] as f32]
+    };
+    let frag = Fragment {
+        x,
+        y,
+        z,
+        varying: V::combine([&tri.varying[0], &tri.varying[1], &tri.varying[2]], wts),
+        provoking: tri.provoking,
+        front_facing: tri.front_facing,
+    };
+    let c = shader(&frag);
+    if state.color_write {
+        let src = rgba8(c);
+        let dst = &mut target.color[idx];
+        *dst = if state.blend {
+            blend_src_alpha(src, *dst)
+        } else {
+            src
+        };
+    }
+}
+
+/// Draws an indexed triangle list into `fb` (`glViewport(0, 0, width, height)`, depth range [0, 1]).
+///
+/// [`setup_each`] then [`rasterize`] for each triangle, restricted to
+/// `state.scissor` when set. Vertices are transformed once and shared by the
+/// triangles that index them.
+///
+/// ```
+/// use illume_math::{Vec2, Vec4};
+/// use illume_raster::{draw, DrawState, Framebuffer, Vertex};
+///
+/// let mut fb = Framebuffer::new(4, 4);
+/// let v = |x: f32, y: f32| Vertex { clip: Vec4::new(x, y, 0.0, 1.0), varying: Vec2::new(x, y) };
+/// // A full-screen quad, counter-clockwise.
+/// let verts = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
+/// draw(&mut fb, &DrawState::default(), &verts, &[[0, 1, 2], [0, 2, 3]], |f| {
+///     assert!(f.front_facing);
+///     Vec4::new(1.0, 0.0, 0.0, 1.0)
+/// });
+/// assert!(fb.color().iter().all(|&c| c == [255, 0, 0, 255]));
+/// assert_eq!(fb.depth_at(0, 0), Some(8_388_608)); // z_w = 0.5
+/// ```
+pub fn draw<V: Varying>(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    vertices: &[Vertex<V>],
+    triangles: &[[u32; 3]],
+    mut shader: impl FnMut(&Fragment<V>) -> Vec4,
+) {
+    let (w, h) = (fb.width(), fb.height());
+    let rect = match state.scissor {
+        Some(s) => s.intersect(&fb.rect()),
+        None => fb.rect(),
+    };
+    if rect.is_empty() {
+        return;
+    }
+    let mut target = fb.target();
+    setup_each(w, h, state.cull, vertices, triangles, |t| {
+        rasterize(&mut target, rect, &t, state, &mut shader);
+    });
+}
