@@ -1,4 +1,61 @@
 //! Shading interpolation: flat, Gouraud and Phong as three uses of one rasterizer.
+//!
+//! Conventions: eye space is GL's (the eye at the origin looking down -z); positions and
+//! normals reach the lighting equation in eye space; colours stay unclamped until the
+//! lighting equation clamps primary and secondary, and the rasterizer clamps the final
+//! fragment colour when it stores it in 8 bits.
+//!
+//! What each [`ShadeModel`] interpolates:
+//!
+//! 1. **Flat** (`glShadeModel(GL_FLAT)`): lighting per vertex; every fragment takes the
+//!    colour of the triangle's provoking vertex (its last), even after clipping.
+//! 2. **Smooth** (Gouraud): lighting per vertex; `primary + secondary` interpolated
+//!    perspective-correctly, clamped per fragment. (GL interpolates the two colours and
+//!    sums them; interpolation is linear, so interpolating the sum is the same.)
+//! 3. **Phong**: the eye-space position and the eye-space normal interpolated
+//!    perspective-correctly, the normal renormalised per fragment
+//!    (`n * (1 / sqrt(n.n))`, zero stays zero), and the lighting equation evaluated per
+//!    fragment, with the facing of the triangle for two-sided lighting.
+//!
+//! With `two_side` on, smooth and flat shading light each vertex twice (front material
+//! with `n`, back material with `-n`) and the fragment picks by its triangle's facing.
+//!
+//! The vertex stage is GL's: `clip = (P * MV) p`, `eye = MV p` (divided by its w when
+//! that is neither 0 nor 1), `n_eye = (MV^-1)^T n` on the upper 3x3 ([`normal_matrix`]),
+//! then `GL_NORMALIZE` ([`transform_normal`]).
+//!
+//! ```
+//! use illume_material::{Lighting, LightModel, Material};
+//! use illume_light::Light;
+//! use illume_math::{Mat4, Vec3, Vec4};
+//! use illume_raster::{DrawState, Framebuffer};
+//! use illume_shade::{Coloring, NormalSource, ShadeModel, Surface, draw};
+//!
+//! let sphere = illume_mesh::sphere(1.0, 16, 8);
+//! let view = Mat4::from_translation(Vec3::new(0.0, 0.0, -4.0));
+//! let mut lighting = Lighting::new(LightModel::default(), Material::default(), Material::default());
+//! lighting.add_light(&Light::gl_default(0), Mat4::IDENTITY);
+//! let mut fb = Framebuffer::new(32, 32);
+//! fb.clear(Vec4::new(0.0, 0.0, 0.0, 1.0));
+//! let surface = Surface {
+//!     mesh: &sphere,
+//!     normals: NormalSource::Mesh,
+//!     normalize: true,
+//!     shading: ShadeModel::Phong,
+//!     modelview: view,
+//!     projection: Mat4::perspective_rh_gl(0.8, 1.0, 1.0, 10.0),
+//! };
+//! draw(&mut fb, &DrawState::default(), &surface, &Coloring::Lit(&lighting));
+//! let centre = fb.color_at(16, 16).unwrap();
+//! assert!(centre[0] > 200, "the sphere faces the default light: {centre:?}");
+//! ```
+
+use std::borrow::Cow;
+
+use illume_material::{Face, Lighting};
+use illume_math::{Mat3, Mat4, Vec3, Vec4};
+use illume_mesh::Mesh;
+use illume_raster::{DrawState, Framebuffer, Vertex};
 
 /// How colour varies over a triangle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -18,6 +75,151 @@ pub enum NormalSource {
     /// The mesh's own per-vertex normals.
     #[default]
     Mesh,
-    /// Each triangle's geometric normal (face normals).
+    /// Each triangle's geometric normal (face normals): [`Mesh::with_face_normals`].
     Face,
+}
+
+/// One object to draw: its mesh, how it is shaded and the matrices it is drawn under.
+#[derive(Clone, Copy, Debug)]
+pub struct Surface<'a> {
+    /// The triangles, object space.
+    pub mesh: &'a Mesh,
+    /// Mesh normals or face normals.
+    pub normals: NormalSource,
+    /// `GL_NORMALIZE`: renormalise eye-space normals per vertex.
+    pub normalize: bool,
+    /// Flat, smooth or phong.
+    pub shading: ShadeModel,
+    /// The modelview `MV` (camera times object transform).
+    pub modelview: Mat4,
+    /// The projection `P`.
+    pub projection: Mat4,
+}
+
+/// Where fragment colours come from.
+#[derive(Clone, Copy, Debug)]
+pub enum Coloring<'a> {
+    /// `GL_LIGHTING` on: the lighting equation (lights already in eye space).
+    Lit(&'a Lighting),
+    /// `GL_LIGHTING` off: this colour everywhere (the current `glColor`).
+    Unlit(Vec4),
+}
+
+/// The normal matrix: the inverse transpose of the modelview's upper-left 3x3,
+/// `N = (M3^-1)^T`.
+///
+/// A singular (or non-finite) modelview, such as one containing a shadow matrix, has no
+/// inverse; GL leaves that undefined and Mesa uses the identity (GL-REFERENCE.md D7),
+/// and so do we.
+pub fn normal_matrix(modelview: Mat4) -> Mat3 {
+    let m = Mat3::from_mat4(modelview);
+    let det = m.determinant();
+    if det == 0.0 || !det.is_finite() {
+        return Mat3::IDENTITY;
+    }
+    m.inverse().transpose()
+}
+
+/// An eye-space normal: `n_eye = N n`, then under `GL_NORMALIZE` `n_eye * (1 / sqrt(n_eye.n_eye))`.
+///
+/// A zero (or non-finite-length) normal under `GL_NORMALIZE` becomes zero: it then gets
+/// no diffuse or specular light, only emission and ambient, which is what Mesa's NaN
+/// dots amount to (GL-REFERENCE.md D6). Without `GL_NORMALIZE` the normal is used as is,
+/// so non-unit normals scale the diffuse term before the clamp, as in GL.
+#[inline]
+pub fn transform_normal(normal_matrix: Mat3, n: Vec3, normalize: bool) -> Vec3 {
+    let e = normal_matrix * n;
+    if normalize { renormalize(e) } else { e }
+}
+
+/// `v * (1 / sqrt(v.v))`, with zero for zero, denormal-underflowing or non-finite lengths.
+#[inline]
+fn renormalize(v: Vec3) -> Vec3 {
+    let len2 = v.dot(v);
+    if len2 > 0.0 && len2.is_finite() {
+        v * (1.0 / len2.sqrt())
+    } else {
+        illume_math::normalize_or_zero(v)
+    }
+}
+
+/// The eye-space point of a modelview product: `V.xyz / V.w`, or `V.xyz` when w is 0 or 1.
+#[inline]
+fn eye_point(v: Vec4) -> Vec3 {
+    if v.w == 1.0 || v.w == 0.0 { v.truncate() } else { v.truncate() / v.w }
+}
+
+fn face_of(front_facing: bool) -> Face {
+    if front_facing { Face::Front } else { Face::Back }
+}
+
+/// Draws `surface` into `fb` with `state` (culling, depth, stencil, blending).
+///
+/// Vertex work is done once per mesh vertex, not per triangle corner. Triangles whose
+/// indices are out of range are skipped by the rasterizer.
+pub fn draw(fb: &mut Framebuffer, state: &DrawState, surface: &Surface<'_>, coloring: &Coloring<'_>) {
+    let mesh: Cow<'_, Mesh> = match surface.normals {
+        NormalSource::Mesh => Cow::Borrowed(surface.mesh),
+        NormalSource::Face => Cow::Owned(surface.mesh.with_face_normals()),
+    };
+    let mvp = surface.projection * surface.modelview;
+    let clip: Vec<Vec4> = mesh.positions.iter().map(|p| mvp * p.extend(1.0)).collect();
+    let tris = &mesh.triangles;
+    let lighting = match *coloring {
+        Coloring::Unlit(color) => {
+            let verts: Vec<Vertex<()>> =
+                clip.iter().map(|&c| Vertex { clip: c, varying: () }).collect();
+            illume_raster::draw(fb, state, &verts, tris, |_| color);
+            return;
+        }
+        Coloring::Lit(l) => l,
+    };
+    let nm = normal_matrix(surface.modelview);
+    let eye = |i: usize| -> (Vec3, Vec3) {
+        let p = mesh.positions[i];
+        let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
+        (
+            eye_point(surface.modelview * p.extend(1.0)),
+            transform_normal(nm, n, surface.normalize),
+        )
+    };
+    let n = mesh.positions.len();
+    let two_side = lighting.model.two_side;
+    match surface.shading {
+        ShadeModel::Phong => {
+            let verts: Vec<Vertex<(Vec3, Vec3)>> =
+                (0..n).map(|i| Vertex { clip: clip[i], varying: eye(i) }).collect();
+            illume_raster::draw(fb, state, &verts, tris, |f| {
+                let (p, n) = f.varying;
+                lighting.eval(p, renormalize(n), face_of(f.front_facing)).color()
+            });
+        }
+        ShadeModel::Smooth | ShadeModel::Flat => {
+            let flat = surface.shading == ShadeModel::Flat;
+            let lit = |p: Vec3, n: Vec3, face: Face| {
+                let c = lighting.eval(p, n, face);
+                c.primary + c.secondary
+            };
+            if two_side {
+                let verts: Vec<Vertex<(Vec4, Vec4)>> = (0..n)
+                    .map(|i| {
+                        let (p, nrm) = eye(i);
+                        Vertex { clip: clip[i], varying: (lit(p, nrm, Face::Front), lit(p, nrm, Face::Back)) }
+                    })
+                    .collect();
+                illume_raster::draw(fb, state, &verts, tris, |f| {
+                    let (front, back) = if flat { f.provoking } else { f.varying };
+                    if f.front_facing { front } else { back }
+                });
+            } else {
+                let verts: Vec<Vertex<Vec4>> = (0..n)
+                    .map(|i| {
+                        let (p, nrm) = eye(i);
+                        Vertex { clip: clip[i], varying: lit(p, nrm, Face::Front) }
+                    })
+                    .collect();
+                illume_raster::draw(fb, state, &verts, tris, |f| if flat { f.provoking } else { f.varying });
+            }
+        }
+    }
 }
