@@ -1,3 +1,244 @@
-//! The pipeline: a scene in, an RGBA frame out.
+//! The pipeline: a scene in, an RGBA frame out, the way a fixed-function OpenGL program
+//! draws it (`shared/scene-format.md`, "Meaning").
+//!
+//! Principles:
+//!
+//! 1. **GL's program, step by step.** Clear; projection and `gluLookAt`; lights placed in
+//!    eye space under the modelview of their frame; receivers of shadows first (tagging
+//!    their pixels in the stencil), then each shadow, then every other object in file
+//!    order. Each step is the GL call sequence a C program would make, so a difference
+//!    from Mesa is a bug in one named step.
+//! 2. **GL's arithmetic where it shows.** Matrices are built with GLU's and Mesa's formulas
+//!    and precision ([`transform`]); lighting follows the spec (illume-material); coverage
+//!    follows llvmpipe (illume-raster).
+//! 3. **Total.** A validated [`Scene`] always renders; degenerate geometry follows the
+//!    documented rules of the crates below.
+//!
+//! ```
+//! let scene = illume_scene::parse(
+//!     "[output]\nwidth = 64\nheight = 48\n[[light]]\nid = 0\n[[object]]\nmesh = { shape = \"sphere\" }\n\
+//!      [camera]\neye = [0.0, 0.0, 4.0]\ncenter = [0.0, 0.0, 0.0]\n",
+//!     std::path::Path::new("inline.toml"),
+//! ).unwrap();
+//! let frame = illume_render::render(&scene);
+//! assert_eq!((frame.width, frame.height, frame.pixels.len()), (64, 48, 64 * 48));
+//! assert_ne!(frame.pixels[24 * 64 + 32], [0, 0, 0, 255], "the sphere is lit in the middle");
+//! ```
 
 pub mod compare;
+pub mod transform;
+
+use illume_material::Lighting;
+use illume_math::{Mat4, Vec4};
+use illume_raster::{CullFace, DrawState, Framebuffer, StencilFunc, StencilOp, StencilState, Vertex};
+use illume_scene::{Frame as LightFrame, Object, Scene};
+use illume_shade::{Coloring, Surface};
+
+/// A rendered frame: `width * height` RGBA8 pixels, row 0 at the top (PNG order).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Frame {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Pixels, row-major, top row first.
+    pub pixels: Vec<[u8; 4]>,
+}
+
+/// The stencil bit a shadow sets on the pixels it has darkened, so that it darkens each
+/// pixel at most once; the low seven bits tag the receiver.
+const SHADOWED: u8 = 0x80;
+/// Receivers get tags 1..=127 (0 is "no receiver").
+const MAX_TAG: usize = 127;
+
+/// Renders `scene` at its `[output]` size.
+pub fn render(scene: &Scene) -> Frame {
+    let (width, height) = (scene.output.width, scene.output.height);
+    let mut fb = Framebuffer::new(width, height);
+    render_into(scene, &mut fb);
+    let pixels = fb.to_rgba8_top_down().chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect();
+    Frame { width, height, pixels }
+}
+
+/// The matrices every pass needs.
+struct Camera {
+    projection: Mat4,
+    view: Mat4,
+    /// Each object's own transform `T1 * ... * Tn`.
+    objects: Vec<Mat4>,
+}
+
+/// Renders `scene` into `fb` (whose size is used for the projection's aspect ratio).
+pub fn render_into(scene: &Scene, fb: &mut Framebuffer) {
+    fb.clear(scene.output.background);
+    let c = &scene.camera;
+    let cam = Camera {
+        projection: transform::projection(&c.projection, fb.width(), fb.height()),
+        view: transform::look_at(c.eye, c.center, c.up),
+        objects: scene.objects.iter().map(|o| transform::object_matrix(&o.transform)).collect(),
+    };
+    let lighting = scene_lighting(scene, &cam);
+
+    // Receivers first, each tagging its pixels (the last one drawn over a pixel owns it).
+    let mut tags = vec![0u8; scene.objects.len()];
+    let receivers: Vec<usize> = scene.shadows.iter().map(|s| s.receiver).collect();
+    let mut seen = vec![false; scene.objects.len()];
+    let mut next_tag = 0usize;
+    for &r in &receivers {
+        if std::mem::replace(&mut seen[r], true) {
+            continue;
+        }
+        next_tag = next_tag % MAX_TAG + 1;
+        tags[r] = next_tag as u8;
+        let stencil = StencilState {
+            func: StencilFunc::Always,
+            reference: tags[r],
+            value_mask: 0xFF,
+            fail: StencilOp::Keep,
+            depth_fail: StencilOp::Keep,
+            depth_pass: StencilOp::Replace,
+            write_mask: 0xFF,
+        };
+        draw_object(fb, &cam, &lighting, scene, r, Some(stencil));
+    }
+
+    for shadow in &scene.shadows {
+        draw_shadow(fb, &cam, scene, shadow, tags[shadow.receiver]);
+    }
+
+    for (i, _) in scene.objects.iter().enumerate() {
+        if !seen[i] {
+            draw_object(fb, &cam, &lighting, scene, i, None);
+        }
+    }
+}
+
+/// The scene's enabled lights in eye space (in id order, as GL sums them), with the light
+/// model; materials are set per object.
+fn scene_lighting(scene: &Scene, cam: &Camera) -> Lighting {
+    let mut lighting = Lighting::new(scene.light_model, Default::default(), Default::default());
+    let mut lights: Vec<_> = scene.lights.iter().filter(|l| l.enabled).collect();
+    lights.sort_by_key(|l| l.id);
+    for l in lights {
+        let modelview = match l.frame {
+            LightFrame::Eye => Mat4::IDENTITY,
+            LightFrame::World => cam.view,
+            LightFrame::Object(i) => cam.view * cam.objects[i],
+        };
+        lighting.add_light(&l.light, modelview);
+    }
+    lighting
+}
+
+/// The colour an unlit object is drawn in: its `color`, else its material diffuse.
+fn unlit_color(o: &Object) -> Vec4 {
+    o.color.unwrap_or(o.material.diffuse)
+}
+
+fn draw_object(
+    fb: &mut Framebuffer,
+    cam: &Camera,
+    base: &Lighting,
+    scene: &Scene,
+    index: usize,
+    stencil: Option<StencilState>,
+) {
+    let o = &scene.objects[index];
+    let surface = Surface {
+        mesh: &o.mesh,
+        normals: o.normals,
+        normalize: o.normalize,
+        shading: o.shading,
+        modelview: cam.view * cam.objects[index],
+        projection: cam.projection,
+    };
+    let state = DrawState { cull: o.cull, stencil, ..DrawState::default() };
+    if !o.lighting {
+        illume_shade::draw(fb, &state, &surface, &Coloring::Unlit(unlit_color(o)));
+        return;
+    }
+    let mut lighting = base.clone();
+    let (front, back) = match o.color {
+        // glColorMaterial(GL_FRONT_AND_BACK, mode) with the current colour.
+        Some(color) => (
+            o.material.with_color(o.color_material, color),
+            o.back_material.with_color(o.color_material, color),
+        ),
+        None => (o.material, o.back_material),
+    };
+    lighting.front = front;
+    lighting.back = back;
+    illume_shade::draw(fb, &state, &surface, &Coloring::Lit(&lighting));
+}
+
+/// The light's position in world space: what its frame's modelview maps to eye space,
+/// brought back through the inverse camera.
+fn world_light_position(scene: &Scene, cam: &Camera, id: u8) -> Option<Vec4> {
+    let l = scene.lights.iter().find(|l| l.id == id)?;
+    let p = l.light.position;
+    Some(match l.frame {
+        LightFrame::World => p,
+        LightFrame::Eye => cam.view.inverse() * p,
+        LightFrame::Object(i) => cam.objects[i] * p,
+    })
+}
+
+/// Scene-format step 4: every caster through `gluLookAt * S * transform`, unlit, no depth
+/// test or writes, blended when alpha < 1, only on the receiver's pixels and at most once
+/// per pixel; then the "darkened" marks are cleared for the next shadow.
+fn draw_shadow(fb: &mut Framebuffer, cam: &Camera, scene: &Scene, shadow: &illume_scene::Shadow, tag: u8) {
+    let Some(light) = world_light_position(scene, cam, shadow.light) else { return };
+    // The plane oriented so that P.L > 0; the light in the plane casts no shadow.
+    let Some(s) = illume_shadow::oriented_shadow_matrix(shadow.plane, light) else { return };
+    let stencil = StencilState {
+        func: StencilFunc::Equal,
+        reference: tag,
+        value_mask: 0xFF,
+        fail: StencilOp::Keep,
+        depth_fail: StencilOp::Keep,
+        depth_pass: StencilOp::Invert,
+        write_mask: SHADOWED,
+    };
+    let state = DrawState {
+        cull: CullFace::None,
+        depth_test: false,
+        depth_write: false,
+        color_write: true,
+        blend: shadow.color.w < 1.0,
+        stencil: Some(stencil),
+        scissor: None,
+    };
+    for &c in &shadow.casters {
+        let o = &scene.objects[c];
+        let surface = Surface {
+            mesh: &o.mesh,
+            normals: illume_shade::NormalSource::Mesh,
+            normalize: false,
+            shading: illume_shade::ShadeModel::Flat,
+            modelview: cam.view * s * cam.objects[c],
+            projection: cam.projection,
+        };
+        illume_shade::draw(fb, &state, &surface, &Coloring::Unlit(shadow.color));
+    }
+    // Clear the SHADOWED bit everywhere: a full-screen quad, colour writes off.
+    let clear = DrawState {
+        cull: CullFace::None,
+        depth_test: false,
+        depth_write: false,
+        color_write: false,
+        blend: false,
+        stencil: Some(StencilState {
+            func: StencilFunc::Always,
+            reference: 0,
+            value_mask: 0xFF,
+            fail: StencilOp::Keep,
+            depth_fail: StencilOp::Keep,
+            depth_pass: StencilOp::Zero,
+            write_mask: SHADOWED,
+        }),
+        scissor: None,
+    };
+    let v = |x: f32, y: f32| Vertex { clip: Vec4::new(x, y, 0.0, 1.0), varying: () };
+    let quad = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
+    illume_raster::draw(fb, &clear, &quad, &[[0, 1, 2], [0, 2, 3]], |_| Vec4::ZERO);
+}
