@@ -1,6 +1,8 @@
 //! illume's developer tasks (`cargo xtask <task>`).
 
 mod bless;
+mod conform;
+mod diff;
 mod mesa;
 mod render;
 mod test;
@@ -35,6 +37,25 @@ enum Task {
         /// Render N more frames and print the time per frame (rendering only).
         #[arg(long, value_name = "N")]
         time: Option<u32>,
+    },
+    /// Random scenes rendered by illume and by Mesa, compared (failures under target/conform/).
+    Conform {
+        /// The first seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// How many scenes.
+        #[arg(long, default_value_t = 100)]
+        count: u64,
+    },
+    /// Compare two PNGs like the conformance tests do.
+    Diff {
+        /// The first picture (illume's, say).
+        a: PathBuf,
+        /// The second picture (Mesa's, say).
+        b: PathBuf,
+        /// Write a difference image here.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
     },
     /// Regenerate the reference images in tests/reference/ through Mesa.
     Bless {
@@ -87,6 +108,10 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Task::Render { scene, output, width, height, time } => {
             render::run(&scene, &output, width, height, time)
         }
+        Task::Conform { seed, count } => {
+            conform::run(seed, count, &workspace_root().join("target/conform"))
+        }
+        Task::Diff { a, b, output } => diff::run(&a, &b, output.as_deref()),
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
         Task::Test { quick } => test::run(quick),
         Task::Mesa { scene, output, width, height } => {

@@ -60,7 +60,7 @@ pub fn compare(
     width: u32,
     levels: u8,
 ) -> Option<Comparison> {
-    if actual.len() != expected.len() || width == 0 || actual.len() % width as usize != 0 {
+    if actual.len() != expected.len() || width == 0 || !actual.len().is_multiple_of(width as usize) {
         return None;
     }
     let mut max = 0u8;

@@ -43,7 +43,8 @@
 //!     normalize: true,
 //!     shading: ShadeModel::Phong,
 //!     modelview: view,
-//!     projection: Mat4::perspective_rh_gl(0.8, 1.0, 1.0, 10.0),
+//!     // gluPerspective(90, 1, 1, 10) written out
+//!     projection: Mat4::from_cols(Vec4::X, Vec4::Y, Vec4::new(0.0, 0.0, -11.0 / 9.0, -1.0), Vec4::new(0.0, 0.0, -20.0 / 9.0, 0.0)),
 //! };
 //! draw(&mut fb, &DrawState::default(), &surface, &Coloring::Lit(&lighting));
 //! let centre = fb.color_at(16, 16).unwrap();
