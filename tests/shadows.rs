@@ -44,7 +44,9 @@ fn render_text(text: &str) -> Frame {
 }
 
 fn shadow(light: u8, alpha: f32) -> String {
-    format!("\n[[shadow]]\nreceiver = \"floor\"\nlight = {light}\ncolor = [0.0, 0.0, 0.2, {alpha}]\n")
+    format!(
+        "\n[[shadow]]\nreceiver = \"floor\"\nlight = {light}\ncolor = [0.0, 0.0, 0.2, {alpha}]\n"
+    )
 }
 
 /// The colour a shadow fragment writes over `dst`, exactly as the rasterizer blends it.
@@ -62,7 +64,11 @@ fn a_translucent_shadow_darkens_each_receiver_pixel_exactly_once() {
         if p != s {
             // The sphere's front and back faces both project onto these pixels:
             // a second darkening would give over(over(p)).
-            assert_eq!(s, over(p, 0.5), "pixel {i}: {p:?} became {s:?}, not one blend of it");
+            assert_eq!(
+                s,
+                over(p, 0.5),
+                "pixel {i}: {p:?} became {s:?}, not one blend of it"
+            );
             darkened += 1;
         }
     }
@@ -91,7 +97,12 @@ fn two_shadows_overlap_darker_and_each_darkens_once() {
     let only1 = render_text(&(BASE.to_string() + &shadow(1, 0.4)));
     let mut overlap = 0;
     for i in 0..plain.pixels.len() {
-        let (p, a, b, ab) = (plain.pixels[i], only0.pixels[i], only1.pixels[i], both.pixels[i]);
+        let (p, a, b, ab) = (
+            plain.pixels[i],
+            only0.pixels[i],
+            only1.pixels[i],
+            both.pixels[i],
+        );
         let in0 = a != p;
         let in1 = b != p;
         let expected = match (in0, in1) {
@@ -113,12 +124,16 @@ fn a_caster_entirely_above_a_positional_light_casts_nothing() {
     let above = BASE.replace("translate = [0.0, 1.2, 0.0]", "translate = [0.0, 6.5, 0.0]");
     let plain = render_text(&above);
     let shadowed = render_text(&(above.clone() + &shadow(0, 1.0)));
-    assert_eq!(plain.pixels, shadowed.pixels, "w' < 0 everywhere: GL's clipping removes it all");
+    assert_eq!(
+        plain.pixels, shadowed.pixels,
+        "w' < 0 everywhere: GL's clipping removes it all"
+    );
 }
 
 #[test]
 fn a_light_in_the_receiving_plane_casts_no_shadow() {
-    let text = BASE.to_string() + &shadow(0, 1.0).replace("light = 0", "light = 0\nplane = [1.0, 0.0, 0.0, 1.0]");
+    let text = BASE.to_string()
+        + &shadow(0, 1.0).replace("light = 0", "light = 0\nplane = [1.0, 0.0, 0.0, 1.0]");
     // The plane x = -1 contains the light (-1, 5, 0.5): P.L = 0.
     assert_eq!(render_text(&text).pixels, render_text(BASE).pixels);
 }

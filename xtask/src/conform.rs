@@ -38,10 +38,21 @@ impl Rng {
         items[self.next() as usize % items.len()]
     }
     fn v3(&mut self, lo: f64, hi: f64) -> String {
-        format!("[{:.4}, {:.4}, {:.4}]", self.f(lo, hi), self.f(lo, hi), self.f(lo, hi))
+        format!(
+            "[{:.4}, {:.4}, {:.4}]",
+            self.f(lo, hi),
+            self.f(lo, hi),
+            self.f(lo, hi)
+        )
     }
     fn rgba(&mut self, hi: f64) -> String {
-        format!("[{:.4}, {:.4}, {:.4}, {:.4}]", self.f(0.0, hi), self.f(0.0, hi), self.f(0.0, hi), 1.0)
+        format!(
+            "[{:.4}, {:.4}, {:.4}, {:.4}]",
+            self.f(0.0, hi),
+            self.f(0.0, hi),
+            self.f(0.0, hi),
+            1.0
+        )
     }
 }
 
@@ -50,24 +61,72 @@ pub fn random_scene(seed: u64) -> String {
     let mut r = Rng(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ 0x5DEE_CE66);
     let mut s = String::new();
     let (w, h) = (r.i(64, 160), r.i(48, 120));
-    let _ = writeln!(s, "# random scene, seed {seed}\n[output]\nwidth = {w}\nheight = {h}");
-    let _ = writeln!(s, "background = [{:.3}, {:.3}, {:.3}, 1.0]", r.f(0.0, 0.3), r.f(0.0, 0.3), r.f(0.0, 0.3));
+    let _ = writeln!(
+        s,
+        "# random scene, seed {seed}\n[output]\nwidth = {w}\nheight = {h}"
+    );
+    let _ = writeln!(
+        s,
+        "background = [{:.3}, {:.3}, {:.3}, 1.0]",
+        r.f(0.0, 0.3),
+        r.f(0.0, 0.3),
+        r.f(0.0, 0.3)
+    );
 
-    let (az, el, dist) = (r.f(0.0, std::f64::consts::TAU), r.f(0.15, 1.2), r.f(4.0, 9.0));
-    let eye = [dist * el.cos() * az.cos(), dist * el.sin(), dist * el.cos() * az.sin()];
-    let _ = writeln!(s, "[camera]\neye = [{:.4}, {:.4}, {:.4}]\ncenter = {}\nup = [0.0, 1.0, 0.0]", eye[0], eye[1], eye[2], r.v3(-0.5, 0.5));
+    let (az, el, dist) = (
+        r.f(0.0, std::f64::consts::TAU),
+        r.f(0.15, 1.2),
+        r.f(4.0, 9.0),
+    );
+    let eye = [
+        dist * el.cos() * az.cos(),
+        dist * el.sin(),
+        dist * el.cos() * az.sin(),
+    ];
+    let _ = writeln!(
+        s,
+        "[camera]\neye = [{:.4}, {:.4}, {:.4}]\ncenter = {}\nup = [0.0, 1.0, 0.0]",
+        eye[0],
+        eye[1],
+        eye[2],
+        r.v3(-0.5, 0.5)
+    );
     let aspect = f64::from(w) / f64::from(h);
     match r.i(0, 9) {
         0..=5 => {
-            let _ = writeln!(s, "perspective = {{ fovy = {:.2}, near = {:.3}, far = {:.2} }}", r.f(25.0, 70.0), r.f(0.5, 2.0), r.f(20.0, 40.0));
+            let _ = writeln!(
+                s,
+                "perspective = {{ fovy = {:.2}, near = {:.3}, far = {:.2} }}",
+                r.f(25.0, 70.0),
+                r.f(0.5, 2.0),
+                r.f(20.0, 40.0)
+            );
         }
         6 | 7 => {
             let e = r.f(2.5, 5.0);
-            let _ = writeln!(s, "ortho = {{ left = {:.4}, right = {:.4}, bottom = {:.4}, top = {:.4}, near = {:.3}, far = {:.2} }}", -e * aspect, e * aspect, -e, e, r.f(-2.0, 1.0), r.f(15.0, 30.0));
+            let _ = writeln!(
+                s,
+                "ortho = {{ left = {:.4}, right = {:.4}, bottom = {:.4}, top = {:.4}, near = {:.3}, far = {:.2} }}",
+                -e * aspect,
+                e * aspect,
+                -e,
+                e,
+                r.f(-2.0, 1.0),
+                r.f(15.0, 30.0)
+            );
         }
         _ => {
             let e = r.f(0.3, 0.7);
-            let _ = writeln!(s, "frustum = {{ left = {:.4}, right = {:.4}, bottom = {:.4}, top = {:.4}, near = {:.3}, far = {:.2} }}", -e * aspect, e * aspect * r.f(0.7, 1.3), -e, e, r.f(0.8, 1.5), r.f(20.0, 40.0));
+            let _ = writeln!(
+                s,
+                "frustum = {{ left = {:.4}, right = {:.4}, bottom = {:.4}, top = {:.4}, near = {:.3}, far = {:.2} }}",
+                -e * aspect,
+                e * aspect * r.f(0.7, 1.3),
+                -e,
+                e,
+                r.f(0.8, 1.5),
+                r.f(20.0, 40.0)
+            );
         }
     }
     let _ = writeln!(
@@ -92,7 +151,14 @@ pub fn random_scene(seed: u64) -> String {
         let _ = writeln!(s, "\n[[light]]\nid = {id}");
         let directional = r.chance(0.3);
         let p = [r.f(-5.0, 5.0), r.f(1.0, 6.0), r.f(-5.0, 5.0)];
-        let _ = writeln!(s, "position = [{:.4}, {:.4}, {:.4}, {}]", p[0], p[1], p[2], if directional { "0.0" } else { "1.0" });
+        let _ = writeln!(
+            s,
+            "position = [{:.4}, {:.4}, {:.4}, {}]",
+            p[0],
+            p[1],
+            p[2],
+            if directional { "0.0" } else { "1.0" }
+        );
         let frame = match r.i(0, 5) {
             0 => "eye".to_string(),
             1 => format!("obj{}", r.i(0, n_objects as u32 - 1)),
@@ -100,7 +166,13 @@ pub fn random_scene(seed: u64) -> String {
         };
         let _ = writeln!(s, "frame = \"{frame}\"");
         let k = 1.0 / (n_lights as f64).sqrt();
-        let _ = writeln!(s, "ambient = {}\ndiffuse = {}\nspecular = {}", r.rgba(0.2), r.rgba(1.1 * k), r.rgba(1.0));
+        let _ = writeln!(
+            s,
+            "ambient = {}\ndiffuse = {}\nspecular = {}",
+            r.rgba(0.2),
+            r.rgba(1.1 * k),
+            r.rgba(1.0)
+        );
         if r.chance(0.4) {
             spot_or_attenuated = true;
             let d = [-p[0] + r.f(-1.0, 1.0), -p[1], -p[2] + r.f(-1.0, 1.0)];
@@ -138,11 +210,30 @@ pub fn random_scene(seed: u64) -> String {
             other => other,
         };
         let mesh = match shape {
-            "sphere" => format!("{{ shape = \"sphere\", radius = {:.3}, slices = {}, stacks = {} }}", r.f(0.4, 1.2), r.i(6, 40), r.i(4, 20)),
-            "torus" => format!("{{ shape = \"torus\", inner = {:.3}, outer = {:.3}, sides = {}, rings = {} }}", r.f(0.1, 0.3), r.f(0.5, 1.0), r.i(6, 24), r.i(8, 40)),
-            "teapot" => format!("{{ shape = \"teapot\", size = {:.3}, subdivisions = {} }}", r.f(0.4, 1.0), r.i(4, 10)),
+            "sphere" => format!(
+                "{{ shape = \"sphere\", radius = {:.3}, slices = {}, stacks = {} }}",
+                r.f(0.4, 1.2),
+                r.i(6, 40),
+                r.i(4, 20)
+            ),
+            "torus" => format!(
+                "{{ shape = \"torus\", inner = {:.3}, outer = {:.3}, sides = {}, rings = {} }}",
+                r.f(0.1, 0.3),
+                r.f(0.5, 1.0),
+                r.i(6, 24),
+                r.i(8, 40)
+            ),
+            "teapot" => format!(
+                "{{ shape = \"teapot\", size = {:.3}, subdivisions = {} }}",
+                r.f(0.4, 1.0),
+                r.i(4, 10)
+            ),
             "cube" => format!("{{ shape = \"cube\", size = {:.3} }}", r.f(0.5, 1.5)),
-            _ => format!("{{ shape = \"plane\", size = {:.3}, divisions = {} }}", r.f(4.0, 10.0), r.i(1, 16)),
+            _ => format!(
+                "{{ shape = \"plane\", size = {:.3}, divisions = {} }}",
+                r.f(4.0, 10.0),
+                r.i(1, 16)
+            ),
         };
         let _ = writeln!(s, "mesh = {mesh}");
         if shape == "plane" {
@@ -154,13 +245,26 @@ pub fn random_scene(seed: u64) -> String {
                 r.f(0.6, 2.0),
                 r.f(-1.5, 1.5)
             )];
-            t.push(format!("{{ rotate = {{ angle = {:.2}, axis = {} }} }}", r.f(-180.0, 180.0), r.v3(-1.0, 1.0)));
+            t.push(format!(
+                "{{ rotate = {{ angle = {:.2}, axis = {} }} }}",
+                r.f(-180.0, 180.0),
+                r.v3(-1.0, 1.0)
+            ));
             if r.chance(0.3) {
-                t.push(format!("{{ scale = [{:.3}, {:.3}, {:.3}] }}", r.f(0.6, 1.4), r.f(0.6, 1.4), r.f(0.6, 1.4)));
+                t.push(format!(
+                    "{{ scale = [{:.3}, {:.3}, {:.3}] }}",
+                    r.f(0.6, 1.4),
+                    r.f(0.6, 1.4),
+                    r.f(0.6, 1.4)
+                ));
             }
             let _ = writeln!(s, "transform = [{}]", t.join(", "));
         }
-        let _ = writeln!(s, "shading = \"{}\"", r.pick(&["flat", "smooth", "smooth", "phong"]));
+        let _ = writeln!(
+            s,
+            "shading = \"{}\"",
+            r.pick(&["flat", "smooth", "smooth", "phong"])
+        );
         if r.chance(0.2) {
             let _ = writeln!(s, "normals = \"face\"");
         }
@@ -173,25 +277,44 @@ pub fn random_scene(seed: u64) -> String {
         if r.chance(0.1) {
             let _ = writeln!(s, "lighting = false");
         }
-        let shininess = if spot_or_attenuated || r.chance(0.8) { r.f(1.0, 128.0) } else { 0.0 };
+        let shininess = if spot_or_attenuated || r.chance(0.8) {
+            r.f(1.0, 128.0)
+        } else {
+            0.0
+        };
         let _ = writeln!(
             s,
             "material = {{ ambient = {}, diffuse = {}, specular = {}, emission = {}, shininess = {:.2} }}",
             r.rgba(0.4),
             r.rgba(1.0),
             r.rgba(1.0),
-            if r.chance(0.2) { r.rgba(0.3) } else { "[0.0, 0.0, 0.0, 1.0]".into() },
+            if r.chance(0.2) {
+                r.rgba(0.3)
+            } else {
+                "[0.0, 0.0, 0.0, 1.0]".into()
+            },
             shininess
         );
         if r.chance(0.4) {
-            let _ = writeln!(s, "back_material = {{ diffuse = {}, ambient = {} }}", r.rgba(1.0), r.rgba(0.4));
+            let _ = writeln!(
+                s,
+                "back_material = {{ diffuse = {}, ambient = {} }}",
+                r.rgba(1.0),
+                r.rgba(0.4)
+            );
         }
         if r.chance(0.25) {
             let _ = writeln!(
                 s,
                 "color = {}\ncolor_material = \"{}\"",
                 r.rgba(1.0),
-                r.pick(&["ambient", "diffuse", "specular", "emission", "ambient_and_diffuse"])
+                r.pick(&[
+                    "ambient",
+                    "diffuse",
+                    "specular",
+                    "emission",
+                    "ambient_and_diffuse"
+                ])
             );
         }
     }
@@ -242,11 +365,19 @@ pub fn check_seed(seed: u64, out_dir: &Path) -> Option<String> {
     }
     let _ = std::fs::create_dir_all(out_dir);
     let save = |suffix: &str, px: &[[u8; 4]]| {
-        let _ = crate::render::write_png(&out_dir.join(format!("{name}-{suffix}.png")), ours.width, ours.height, px);
+        let _ = crate::render::write_png(
+            &out_dir.join(format!("{name}-{suffix}.png")),
+            ours.width,
+            ours.height,
+            px,
+        );
     };
     save("illume", &ours.pixels);
     save("mesa", &expected);
-    save("diff", &difference_image(&ours.pixels, &expected, tol.levels));
+    save(
+        "diff",
+        &difference_image(&ours.pixels, &expected, tol.levels),
+    );
     fail(format!(
         "{name}: {:.3}% within {} levels, mean {:.3}, max {} at ({}, {}): illume {:?}, Mesa {:?}",
         100.0 * c.share_within(),
@@ -270,7 +401,11 @@ pub fn run(first: u64, count: u64, out_dir: &Path) -> anyhow::Result<()> {
         }
     }
     println!("{} passed, {failed} failed", count - failed);
-    anyhow::ensure!(failed == 0, "{failed} of {count} random scenes differ from Mesa; see {}", out_dir.display());
+    anyhow::ensure!(
+        failed == 0,
+        "{failed} of {count} random scenes differ from Mesa; see {}",
+        out_dir.display()
+    );
     Ok(())
 }
 
@@ -295,6 +430,11 @@ mod tests {
     fn random_scenes_match_mesa() {
         let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/conform");
         let failures: Vec<String> = (1000..1024).filter_map(|s| check_seed(s, &out)).collect();
-        assert!(failures.is_empty(), "{} random scenes differ from Mesa:\n{}", failures.len(), failures.join("\n"));
+        assert!(
+            failures.is_empty(),
+            "{} random scenes differ from Mesa:\n{}",
+            failures.len(),
+            failures.join("\n")
+        );
     }
 }

@@ -7,15 +7,24 @@ use anyhow::Context as _;
 use illume::render::compare::{Tolerance, compare, difference_image};
 
 fn pixels(path: &Path) -> anyhow::Result<(u32, u32, Vec<[u8; 4]>)> {
-    let img = image::open(path).with_context(|| format!("reading {}", path.display()))?.to_rgba8();
-    Ok((img.width(), img.height(), img.pixels().map(|p| p.0).collect()))
+    let img = image::open(path)
+        .with_context(|| format!("reading {}", path.display()))?
+        .to_rgba8();
+    Ok((
+        img.width(),
+        img.height(),
+        img.pixels().map(|p| p.0).collect(),
+    ))
 }
 
 /// The `diff` task: prints the comparison and optionally writes a difference image.
 pub fn run(a: &Path, b: &Path, out: Option<&Path>) -> anyhow::Result<()> {
     let (wa, ha, pa) = pixels(a)?;
     let (wb, hb, pb) = pixels(b)?;
-    anyhow::ensure!((wa, ha) == (wb, hb), "sizes differ: {wa}x{ha} against {wb}x{hb}");
+    anyhow::ensure!(
+        (wa, ha) == (wb, hb),
+        "sizes differ: {wa}x{ha} against {wb}x{hb}"
+    );
     let tol = Tolerance::default();
     let c = compare(&pa, &pb, wa, tol.levels).context("sizes")?;
     println!(

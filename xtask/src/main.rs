@@ -1,10 +1,13 @@
 //! illume's developer tasks (`cargo xtask <task>`).
 
+mod bench;
 mod bless;
 mod conform;
 mod diff;
+mod gallery;
 mod mesa;
 mod render;
+mod report;
 mod test;
 
 use std::path::PathBuf;
@@ -37,6 +40,20 @@ enum Task {
         /// Render N more frames and print the time per frame (rendering only).
         #[arg(long, value_name = "N")]
         time: Option<u32>,
+        #[command(flatten)]
+        turntable: render::Turntable,
+    },
+    /// Render the lecture's figures (examples/gallery/) to PNGs and an index.html.
+    Gallery {
+        /// The directory to write (index.html and one folder per figure).
+        #[arg(short, long, default_value = "target/gallery")]
+        output: PathBuf,
+        /// Also regenerate the README's composites in docs/gallery/.
+        #[arg(long)]
+        docs: bool,
+        /// Then load the page in headless Chromium and check that every image loaded.
+        #[arg(long)]
+        check: bool,
     },
     /// Random scenes rendered by illume and by Mesa, compared (failures under target/conform/).
     Conform {
@@ -56,6 +73,18 @@ enum Task {
         /// Write a difference image here.
         #[arg(short, long)]
         output: Option<PathBuf>,
+    },
+    /// Time illume against Mesa's llvmpipe on benches/scenes/ (and scaling tables, peak memory).
+    Bench {
+        /// Frames timed per measurement (the median is reported).
+        #[arg(long, default_value_t = 10)]
+        frames: u32,
+        /// Also print the scaling tables (resolution, triangles, lights, threads).
+        #[arg(long)]
+        scaling: bool,
+        /// Only measure the peak memory of the dense scene at 3840x2160.
+        #[arg(long)]
+        memory: bool,
     },
     /// Regenerate the reference images in tests/reference/ through Mesa.
     Bless {
@@ -85,11 +114,27 @@ enum Task {
     /// Write the table of Mesa's per-vertex lit colours that illume-material's tests compare against.
     MesaLit {
         /// The JSON file to write.
-        #[arg(short, long, default_value = "crates/material/tests/data/mesa-lit.json")]
+        #[arg(
+            short,
+            long,
+            default_value = "crates/material/tests/data/mesa-lit.json"
+        )]
         output: PathBuf,
         /// How many random cases.
         #[arg(long, default_value_t = 2000)]
         cases: usize,
+    },
+    /// Speed against error: time and error of each shading/lighting approximation (report.md, plot, images).
+    Report {
+        /// The output directory.
+        #[arg(short, long, default_value = "target/report")]
+        output: PathBuf,
+        /// Timed frames per variant (median).
+        #[arg(long, default_value_t = 5)]
+        runs: usize,
+        /// Only scenes whose name contains this.
+        #[arg(long)]
+        scene: Option<String>,
     },
 }
 
@@ -105,26 +150,64 @@ fn main() -> std::process::ExitCode {
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.task {
-        Task::Render { scene, output, width, height, time } => {
-            render::run(&scene, &output, width, height, time)
-        }
+        Task::Render {
+            scene,
+            output,
+            width,
+            height,
+            time,
+            turntable,
+        } => render::run(&scene, &output, width, height, time, &turntable),
+        Task::Gallery {
+            output,
+            docs,
+            check,
+        } => gallery::run(&workspace_root(), &output, docs, check),
         Task::Conform { seed, count } => {
             conform::run(seed, count, &workspace_root().join("target/conform"))
         }
         Task::Diff { a, b, output } => diff::run(&a, &b, output.as_deref()),
+        Task::Bench {
+            frames,
+            scaling,
+            memory,
+        } => bench::run(&workspace_root(), frames, scaling, memory),
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
         Task::Test { quick } => test::run(quick),
-        Task::Mesa { scene, output, width, height } => {
+        Task::Mesa {
+            scene,
+            output,
+            width,
+            height,
+        } => {
             let s = render::load_scene(&scene, width, height)?;
             let img = mesa::render_scene(&s)?;
-            img.save(&output).with_context(|| format!("writing {}", output.display()))?;
+            img.save(&output)
+                .with_context(|| format!("writing {}", output.display()))?;
             Ok(())
         }
         Task::MesaLit { output, cases } => mesa::write_lit_table(&output, cases),
+        Task::Report {
+            output,
+            runs,
+            scene,
+        } => report::run(
+            &workspace_root(),
+            &output,
+            &report::Options {
+                runs,
+                filter: scene,
+                size: None,
+                images: true,
+            },
+        ),
     }
 }
 
 /// The workspace root (xtask's parent directory).
 fn workspace_root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().map(PathBuf::from).unwrap_or_default()
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(PathBuf::from)
+        .unwrap_or_default()
 }

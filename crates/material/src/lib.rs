@@ -87,6 +87,11 @@
 //! assert!((dark.color() - Vec4::new(0.0, 0.0, 0.2, 1.0)).abs().max_element() < 1e-6);
 //! ```
 
+pub mod approx;
+mod fast;
+
+pub use fast::Specialised;
+
 use core::fmt;
 
 use illume_light::{EyeLight, EyeLight64, Light};

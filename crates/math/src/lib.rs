@@ -1,6 +1,6 @@
 //! Vector math of the lighting model, on glam.
 //!
-//! Conventions (they hold for every function here and in [`f64`]):
+//! Conventions (they hold for every function here and in [`f64`](mod@f64)):
 //!
 //! 1. **Vectors point away from the surface.** `l` points from the surface to
 //!    the light, `v` from the surface to the eye, `n` is the surface normal.
@@ -33,7 +33,7 @@
 //! 6. **No fast-math.** Plain IEEE arithmetic, no FMA contraction: results
 //!    are deterministic across runs and platforms.
 //!
-//! The f32 functions live at the crate root; [`f64`] has the same functions,
+//! The f32 functions live at the crate root; [`f64`](mod@f64) has the same functions,
 //! with the same names and rules, for glam's `DVec3`.
 //!
 //! # Example

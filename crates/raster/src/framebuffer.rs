@@ -12,6 +12,28 @@ pub const MAX_DIMENSION: u32 = 16384;
 #[doc(alias = "GL_DEPTH_CLEAR_VALUE")]
 pub const DEPTH_MAX: u32 = 0x00FF_FFFF;
 
+/// `round_half_even(x)` for `0 <= x <= 2^24` without a library call: `(x + 2^23) - 2^23` below `2^23`, else `x`.
+///
+/// In `[2^23, 2^24)` the f32 spacing is 1 and the representable numbers with an
+/// even significand are the even integers, so the IEEE round-to-nearest-even
+/// addition rounds `x` exactly as `round_ties_even` does (llvmpipe's "magic
+/// bias"); from `2^23` on every f32 is already an integer. Equal to
+/// `x.round_ties_even()` on the whole range (tested); SSE2 has no rounding
+/// instruction, so `round_ties_even` costs a call to `rintf` per use.
+///
+/// ```
+/// use illume_raster::round_half_even_unit;
+/// assert_eq!(round_half_even_unit(2.5), 2.0);
+/// assert_eq!(round_half_even_unit(3.5), 4.0);
+/// assert_eq!(round_half_even_unit(16_777_215.0), 16_777_215.0);
+/// ```
+#[inline(always)]
+#[must_use]
+pub fn round_half_even_unit(x: f32) -> f32 {
+    const MAGIC: f32 = 8_388_608.0; // 2^23
+    if x < MAGIC { (x + MAGIC) - MAGIC } else { x }
+}
+
 /// A float colour component to 8 bits: `round_half_even(clamp(c, 0, 1) * 255)` in f32; NaN gives 0.
 ///
 /// This is llvmpipe's conversion (its "magic bias" trick equals this exactly).
@@ -27,18 +49,33 @@ pub const DEPTH_MAX: u32 = 0x00FF_FFFF;
 #[inline]
 #[must_use]
 pub fn unorm8(c: f32) -> u8 {
-    if c.is_nan() {
-        return 0;
-    }
     // The clamp keeps the product in 0..=255, so the cast is exact.
-    (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
+    round_half_even_unit(clamp_unit(c) * 255.0) as u8
+}
+
+/// `clamp(v, 0, 1)` with NaN to 0, without a branch: comparisons with NaN are false, so
+/// NaN takes the 0 arm (SSE's `maxss`/`minss` operand order).
+#[inline(always)]
+fn clamp_unit(v: f32) -> f32 {
+    let v = if v > 0.0 { v } else { 0.0 };
+    if v < 1.0 { v } else { 1.0 }
 }
 
 /// A float RGBA colour to 8 bits per channel with [`unorm8`].
+///
+/// Computed as llvmpipe does, without a float-to-integer conversion: for
+/// `0 <= v <= 255`, `v + 2^23` rounds `v` to the nearest integer, ties to even,
+/// and that integer is the low byte of the sum's bit pattern
+/// (`0x4B00_0000 + round_half_even(v)`). The same bytes as [`unorm8`] (tested).
 #[inline]
 #[must_use]
 pub fn rgba8(c: Vec4) -> [u8; 4] {
-    [unorm8(c.x), unorm8(c.y), unorm8(c.z), unorm8(c.w)]
+    const MAGIC: f32 = 8_388_608.0; // 2^23
+    #[inline(always)]
+    fn one(v: f32) -> u8 {
+        (clamp_unit(v) * 255.0 + MAGIC).to_bits() as u8
+    }
+    [one(c.x), one(c.y), one(c.z), one(c.w)]
 }
 
 /// A window depth to the 24-bit depth buffer: `round_half_even(clamp(z, 0, 1) * 16777215)` in f32; NaN gives 0.
@@ -54,10 +91,8 @@ pub fn rgba8(c: Vec4) -> [u8; 4] {
 #[inline]
 #[must_use]
 pub fn depth24(z: f32) -> u32 {
-    if z.is_nan() {
-        return 0;
-    }
-    (z.clamp(0.0, 1.0) * 16_777_215.0).round_ties_even() as u32
+    // The clamp keeps the product in 0..=2^24 - 1, so the cast is exact.
+    round_half_even_unit(clamp_unit(z) * 16_777_215.0) as u32
 }
 
 /// A half-open rectangle of pixels `[x0, x1) x [y0, y1)` in GL window coordinates (origin bottom-left, y up).
@@ -190,9 +225,19 @@ impl Framebuffer {
     /// `glClear` of all three buffers: colour to [`rgba8`]`(color)`, depth to 1.0, stencil to 0.
     #[doc(alias = "glClear")]
     pub fn clear(&mut self, color: Vec4) {
-        self.clear_color(color);
-        self.clear_depth();
-        self.clear_stencil();
+        use rayon::prelude::*;
+        // In bands over rayon's threads: a 1080p clear writes 18 MB.
+        const CHUNK: usize = 1 << 16;
+        let c = rgba8(color);
+        self.color
+            .par_chunks_mut(CHUNK)
+            .zip(self.depth.par_chunks_mut(CHUNK))
+            .zip(self.stencil.par_chunks_mut(CHUNK))
+            .for_each(|((c8, d), s)| {
+                c8.fill(c);
+                d.fill(DEPTH_MAX);
+                s.fill(0);
+            });
     }
 
     /// Clears the colour buffer to [`rgba8`]`(color)`.

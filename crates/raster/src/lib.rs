@@ -21,9 +21,12 @@
 //!    edge, so triangles sharing an edge never both cover a pixel and closed
 //!    meshes leave no gaps. Zero snapped area: dropped. Facing: positive
 //!    snapped area (counter-clockwise) is front; [`CullFace`] uses it.
-//! 4. **Attributes** come from the *unsnapped* positions, evaluated in f64 at
-//!    the pixel centre: varyings perspective-correct (`a/w` and `1/w`
-//!    interpolated, then divided), window z linear in screen space.
+//! 4. **Attributes** come from the *unsnapped* positions, as in llvmpipe's
+//!    setup: per triangle, f32 plane equations (computed in f64, then rounded)
+//!    of window z and of `q_i = l_i / w_i`, evaluated at the pixel centre as
+//!    `(c + b dy) + a dx` relative to the triangle's vertex 0; varyings are
+//!    perspective-correct with weights `q_i / sum q` (one reciprocal per
+//!    pixel), window z linear in screen space.
 //! 5. **Depth** is 24-bit: [`depth24`]`(z) = round_half_even(z * 16777215)`,
 //!    compared as integers with `GL_LESS`, cleared to [`DEPTH_MAX`].
 //!    **Colour** is RGBA8: [`unorm8`]`(c) = round_half_even(clamp(c) * 255)`,
@@ -38,6 +41,8 @@
 //!    and attributes are evaluated from absolute pixel coordinates, so the
 //!    output does not depend on the tiling. No allocation and no dynamic
 //!    dispatch per pixel; the work per triangle is its clamped bounding box.
+//!    [`draw_tiled`] bins triangles into bands of [`TILE_ROWS`] rows and
+//!    renders the bands on all cores (rayon), with the same output.
 //!
 //! ```
 //! use illume_math::Vec4;
@@ -60,15 +65,19 @@
 mod framebuffer;
 mod raster;
 mod state;
+mod tiled;
 mod varying;
 
 pub use framebuffer::{
-    DEPTH_MAX, Framebuffer, MAX_DIMENSION, Rect, Target, depth24, rgba8, unorm8,
+    DEPTH_MAX, Framebuffer, MAX_DIMENSION, Rect, Target, depth24, rgba8, round_half_even_unit,
+    unorm8,
 };
 pub use raster::{
-    Fragment, SUBPIXEL_BITS, SetupTriangle, Vertex, draw, rasterize, setup, setup_each,
+    Fragment, SUBPIXEL_BITS, SetupTriangle, Vertex, VertexTable, draw, rasterize,
+    rasterize_reference, setup, setup_each,
 };
 pub use state::{DrawState, StencilFunc, StencilOp, StencilState, blend_src_alpha};
+pub use tiled::{BATCH, TILE_ROWS, draw_tiled};
 pub use varying::Varying;
 
 /// Which faces `glCullFace` discards (front faces wind counter-clockwise in window coordinates).

@@ -8,6 +8,8 @@ use crate::{CullFace, DrawState, Framebuffer, Varying, blend_src_alpha};
 /// Number of fractional bits of snapped window coordinates (1/256 pixel), llvmpipe's `FIXED_ORDER`.
 pub const SUBPIXEL_BITS: u32 = 8;
 const FIXED_ONE: i64 = 1 << SUBPIXEL_BITS;
+/// The largest snapped coordinate set up (2^21 pixels): edge products stay below 2^63.
+const MAX_SNAPPED: u64 = 1 << 29;
 
 /// A vertex in homogeneous clip space with its varying.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -122,13 +124,14 @@ pub struct SetupTriangle<V> {
     bias: [i64; 3],
     /// Inclusive pixel bounds of the snapped triangle, clamped to the framebuffer.
     bounds: Rect,
-    /// Unsnapped window positions (GL orientation) and attribute data, f64.
-    x0: f64,
-    y0: f64,
-    /// `l1 = a1 dx + b1 dy`, `l2 = a2 dx + b2 dy` with `(dx, dy)` from vertex 0; `None` for a zero float area.
-    bary: Option<[f64; 4]>,
-    z: [f64; 3],
-    oow: [f64; 3],
+    /// The origin of the planes: vertex 0's unsnapped window position (GL orientation).
+    ox: f32,
+    oy: f32,
+    /// f32 planes `c + a dx + b dy` (`dx = x + 0.5 - ox`, `dy = y + 0.5 - oy`) of window z
+    /// and of the perspective numerators `q_i = l_i / w_i` (see [`Planes`]).
+    planes: Planes,
+    /// `1/w` of the three vertices (the fallback weights `q_i w_i` when `sum q_i` is not positive).
+    oow: [f32; 3],
     varying: [V; 3],
     provoking: V,
     front_facing: bool,
@@ -281,9 +284,16 @@ fn setup_one<V: Varying>(
     let mut fx = [0i64; 3];
     let mut fy = [0i64; 3];
     for i in 0..3 {
-        fx[i] = snap(w[i].x);
+        let (sx, sy) = (snap(w[i].x), snap(w[i].y_down));
+        // Clipping keeps vertices on the viewport, but from inputs of huge magnitude its
+        // rounding can leave one far outside; beyond 2^21 pixels the i64 edge functions
+        // would overflow.
+        if sx.unsigned_abs() > MAX_SNAPPED || sy.unsigned_abs() > MAX_SNAPPED {
+            return None;
+        }
+        fx[i] = sx;
         // Snap in llvmpipe's y-down space, then mirror exactly onto GL rows.
-        fy[i] = hmax - snap(w[i].y_down);
+        fy[i] = hmax - sy;
     }
     let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
     if area == 0 {
@@ -329,25 +339,82 @@ fn setup_one<V: Varying>(
     let (ex1, ey1) = (px[1] - px[0], py[1] - py[0]);
     let (ex2, ey2) = (px[2] - px[0], py[2] - py[0]);
     let farea = ex1 * ey2 - ex2 * ey1;
-    let bary = (farea != 0.0 && farea.is_finite()).then(|| {
+    let z = w.map(|v| f64::from(v.z));
+    let oow = w.map(|v| f64::from(v.oow));
+    let planes = if farea != 0.0 && farea.is_finite() {
         let inv = 1.0 / farea;
-        // l1 = (dx ey2 - dy ex2) / area, l2 = (ex1 dy - ey1 dx) / area.
-        [ey2 * inv, -ex2 * inv, -ey1 * inv, ex1 * inv]
+        // l1 = (dx ey2 - dy ex2) / area, l2 = (ex1 dy - ey1 dx) / area, l0 = 1 - l1 - l2.
+        let (a1, b1, a2, b2) = (ey2 * inv, -ex2 * inv, -ey1 * inv, ex1 * inv);
+        let plane = |c: f64, a: f64, b: f64| [c as f32, a as f32, b as f32];
+        Planes {
+            z: plane(
+                z[0],
+                (z[1] - z[0]) * a1 + (z[2] - z[0]) * a2,
+                (z[1] - z[0]) * b1 + (z[2] - z[0]) * b2,
+            ),
+            q: [
+                plane(oow[0], -oow[0] * (a1 + a2), -oow[0] * (b1 + b2)),
+                plane(0.0, oow[1] * a1, oow[1] * b1),
+                plane(0.0, oow[2] * a2, oow[2] * b2),
+            ],
+        }
+    } else {
+        // No float area: every point takes the vertices' mean.
+        let third = 1.0 / 3.0;
+        Planes {
+            z: [((z[0] + z[1] + z[2]) * third) as f32, 0.0, 0.0],
+            q: oow.map(|o| [(o * third) as f32, 0.0, 0.0]),
+        }
+    };
+    let (ox, oy) = (px[0] as f32, py[0] as f32);
+    // Rule 6: the planes are linear, so their largest magnitude over the bounding box
+    // is at a corner; a piece whose planes overflow there (only inputs of huge
+    // magnitude make one) is dropped rather than shading NaN depths.
+    let corners = [
+        (bounds.x0, bounds.y0),
+        (bounds.x1, bounds.y0),
+        (bounds.x0, bounds.y1),
+        (bounds.x1, bounds.y1),
+    ];
+    let eval = |p: &[f32; 3], x: u32, y: u32| {
+        let (dx, dy) = (x as f32 + 0.5 - ox, y as f32 + 0.5 - oy);
+        (p[0] + p[2] * dy) + p[1] * dx
+    };
+    let finite = corners.iter().all(|&(x, y)| {
+        eval(&planes.z, x, y).is_finite() && planes.q.iter().all(|q| eval(q, x, y).is_finite())
     });
+    if !finite {
+        return None;
+    }
     Some(SetupTriangle {
         fx,
         fy,
         bias,
         bounds,
-        x0: px[0],
-        y0: py[0],
-        bary,
-        z: w.map(|v| f64::from(v.z)),
-        oow: w.map(|v| f64::from(v.oow)),
+        ox,
+        oy,
+        planes,
+        oow: w.map(|v| v.oow),
         varying,
         provoking,
         front_facing,
     })
+}
+
+/// The attribute planes of a set-up triangle, f32, relative to its vertex 0.
+///
+/// Each plane `[c, a, b]` is evaluated at a pixel centre as `(c + b dy) + a dx`
+/// (in that order, f32, no FMA) with `dx = (x + 0.5) - ox`, `dy = (y + 0.5) - oy`:
+/// window z is `l0 z0 + l1 z1 + l2 z2`, and `q_i = l_i / w_i`, where `l_i` are
+/// the screen-space barycentrics of the unsnapped triangle (computed in f64 at
+/// setup, then rounded). The perspective-correct weights are `q_i / sum q`.
+/// Evaluating from absolute pixel coordinates keeps the output independent of
+/// tiling, and the span loop ([`rasterize`]) and the per-pixel loop
+/// ([`rasterize_reference`]) use the same arithmetic, so they agree bit for bit.
+#[derive(Clone, Copy, Debug)]
+struct Planes {
+    z: [f32; 3],
+    q: [[f32; 3]; 3],
 }
 
 /// Per-vertex work shared by all triangles of a draw: clip mask and window coordinates.
@@ -381,77 +448,128 @@ struct VertexInfo {
 ///    same grid as `round_half_even((y_w - 0.5) 256)`, differing only in how
 ///    exact half-subpixel ties round.
 /// 5. Zero snapped area: dropped. Facing: positive snapped area (counter-clockwise) is front; `cull` applies to it.
+///    A piece with a snapped coordinate beyond 2^21 pixels (only clipping's rounding on
+///    inputs of huge magnitude makes one) is dropped: its edge functions would overflow.
+/// 6. A piece whose attribute planes (window z, `q_i = l_i / w_i`) are not finite at every
+///    corner of its bounding box (again only inputs near `f32::MAX`) is dropped, so no
+///    fragment ever gets a NaN depth or weight.
 pub fn setup_each<V: Varying>(
     width: u32,
     height: u32,
     cull: CullFace,
     vertices: &[Vertex<V>],
     triangles: &[[u32; 3]],
-    mut emit: impl FnMut(SetupTriangle<V>),
+    emit: impl FnMut(SetupTriangle<V>),
 ) {
-    let vp = Viewport::new(width, height);
-    let info: Vec<VertexInfo> = vertices
-        .iter()
-        .map(|v| {
-            let finite = finite4(v.clip);
-            VertexInfo {
-                finite,
-                mask: if finite { clip_mask(v.clip) } else { 0x3F },
-                window: vp.window(v.clip),
+    let info = VertexTable::new(width, height, vertices);
+    info.setup_triangles(cull, vertices, triangles, emit);
+}
+
+/// The per-vertex half of [`setup_each`], computed once per draw: clip masks and window coordinates.
+///
+/// Lets several threads set up disjoint runs of the same triangle list
+/// ([`VertexTable::setup_triangles`]) without repeating the vertex work.
+#[derive(Clone, Debug)]
+pub struct VertexTable {
+    vp: Viewport,
+    width: u32,
+    info: Vec<VertexInfo>,
+}
+
+impl VertexTable {
+    /// Clip mask and window coordinates (rule 3 of [`setup_each`]) of every vertex, for a `width` x `height` viewport.
+    #[must_use]
+    pub fn new<V>(width: u32, height: u32, vertices: &[Vertex<V>]) -> Self {
+        let vp = Viewport::new(width, height);
+        let info = vertices.iter().map(|v| vertex_info(&vp, v.clip)).collect();
+        VertexTable { vp, width, info }
+    }
+
+    /// [`Self::new`] with the vertices split over rayon's threads (the same table).
+    #[must_use]
+    pub fn new_par<V: Sync>(width: u32, height: u32, vertices: &[Vertex<V>]) -> Self {
+        use rayon::prelude::*;
+        let vp = Viewport::new(width, height);
+        let info = vertices
+            .par_iter()
+            .with_min_len(4096)
+            .map(|v| vertex_info(&vp, v.clip))
+            .collect();
+        VertexTable { vp, width, info }
+    }
+
+    /// Rules 1-5 of [`setup_each`] for `triangles` (indices into the `vertices` this table was made from).
+    pub fn setup_triangles<V: Varying>(
+        &self,
+        cull: CullFace,
+        vertices: &[Vertex<V>],
+        triangles: &[[u32; 3]],
+        mut emit: impl FnMut(SetupTriangle<V>),
+    ) {
+        let (vp, width, info) = (&self.vp, self.width, &self.info);
+        let n = vertices.len().min(info.len());
+        let mut poly = [ClipVert {
+            clip: Vec4::ZERO,
+            varying: match vertices.first() {
+                Some(v) => v.varying,
+                None => return,
+            },
+        }; MAX_POLY];
+        for t in triangles {
+            let [i0, i1, i2] = t.map(|i| usize::try_from(i).unwrap_or(usize::MAX));
+            if i0.max(i1).max(i2) >= n {
+                continue;
             }
-        })
-        .collect();
-    let mut poly = [ClipVert {
-        clip: Vec4::ZERO,
-        varying: match vertices.first() {
-            Some(v) => v.varying,
-            None => return,
-        },
-    }; MAX_POLY];
-    for t in triangles {
-        let [i0, i1, i2] = t.map(|i| usize::try_from(i).unwrap_or(usize::MAX));
-        if i0.max(i1).max(i2) >= vertices.len() {
-            continue;
-        }
-        let (a, b, c) = (&info[i0], &info[i1], &info[i2]);
-        if !(a.finite && b.finite && c.finite) {
-            continue;
-        }
-        let provoking = vertices[i2].varying;
-        let or = a.mask | b.mask | c.mask;
-        if or == 0 {
-            let var = [
-                vertices[i0].varying,
-                vertices[i1].varying,
-                vertices[i2].varying,
-            ];
-            if let Some(s) = setup_one(
-                &vp,
-                width,
-                cull,
-                [a.window, b.window, c.window],
-                var,
-                provoking,
-            ) {
-                emit(s);
+            let (a, b, c) = (&info[i0], &info[i1], &info[i2]);
+            if !(a.finite && b.finite && c.finite) {
+                continue;
             }
-            continue;
-        }
-        if a.mask & b.mask & c.mask != 0 {
-            continue;
-        }
-        let tri = [i0, i1, i2].map(|i| ClipVert {
-            clip: vertices[i].clip,
-            varying: vertices[i].varying,
-        });
-        let n = clip_polygon(tri, or, &mut poly);
-        for i in 2..n {
-            let p = [poly[i - 1], poly[i], poly[0]];
-            let win = p.map(|v| vp.window(v.clip));
-            if let Some(s) = setup_one(&vp, width, cull, win, p.map(|v| v.varying), provoking) {
-                emit(s);
+            let provoking = vertices[i2].varying;
+            let or = a.mask | b.mask | c.mask;
+            if or == 0 {
+                let var = [
+                    vertices[i0].varying,
+                    vertices[i1].varying,
+                    vertices[i2].varying,
+                ];
+                if let Some(s) = setup_one(
+                    vp,
+                    width,
+                    cull,
+                    [a.window, b.window, c.window],
+                    var,
+                    provoking,
+                ) {
+                    emit(s);
+                }
+                continue;
+            }
+            if a.mask & b.mask & c.mask != 0 {
+                continue;
+            }
+            let tri = [i0, i1, i2].map(|i| ClipVert {
+                clip: vertices[i].clip,
+                varying: vertices[i].varying,
+            });
+            let n = clip_polygon(tri, or, &mut poly);
+            for i in 2..n {
+                let p = [poly[i - 1], poly[i], poly[0]];
+                let win = p.map(|v| vp.window(v.clip));
+                if let Some(s) = setup_one(vp, width, cull, win, p.map(|v| v.varying), provoking) {
+                    emit(s);
+                }
             }
         }
+    }
+}
+
+#[inline]
+fn vertex_info(vp: &Viewport, clip: Vec4) -> VertexInfo {
+    let finite = finite4(clip);
+    VertexInfo {
+        finite,
+        mask: if finite { clip_mask(clip) } else { 0x3F },
+        window: vp.window(clip),
     }
 }
 
@@ -474,9 +592,13 @@ pub fn setup<V: Varying>(
 /// Coverage: the pixel centre `(256 px, 256 py)` is inside when each edge
 /// function `E_i = (X_j - X_i)(py - Y_i) - (Y_j - Y_i)(px - X_i)` (exact
 /// i64, counter-clockwise order) is `> 0`, or `= 0` on a left edge or a
-/// horizontal bottom edge. Edge functions are stepped incrementally; the
-/// attributes are evaluated from absolute pixel coordinates, so the result
-/// does not depend on how the framebuffer is cut into rectangles.
+/// horizontal bottom edge. Edge functions are stepped incrementally, and for
+/// boxes wider than 8 pixels each row's covered span is solved exactly in
+/// integers (`ceil(-E / step)`, `floor(E / -step)`), so covered pixels take no
+/// per-pixel edge test ([`rasterize_reference`] tests every pixel: same
+/// pixels, same order). Attributes are evaluated from absolute pixel
+/// coordinates, so the result does not depend on how the framebuffer is cut
+/// into rectangles.
 ///
 /// Per covered pixel: stencil test, depth test (`GL_LESS` on
 /// [`depth24`]`(z)`), stencil update, depth write; then, only for fragments
@@ -496,8 +618,242 @@ pub fn rasterize<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
     if r.is_empty() {
         return;
     }
+    if is_fast(state) {
+        rasterize_rows::<true, V, F>(target, r, tri, state, shader);
+    } else {
+        rasterize_rows::<false, V, F>(target, r, tri, state, shader);
+    }
+}
+
+/// The common state (no stencil, `GL_LESS` depth test with writes, colour written
+/// without blending) gets a per-pixel loop with those tests compiled in.
+#[inline]
+fn is_fast(state: &DrawState) -> bool {
+    state.stencil.is_none()
+        && state.depth_test
+        && state.depth_write
+        && state.color_write
+        && !state.blend
+}
+
+/// [`rasterize`] over the non-empty rectangle `r`; `FAST` when [`is_fast`]`(state)`.
+fn rasterize_rows<const FAST: bool, V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
+    target: &mut Target<'_>,
+    r: Rect,
+    tri: &SetupTriangle<V>,
+    state: &DrawState,
+    shader: &mut F,
+) {
     let width = target.width as usize;
     // Edge functions at the centre of pixel (r.x0, r.y0), and their steps.
+    let (mut row, step_x, step_y) = edge_start(tri, r);
+    let cols = i64::from(r.x1 - r.x0);
+    for y in r.y0..r.y1 {
+        let base = (y - target.y0) as usize * width;
+        let rp = RowPlanes::new(tri, y);
+        if cols <= SPAN_MIN_WIDTH {
+            // Narrow boxes: testing each pixel is cheaper than three divisions.
+            let mut e = row;
+            for x in r.x0..r.x1 {
+                if (e[0] | e[1] | e[2]) >= 0 {
+                    let (z, q, inv) = rp.at(tri, x);
+                    let d = depth24(z);
+                    fragment::<FAST, _, _>(
+                        target,
+                        base + x as usize,
+                        x,
+                        y,
+                        z,
+                        d,
+                        q,
+                        inv,
+                        tri,
+                        state,
+                        shader,
+                    );
+                }
+                for i in 0..3 {
+                    e[i] += step_x[i];
+                }
+            }
+        } else if let Some((k0, k1)) = span(&row, &step_x, cols) {
+            // Every pixel of the span is inside all three edges: no per-pixel edge tests;
+            // the planes are evaluated LANES pixels at a time (SIMD), with the same
+            // arithmetic as the per-pixel path.
+            let (xa, xb) = (r.x0 + k0 as u32, r.x0 + k1 as u32);
+            let mut x = xa;
+            while x < xb {
+                let n = ((xb - x) as usize).min(LANES);
+                let lanes = rp.lanes(tri, x);
+                for k in 0..n {
+                    let xk = x + k as u32;
+                    let idx = base + xk as usize;
+                    if FAST && lanes.depth[k] >= target.depth[idx] {
+                        // Occluded: skip before gathering the lanes.
+                        continue;
+                    }
+                    let q = [lanes.q[0][k], lanes.q[1][k], lanes.q[2][k]];
+                    fragment::<FAST, _, _>(
+                        target,
+                        idx,
+                        xk,
+                        y,
+                        lanes.z[k],
+                        lanes.depth[k],
+                        q,
+                        lanes.inv[k],
+                        tri,
+                        state,
+                        shader,
+                    );
+                }
+                x += n as u32;
+            }
+        }
+        for i in 0..3 {
+            row[i] += step_y[i];
+        }
+    }
+}
+
+/// Pixels whose planes the span loop evaluates together (two SSE registers, one AVX register).
+const LANES: usize = 8;
+
+/// The planes of one triangle on one row: `c + b dy`, then `+ a dx` per pixel.
+#[derive(Clone, Copy)]
+struct RowPlanes {
+    z: f32,
+    q: [f32; 3],
+}
+
+/// z, `q_i` and `1 / sum q` for [`LANES`] consecutive pixels.
+struct Lanes {
+    z: [f32; LANES],
+    depth: [u32; LANES],
+    q: [[f32; LANES]; 3],
+    inv: [f32; LANES],
+}
+
+impl RowPlanes {
+    #[inline(always)]
+    fn new<V>(tri: &SetupTriangle<V>, y: u32) -> Self {
+        let dy = (y as f32 + 0.5) - tri.oy;
+        let p = &tri.planes;
+        RowPlanes {
+            z: p.z[0] + p.z[2] * dy,
+            q: [
+                p.q[0][0] + p.q[0][2] * dy,
+                p.q[1][0] + p.q[1][2] * dy,
+                p.q[2][0] + p.q[2][2] * dy,
+            ],
+        }
+    }
+
+    /// z, `q` and `1 / ((q0 + q1) + q2)` at the centre of pixel `x` of the row.
+    #[inline(always)]
+    fn at<V>(&self, tri: &SetupTriangle<V>, x: u32) -> (f32, [f32; 3], f32) {
+        let dx = (x as f32 + 0.5) - tri.ox;
+        let p = &tri.planes;
+        let q = [
+            self.q[0] + p.q[0][1] * dx,
+            self.q[1] + p.q[1][1] * dx,
+            self.q[2] + p.q[2][1] * dx,
+        ];
+        (self.z + p.z[1] * dx, q, 1.0 / (q[0] + q[1] + q[2]))
+    }
+
+    /// [`Self::at`] for the pixels `x..x + LANES`, written lane-wise so that it vectorises.
+    #[inline(always)]
+    fn lanes<V>(&self, tri: &SetupTriangle<V>, x: u32) -> Lanes {
+        let p = &tri.planes;
+        let dx: [f32; LANES] = core::array::from_fn(|k| ((x + k as u32) as f32 + 0.5) - tri.ox);
+        let z = core::array::from_fn(|k| self.z + p.z[1] * dx[k]);
+        let q: [[f32; LANES]; 3] =
+            core::array::from_fn(|i| core::array::from_fn(|k| self.q[i] + p.q[i][1] * dx[k]));
+        let inv = core::array::from_fn(|k| 1.0 / (q[0][k] + q[1][k] + q[2][k]));
+        let depth = core::array::from_fn(|k| depth24(z[k]));
+        Lanes { z, depth, q, inv }
+    }
+}
+
+/// Bounding boxes at most this wide are scanned pixel by pixel; wider ones span by span.
+const SPAN_MIN_WIDTH: i64 = 8;
+
+/// The columns `k0..k1` (relative, within `0..cols`) where all three edge values
+/// `e_i + k step_i` are `>= 0`, solved exactly in integers; `None` when empty.
+///
+/// For `step > 0` the edge holds from `ceil(-e / step)` on, for `step < 0` up to
+/// `floor(e / -step)`, for `step = 0` everywhere or nowhere. This is the same set
+/// of pixels as testing `e_i + k step_i >= 0` at every `k`.
+#[inline]
+fn span(e: &[i64; 3], step: &[i64; 3], cols: i64) -> Option<(i64, i64)> {
+    let (mut k0, mut k1) = (0i64, cols);
+    for i in 0..3 {
+        let (e, s) = (e[i], step[i]);
+        if s > 0 {
+            k0 = k0.max(ceil_div(-e, s));
+        } else if s < 0 {
+            k1 = k1.min(floor_div(e, -s) + 1);
+        } else if e < 0 {
+            return None;
+        }
+    }
+    (k0 < k1).then_some((k0, k1))
+}
+
+/// [`rasterize`] with the edge functions tested at every pixel of the bounding box.
+///
+/// The straightforward form of the coverage rule, kept as the reference the
+/// span-based [`rasterize`] is tested against: both cover exactly the same
+/// pixels and call `shader` in the same order.
+pub fn rasterize_reference<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
+    target: &mut Target<'_>,
+    rect: Rect,
+    tri: &SetupTriangle<V>,
+    state: &DrawState,
+    shader: &mut F,
+) {
+    let r = rect.intersect(&target.rect()).intersect(&tri.bounds);
+    if r.is_empty() {
+        return;
+    }
+    let width = target.width as usize;
+    let (row0, step_x, step_y) = edge_start(tri, r);
+    let mut row = row0;
+    for y in r.y0..r.y1 {
+        let mut e = row;
+        let base = (y - target.y0) as usize * width;
+        for x in r.x0..r.x1 {
+            if (e[0] | e[1] | e[2]) >= 0 {
+                let (z, q, inv) = RowPlanes::new(tri, y).at(tri, x);
+                let d = depth24(z);
+                fragment::<false, _, _>(
+                    target,
+                    base + x as usize,
+                    x,
+                    y,
+                    z,
+                    d,
+                    q,
+                    inv,
+                    tri,
+                    state,
+                    shader,
+                );
+            }
+            for i in 0..3 {
+                e[i] += step_x[i];
+            }
+        }
+        for i in 0..3 {
+            row[i] += step_y[i];
+        }
+    }
+}
+
+/// Edge values `E_i + bias_i - 1` at the centre of pixel `(r.x0, r.y0)` and their x and y steps.
+#[inline]
+fn edge_start<V>(tri: &SetupTriangle<V>, r: Rect) -> ([i64; 3], [i64; 3], [i64; 3]) {
     let mut row = [0i64; 3];
     let mut step_x = [0i64; 3];
     let mut step_y = [0i64; 3];
@@ -511,47 +867,36 @@ pub fn rasterize<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
         step_x[i] = -dy * FIXED_ONE;
         step_y[i] = dx * FIXED_ONE;
     }
-    for y in r.y0..r.y1 {
-        let mut e = row;
-        let base = (y - target.y0) as usize * width;
-        for x in r.x0..r.x1 {
-            if (e[0] | e[1] | e[2]) >= 0 {
-                fragment(target, base + x as usize, x, y, tri, state, shader);
-            }
-            for i in 0..3 {
-                e[i] += step_x[i];
-            }
-        }
-        for i in 0..3 {
-            row[i] += step_y[i];
-        }
-    }
+    (row, step_x, step_y)
 }
 
-#[inline]
-fn fragment<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
+/// One covered pixel: tests, then (if they pass) the weights, the varying, the shader and the colour write.
+///
+/// The perspective-correct weights are `q_i * inv` with `inv = 1 / sum q`; when
+/// `inv` is not positive and finite (a sum that is not positive, or too small),
+/// they fall back to the screen-space barycentrics `l_i = q_i w_i`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn fragment<const FAST: bool, V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
     target: &mut Target<'_>,
     idx: usize,
     x: u32,
     y: u32,
+    z: f32,
+    depth: u32,
+    q: [f32; 3],
+    inv: f32,
     tri: &SetupTriangle<V>,
     state: &DrawState,
     shader: &mut F,
 ) {
-    let dx = f64::from(x) + 0.5 - tri.x0;
-    let dy = f64::from(y) + 0.5 - tri.y0;
-    let l = match tri.bary {
-        Some([a1, b1, a2, b2]) => {
-            let l1 = a1 * dx + b1 * dy;
-            let l2 = a2 * dx + b2 * dy;
-            [1.0 - l1 - l2, l1, l2]
+    if FAST {
+        // No stencil, depth test and write on, colour written unblended (see `is_fast`).
+        if depth >= target.depth[idx] {
+            return;
         }
-        None => [1.0 / 3.0; 3],
-    };
-    let z = (l[0] * tri.z[0] + l[1] * tri.z[1] + l[2] * tri.z[2]) as f32;
-    let depth = depth24(z);
-
-    if let Some(st) = &state.stencil {
+        target.depth[idx] = depth;
+    } else if let Some(st) = &state.stencil {
         let s = target.stencil[idx];
         if !st.func.passes(st.reference, st.value_mask, s) {
             target.stencil[idx] = st.update(st.fail, s);
@@ -565,21 +910,14 @@ fn fragment<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
     } else if state.depth_test && depth >= target.depth[idx] {
         return;
     }
-    if state.depth_test && state.depth_write {
+    if !FAST && state.depth_test && state.depth_write {
         target.depth[idx] = depth;
     }
 
-    let q = [l[0] * tri.oow[0], l[1] * tri.oow[1], l[2] * tri.oow[2]];
-    let s = q[0] + q[1] + q[2];
-    let wts = if s > 0.0 && s.is_finite() {
-        let inv = 1.0 / s;
-        [
-            (q[0] * inv) as f32,
-            (q[1] * inv) as f32,
-            (q[2] * inv) as f32,
-        ]
+    let wts = if inv > 0.0 && inv.is_finite() {
+        [q[0] * inv, q[1] * inv, q[2] * inv]
     } else {
-        [l[0] as f32, l[1] as f32, l[2] as f32]
+        [q[0] / tri.oow[0], q[1] / tri.oow[1], q[2] / tri.oow[2]]
     };
     let frag = Fragment {
         x,
@@ -590,10 +928,10 @@ fn fragment<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
         front_facing: tri.front_facing,
     };
     let c = shader(&frag);
-    if state.color_write {
+    if FAST || state.color_write {
         let src = rgba8(c);
         let dst = &mut target.color[idx];
-        *dst = if state.blend {
+        *dst = if !FAST && state.blend {
             blend_src_alpha(src, *dst)
         } else {
             src

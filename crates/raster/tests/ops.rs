@@ -218,6 +218,45 @@ fn colour_conversion_rounds_half_to_even() {
 }
 
 #[test]
+fn rgba8_magic_bias_equals_unorm8() {
+    // Every f32 step near the rounding ties, the whole unit range at 1/65536, and the edge cases.
+    let mut values: Vec<f32> = (0..=65536).map(|i| i as f32 / 65536.0).collect();
+    for n in 0..=255u32 {
+        let tie = (n as f32 + 0.5) / 255.0;
+        let mut v = tie;
+        for _ in 0..8 {
+            v = f32::from_bits(v.to_bits() - 1);
+        }
+        for _ in 0..16 {
+            values.push(v);
+            v = f32::from_bits(v.to_bits() + 1);
+        }
+    }
+    values.extend([
+        f32::NAN,
+        -f32::NAN,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        f32::MAX,
+        f32::MIN,
+        f32::MIN_POSITIVE,
+        -0.0,
+        1.0 + f32::EPSILON,
+        -1.0,
+    ]);
+    for v in values {
+        let want = unorm8(v);
+        let want_ref = if v.is_nan() {
+            0
+        } else {
+            (f64::from(v.clamp(0.0, 1.0) * 255.0)).round_ties_even() as u8
+        };
+        assert_eq!(want, want_ref, "unorm8({v:e})");
+        assert_eq!(rgba8(Vec4::splat(v)), [want; 4], "rgba8({v:e})");
+    }
+}
+
+#[test]
 fn blend_matches_llvmpipe_integer_arithmetic() {
     let mul = |p: u32, q: u32| {
         let pq = p * q;

@@ -24,7 +24,11 @@ pub struct Comparison {
 impl Comparison {
     /// Share of pixels within the tolerance's levels: `within / pixels`.
     pub fn share_within(&self) -> f64 {
-        if self.pixels == 0 { 1.0 } else { self.within as f64 / self.pixels as f64 }
+        if self.pixels == 0 {
+            1.0
+        } else {
+            self.within as f64 / self.pixels as f64
+        }
     }
 
     /// Whether the comparison meets `tol`.
@@ -47,7 +51,11 @@ pub struct Tolerance {
 impl Default for Tolerance {
     /// The project's conformance goal (issue 3): 99.5% within 2 levels, mean < 0.3.
     fn default() -> Self {
-        Tolerance { levels: 2, min_share_within: 0.995, max_mean: 0.3 }
+        Tolerance {
+            levels: 2,
+            min_share_within: 0.995,
+            max_mean: 0.3,
+        }
     }
 }
 
@@ -60,7 +68,8 @@ pub fn compare(
     width: u32,
     levels: u8,
 ) -> Option<Comparison> {
-    if actual.len() != expected.len() || width == 0 || !actual.len().is_multiple_of(width as usize) {
+    if actual.len() != expected.len() || width == 0 || !actual.len().is_multiple_of(width as usize)
+    {
         return None;
     }
     let mut max = 0u8;
@@ -82,9 +91,16 @@ pub fn compare(
     Some(Comparison {
         pixels,
         max,
-        mean: if pixels == 0 { 0.0 } else { sum as f64 / pixels as f64 },
+        mean: if pixels == 0 {
+            0.0
+        } else {
+            sum as f64 / pixels as f64
+        },
         within,
-        worst: ((worst % width as usize) as u32, (worst / width as usize) as u32),
+        worst: (
+            (worst % width as usize) as u32,
+            (worst / width as usize) as u32,
+        ),
         worst_colors: (
             actual.get(worst).copied().unwrap_or_default(),
             expected.get(worst).copied().unwrap_or_default(),
@@ -132,7 +148,10 @@ mod tests {
         assert_eq!(c.max, 9);
         assert_eq!(c.worst, (1, 1));
         assert_eq!(c.within, 7);
-        assert!(!c.passes(&Tolerance::default()), "1 of 8 pixels off is 12.5%");
+        assert!(
+            !c.passes(&Tolerance::default()),
+            "1 of 8 pixels off is 12.5%"
+        );
         assert_eq!(compare(&a, &e[..4], 4, 2), None);
     }
 }

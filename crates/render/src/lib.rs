@@ -30,7 +30,9 @@ pub mod transform;
 
 use illume_material::Lighting;
 use illume_math::{Mat4, Vec4};
-use illume_raster::{CullFace, DrawState, Framebuffer, StencilFunc, StencilOp, StencilState, Vertex};
+use illume_raster::{
+    CullFace, DrawState, Framebuffer, StencilFunc, StencilOp, StencilState, Vertex,
+};
 use illume_scene::{Frame as LightFrame, Object, Scene};
 use illume_shade::{Coloring, Surface};
 
@@ -51,13 +53,105 @@ const SHADOWED: u8 = 0x80;
 /// Receivers get tags 1..=127 (0 is "no receiver").
 const MAX_TAG: usize = 127;
 
-/// Renders `scene` at its `[output]` size.
+/// How to render: how many threads and which shading kernel.
+///
+/// The output is the same bytes for every thread count; the two kernels are
+/// tested to agree (see [`Kernel`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct RenderOptions {
+    /// Worker threads; `None`: all cores (rayon's global pool).
+    pub threads: Option<usize>,
+    /// The shading kernel.
+    pub kernel: Kernel,
+}
+
+pub use illume_shade::Kernel;
+
+/// Renders `scene` at its `[output]` size, on all cores with the specialised kernel.
+///
+/// The same as [`render_with`] with [`RenderOptions::default`].
 pub fn render(scene: &Scene) -> Frame {
+    render_with(scene, &RenderOptions::default())
+}
+
+/// Renders `scene` at its `[output]` size with `options`.
+///
+/// With `threads: Some(n)` the frame is rendered in a rayon pool of `n`
+/// threads (`n = 0` is taken as 1); the pixels do not depend on `n`.
+///
+/// ```
+/// use illume_render::{Kernel, RenderOptions, render_with};
+/// let scene = illume_scene::parse(
+///     "[output]\nwidth = 40\nheight = 30\n[[light]]\nid = 0\n[[object]]\nmesh = { shape = \"sphere\" }\n\
+///      shading = \"phong\"\n[camera]\neye = [0.0, 0.0, 4.0]\ncenter = [0.0, 0.0, 0.0]\n",
+///     std::path::Path::new("inline.toml"),
+/// ).unwrap();
+/// let one = render_with(&scene, &RenderOptions { threads: Some(1), kernel: Kernel::General });
+/// let all = render_with(&scene, &RenderOptions::default());
+/// assert_eq!(one, all);
+/// ```
+pub fn render_with(scene: &Scene, options: &RenderOptions) -> Frame {
+    match options.threads {
+        None => render_frame(scene, options.kernel),
+        Some(n) => match rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build()
+        {
+            Ok(pool) => pool.install(|| render_frame(scene, options.kernel)),
+            // No thread could be started: render on this one (the same pixels).
+            Err(_) => render_frame(scene, options.kernel),
+        },
+    }
+}
+
+fn render_frame(scene: &Scene, kernel: Kernel) -> Frame {
     let (width, height) = (scene.output.width, scene.output.height);
     let mut fb = Framebuffer::new(width, height);
-    render_into(scene, &mut fb);
-    let pixels = fb.to_rgba8_top_down().chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect();
-    Frame { width, height, pixels }
+    render_into_with(scene, &mut fb, kernel);
+    let mut pixels = Vec::with_capacity(fb.color().len());
+    if width > 0 {
+        for row in fb.color().chunks_exact(width as usize).rev() {
+            pixels.extend_from_slice(row);
+        }
+    }
+    Frame {
+        width,
+        height,
+        pixels,
+    }
+}
+
+/// [`render_into_with`] with `options`: the kernel, and the frame drawn in a rayon pool of
+/// `options.threads` threads when set (the pixels do not depend on the count).
+///
+/// For drawing many frames into one framebuffer (benchmarks, animation) without
+/// allocating one per frame as [`render_with`] does.
+///
+/// ```
+/// use illume_raster::Framebuffer;
+/// use illume_render::{RenderOptions, render_into_options, render_with};
+/// let scene = illume_scene::parse(
+///     "[output]\nwidth = 24\nheight = 16\n[[light]]\nid = 0\n[[object]]\nmesh = { shape = \"sphere\" }\n\
+///      [camera]\neye = [0.0, 0.0, 4.0]\ncenter = [0.0, 0.0, 0.0]\n",
+///     std::path::Path::new("inline.toml"),
+/// ).unwrap();
+/// let mut fb = Framebuffer::new(24, 16);
+/// let one = RenderOptions { threads: Some(1), ..RenderOptions::default() };
+/// render_into_options(&scene, &mut fb, &one);
+/// render_into_options(&scene, &mut fb, &one); // the same frame again: the buffer is cleared first
+/// assert_eq!(fb.to_rgba8_top_down(), render_with(&scene, &RenderOptions::default()).pixels.concat());
+/// ```
+pub fn render_into_options(scene: &Scene, fb: &mut Framebuffer, options: &RenderOptions) {
+    match options.threads {
+        None => render_into_with(scene, fb, options.kernel),
+        Some(n) => match rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build()
+        {
+            Ok(pool) => pool.install(|| render_into_with(scene, fb, options.kernel)),
+            Err(_) => render_into_with(scene, fb, options.kernel),
+        },
+    }
 }
 
 /// The matrices every pass needs.
@@ -68,14 +162,23 @@ struct Camera {
     objects: Vec<Mat4>,
 }
 
-/// Renders `scene` into `fb` (whose size is used for the projection's aspect ratio).
+/// Renders `scene` into `fb` (whose size is used for the projection's aspect ratio), with the specialised kernel.
 pub fn render_into(scene: &Scene, fb: &mut Framebuffer) {
+    render_into_with(scene, fb, Kernel::default());
+}
+
+/// [`render_into`] with the shading kernel `kernel`, in the current rayon pool.
+pub fn render_into_with(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
     fb.clear(scene.output.background);
     let c = &scene.camera;
     let cam = Camera {
         projection: transform::projection(&c.projection, fb.width(), fb.height()),
         view: transform::look_at(c.eye, c.center, c.up),
-        objects: scene.objects.iter().map(|o| transform::object_matrix(&o.transform)).collect(),
+        objects: scene
+            .objects
+            .iter()
+            .map(|o| transform::object_matrix(&o.transform))
+            .collect(),
     };
     let lighting = scene_lighting(scene, &cam);
 
@@ -99,7 +202,7 @@ pub fn render_into(scene: &Scene, fb: &mut Framebuffer) {
             depth_pass: StencilOp::Replace,
             write_mask: 0xFF,
         };
-        draw_object(fb, &cam, &lighting, scene, r, Some(stencil));
+        draw_object(fb, &cam, &lighting, scene, r, Some(stencil), kernel);
     }
 
     for shadow in &scene.shadows {
@@ -108,7 +211,7 @@ pub fn render_into(scene: &Scene, fb: &mut Framebuffer) {
 
     for (i, _) in scene.objects.iter().enumerate() {
         if !seen[i] {
-            draw_object(fb, &cam, &lighting, scene, i, None);
+            draw_object(fb, &cam, &lighting, scene, i, None, kernel);
         }
     }
 }
@@ -142,6 +245,7 @@ fn draw_object(
     scene: &Scene,
     index: usize,
     stencil: Option<StencilState>,
+    kernel: Kernel,
 ) {
     let o = &scene.objects[index];
     let surface = Surface {
@@ -152,7 +256,11 @@ fn draw_object(
         modelview: cam.view * cam.objects[index],
         projection: cam.projection,
     };
-    let state = DrawState { cull: o.cull, stencil, ..DrawState::default() };
+    let state = DrawState {
+        cull: o.cull,
+        stencil,
+        ..DrawState::default()
+    };
     if !o.lighting {
         illume_shade::draw(fb, &state, &surface, &Coloring::Unlit(unlit_color(o)));
         return;
@@ -168,7 +276,7 @@ fn draw_object(
     };
     lighting.front = front;
     lighting.back = back;
-    illume_shade::draw(fb, &state, &surface, &Coloring::Lit(&lighting));
+    illume_shade::draw_with(fb, &state, &surface, &Coloring::Lit(&lighting), kernel);
 }
 
 /// The light's position in world space: what its frame's modelview maps to eye space,
@@ -186,10 +294,20 @@ fn world_light_position(scene: &Scene, cam: &Camera, id: u8) -> Option<Vec4> {
 /// Scene-format step 4: every caster through `gluLookAt * S * transform`, unlit, no depth
 /// test or writes, blended when alpha < 1, only on the receiver's pixels and at most once
 /// per pixel; then the "darkened" marks are cleared for the next shadow.
-fn draw_shadow(fb: &mut Framebuffer, cam: &Camera, scene: &Scene, shadow: &illume_scene::Shadow, tag: u8) {
-    let Some(light) = world_light_position(scene, cam, shadow.light) else { return };
+fn draw_shadow(
+    fb: &mut Framebuffer,
+    cam: &Camera,
+    scene: &Scene,
+    shadow: &illume_scene::Shadow,
+    tag: u8,
+) {
+    let Some(light) = world_light_position(scene, cam, shadow.light) else {
+        return;
+    };
     // The plane oriented so that P.L > 0; the light in the plane casts no shadow.
-    let Some(s) = illume_shadow::oriented_shadow_matrix(shadow.plane, light) else { return };
+    let Some(s) = illume_shadow::oriented_shadow_matrix(shadow.plane, light) else {
+        return;
+    };
     let stencil = StencilState {
         func: StencilFunc::Equal,
         reference: tag,
@@ -238,7 +356,10 @@ fn draw_shadow(fb: &mut Framebuffer, cam: &Camera, scene: &Scene, shadow: &illum
         }),
         scissor: None,
     };
-    let v = |x: f32, y: f32| Vertex { clip: Vec4::new(x, y, 0.0, 1.0), varying: () };
+    let v = |x: f32, y: f32| Vertex {
+        clip: Vec4::new(x, y, 0.0, 1.0),
+        varying: (),
+    };
     let quad = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
-    illume_raster::draw(fb, &clear, &quad, &[[0, 1, 2], [0, 2, 3]], |_| Vec4::ZERO);
+    illume_raster::draw_tiled(fb, &clear, &quad, &[[0, 1, 2], [0, 2, 3]], &|_| Vec4::ZERO);
 }

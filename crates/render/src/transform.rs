@@ -21,7 +21,11 @@ pub fn look_at(eye: Vec3, center: Vec3, up: Vec3) -> Mat4 {
         if r == 0.0 {
             return v;
         }
-        Vec3::new((f64::from(v.x) / r) as f32, (f64::from(v.y) / r) as f32, (f64::from(v.z) / r) as f32)
+        Vec3::new(
+            (f64::from(v.x) / r) as f32,
+            (f64::from(v.y) / r) as f32,
+            (f64::from(v.z) / r) as f32,
+        )
     }
     let forward = glu_normalize(center - eye);
     let side = glu_normalize(forward.cross(up));
@@ -96,12 +100,22 @@ pub fn projection(p: &Projection, width: u32, height: u32) -> Mat4 {
             f64::from(near),
             f64::from(far),
         ),
-        Projection::Ortho { left, right, bottom, top, near, far } => {
-            ortho(left, right, bottom, top, near, far)
-        }
-        Projection::Frustum { left, right, bottom, top, near, far } => {
-            frustum(left, right, bottom, top, near, far)
-        }
+        Projection::Ortho {
+            left,
+            right,
+            bottom,
+            top,
+            near,
+            far,
+        } => ortho(left, right, bottom, top, near, far),
+        Projection::Frustum {
+            left,
+            right,
+            bottom,
+            top,
+            near,
+            far,
+        } => frustum(left, right, bottom, top, near, far),
     }
 }
 
@@ -191,7 +205,11 @@ mod tests {
     #[test]
     fn look_at_maps_eye_to_origin_and_center_down_minus_z() {
         let m = look_at(Vec3::new(5.0, 3.0, 2.0), Vec3::ZERO, Vec3::Y);
-        assert_relative_eq!(m.transform_point3(Vec3::new(5.0, 3.0, 2.0)), Vec3::ZERO, epsilon = 1e-6);
+        assert_relative_eq!(
+            m.transform_point3(Vec3::new(5.0, 3.0, 2.0)),
+            Vec3::ZERO,
+            epsilon = 1e-6
+        );
         let c = m.transform_point3(Vec3::ZERO);
         let d = 38f32.sqrt();
         assert_relative_eq!(c, Vec3::new(0.0, 0.0, -d), epsilon = 1e-5);
@@ -209,7 +227,13 @@ mod tests {
 
     #[test]
     fn rotations_about_axes_agree_with_glam_and_the_general_case() {
-        for axis in [Vec3::X, Vec3::Y, Vec3::Z, -Vec3::Y, Vec3::new(1.0, 1.0, 0.0)] {
+        for axis in [
+            Vec3::X,
+            Vec3::Y,
+            Vec3::Z,
+            -Vec3::Y,
+            Vec3::new(1.0, 1.0, 0.0),
+        ] {
             let ours = rotate(30.0, axis);
             let glam = Mat4::from_axis_angle(axis.normalize(), 30f32.to_radians());
             assert_relative_eq!(ours, glam, epsilon = 1e-6);
@@ -221,14 +245,25 @@ mod tests {
     fn frustum_and_ortho_map_their_corners_to_the_unit_cube() {
         let f = frustum(-1.0, 1.0, -0.5, 0.5, 1.0, 10.0);
         let p = f * Vec4::new(1.0, 0.5, -1.0, 1.0);
-        assert_relative_eq!(p.truncate() / p.w, Vec3::new(1.0, 1.0, -1.0), epsilon = 1e-6);
+        assert_relative_eq!(
+            p.truncate() / p.w,
+            Vec3::new(1.0, 1.0, -1.0),
+            epsilon = 1e-6
+        );
         let o = ortho(-2.0, 2.0, -1.0, 1.0, 0.5, 5.0);
-        assert_relative_eq!(o.transform_point3(Vec3::new(-2.0, 1.0, -5.0)), Vec3::new(-1.0, 1.0, 1.0), epsilon = 1e-6);
+        assert_relative_eq!(
+            o.transform_point3(Vec3::new(-2.0, 1.0, -5.0)),
+            Vec3::new(-1.0, 1.0, 1.0),
+            epsilon = 1e-6
+        );
     }
 
     #[test]
     fn object_matrix_applies_the_first_step_outermost() {
-        let m = object_matrix(&[Transform::Translate(Vec3::X), Transform::Scale(Vec3::splat(2.0))]);
+        let m = object_matrix(&[
+            Transform::Translate(Vec3::X),
+            Transform::Scale(Vec3::splat(2.0)),
+        ]);
         assert_relative_eq!(m.transform_point3(Vec3::Y), Vec3::new(1.0, 2.0, 0.0));
     }
 }

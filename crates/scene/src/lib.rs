@@ -18,6 +18,8 @@
 //!   (computed in f64), which includes a zero `up`.
 //! - A light's `frame = "eye"` or `"world"` always means the camera or the world, even if
 //!   an object has that name.
+//! - [`catalogue`] lists a directory's scene files (recursively, sorted, with flat names
+//!   for reference images); it reads directories only, never the files.
 //!
 //! Additions to the format (documented here and in the crate README):
 //! - shape parameters and their defaults are those of [`Shape`];
@@ -26,11 +28,13 @@
 //! - `object.color` components must be >= 0, like material colours; shadow colours too;
 //! - a shadow's `casters` may not list one object twice.
 
+mod catalogue;
 mod error;
 mod model;
 mod parse;
 mod shape;
 
+pub use catalogue::{CatalogueEntry, catalogue};
 pub use error::{ErrorKind, SceneError};
 pub use model::*;
 pub use shape::{MAX_SEGMENTS, MAX_TEAPOT_SUBDIVISIONS, Shape};

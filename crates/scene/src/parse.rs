@@ -692,15 +692,28 @@ pub(crate) fn parse_scene(text: &str, file: &Path) -> Result<Scene> {
 }
 
 /// Reads and parses one OBJ file; errors name the OBJ file (and its line) at the scene's `obj` value.
+///
+/// Only regular files are read: a directory, a device (`/dev/zero` never ends), a pipe or
+/// a socket is refused before reading, as `cannot read OBJ file PATH: not a regular file`.
 fn read_obj(ctx: &Ctx<'_>, path: &Path, span: Range<usize>, field: &str) -> Result<Mesh> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    let cannot = |why: String| {
         ctx.err(
             ErrorKind::Mesh,
             span.clone(),
             field,
-            format!("cannot read OBJ file {}: {e}", path.display()),
+            format!("cannot read OBJ file {}: {why}", path.display()),
         )
-    })?;
+    };
+    let meta = std::fs::metadata(path).map_err(|e| cannot(e.to_string()))?;
+    if !meta.is_file() {
+        let what = if meta.is_dir() {
+            "a directory"
+        } else {
+            "a device, pipe or socket"
+        };
+        return Err(cannot(format!("not a regular file ({what})")));
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| cannot(e.to_string()))?;
     illume_mesh::obj::parse(&text).map_err(|e| {
         ctx.err(
             ErrorKind::Mesh,

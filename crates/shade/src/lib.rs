@@ -53,10 +53,14 @@
 
 use std::borrow::Cow;
 
-use illume_material::{Face, Lighting};
+use illume_material::{Face, Lighting, Specialised};
 use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::{DrawState, Framebuffer, Vertex};
+use rayon::prelude::*;
+
+/// Vertices per parallel task of the vertex stage.
+const VERTEX_CHUNK: usize = 2048;
 
 /// How colour varies over a triangle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -147,33 +151,103 @@ fn renormalize(v: Vec3) -> Vec3 {
 /// The eye-space point of a modelview product: `V.xyz / V.w`, or `V.xyz` when w is 0 or 1.
 #[inline]
 fn eye_point(v: Vec4) -> Vec3 {
-    if v.w == 1.0 || v.w == 0.0 { v.truncate() } else { v.truncate() / v.w }
+    if v.w == 1.0 || v.w == 0.0 {
+        v.truncate()
+    } else {
+        v.truncate() / v.w
+    }
 }
 
 fn face_of(front_facing: bool) -> Face {
-    if front_facing { Face::Front } else { Face::Back }
+    if front_facing {
+        Face::Front
+    } else {
+        Face::Back
+    }
 }
 
 /// Draws `surface` into `fb` with `state` (culling, depth, stencil, blending).
 ///
 /// Vertex work is done once per mesh vertex, not per triangle corner. Triangles whose
-/// indices are out of range are skipped by the rasterizer.
-pub fn draw(fb: &mut Framebuffer, state: &DrawState, surface: &Surface<'_>, coloring: &Coloring<'_>) {
+/// indices are out of range are skipped by the rasterizer. The work is split over the
+/// threads of the current rayon pool (vertices in chunks, triangles binned into bands);
+/// the pixels do not depend on the thread count.
+///
+/// The same as [`draw_with`] with [`Kernel::Specialised`].
+pub fn draw(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    surface: &Surface<'_>,
+    coloring: &Coloring<'_>,
+) {
+    draw_with(fb, state, surface, coloring, Kernel::Specialised);
+}
+
+/// Which implementation of the lighting equation shades vertices and pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Kernel {
+    /// The lighting analysed once per draw ([`illume_material::Specialised`]):
+    /// constants hoisted, one monomorphised kernel per light kind. The default.
+    #[default]
+    Specialised,
+    /// The straightforward reference: [`Lighting::eval`] at every vertex or pixel.
+    General,
+}
+
+/// The lit colour of one point with either kernel; both give the same bits.
+enum Eval<'a> {
+    General(&'a Lighting),
+    Specialised(Specialised),
+}
+
+impl Eval<'_> {
+    #[inline(always)]
+    fn eval(&self, p: Vec3, n: Vec3, face: Face) -> illume_material::LitColor {
+        match self {
+            Eval::General(l) => l.eval(p, n, face),
+            Eval::Specialised(s) => s.eval(p, n, face),
+        }
+    }
+}
+
+/// [`draw`] with the lighting kernel `kernel` (the two kernels give identical pixels).
+pub fn draw_with(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    surface: &Surface<'_>,
+    coloring: &Coloring<'_>,
+    kernel: Kernel,
+) {
     let mesh: Cow<'_, Mesh> = match surface.normals {
         NormalSource::Mesh => Cow::Borrowed(surface.mesh),
         NormalSource::Face => Cow::Owned(surface.mesh.with_face_normals()),
     };
     let mvp = surface.projection * surface.modelview;
-    let clip: Vec<Vec4> = mesh.positions.iter().map(|p| mvp * p.extend(1.0)).collect();
+    let clip: Vec<Vec4> = mesh
+        .positions
+        .par_iter()
+        .with_min_len(VERTEX_CHUNK)
+        .map(|p| mvp * p.extend(1.0))
+        .collect();
     let tris = &mesh.triangles;
     let lighting = match *coloring {
         Coloring::Unlit(color) => {
-            let verts: Vec<Vertex<()>> =
-                clip.iter().map(|&c| Vertex { clip: c, varying: () }).collect();
-            illume_raster::draw(fb, state, &verts, tris, |_| color);
+            let verts: Vec<Vertex<()>> = clip
+                .iter()
+                .map(|&c| Vertex {
+                    clip: c,
+                    varying: (),
+                })
+                .collect();
+            illume_raster::draw_tiled(fb, state, &verts, tris, &|_| color);
             return;
         }
         Coloring::Lit(l) => l,
+    };
+    let two_side = lighting.model.two_side;
+    let lighting = match kernel {
+        Kernel::General => Eval::General(lighting),
+        Kernel::Specialised => Eval::Specialised(Specialised::new(lighting)),
     };
     let nm = normal_matrix(surface.modelview);
     let eye = |i: usize| -> (Vec3, Vec3) {
@@ -185,14 +259,21 @@ pub fn draw(fb: &mut Framebuffer, state: &DrawState, surface: &Surface<'_>, colo
         )
     };
     let n = mesh.positions.len();
-    let two_side = lighting.model.two_side;
     match surface.shading {
         ShadeModel::Phong => {
-            let verts: Vec<Vertex<(Vec3, Vec3)>> =
-                (0..n).map(|i| Vertex { clip: clip[i], varying: eye(i) }).collect();
-            illume_raster::draw(fb, state, &verts, tris, |f| {
+            let verts: Vec<Vertex<(Vec3, Vec3)>> = (0..n)
+                .into_par_iter()
+                .with_min_len(VERTEX_CHUNK)
+                .map(|i| Vertex {
+                    clip: clip[i],
+                    varying: eye(i),
+                })
+                .collect();
+            illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
                 let (p, n) = f.varying;
-                lighting.eval(p, renormalize(n), face_of(f.front_facing)).color()
+                lighting
+                    .eval(p, renormalize(n), face_of(f.front_facing))
+                    .color()
             });
         }
         ShadeModel::Smooth | ShadeModel::Flat => {
@@ -203,23 +284,35 @@ pub fn draw(fb: &mut Framebuffer, state: &DrawState, surface: &Surface<'_>, colo
             };
             if two_side {
                 let verts: Vec<Vertex<(Vec4, Vec4)>> = (0..n)
+                    .into_par_iter()
+                    .with_min_len(VERTEX_CHUNK)
                     .map(|i| {
                         let (p, nrm) = eye(i);
-                        Vertex { clip: clip[i], varying: (lit(p, nrm, Face::Front), lit(p, nrm, Face::Back)) }
+                        Vertex {
+                            clip: clip[i],
+                            varying: (lit(p, nrm, Face::Front), lit(p, nrm, Face::Back)),
+                        }
                     })
                     .collect();
-                illume_raster::draw(fb, state, &verts, tris, |f| {
+                illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
                     let (front, back) = if flat { f.provoking } else { f.varying };
                     if f.front_facing { front } else { back }
                 });
             } else {
                 let verts: Vec<Vertex<Vec4>> = (0..n)
+                    .into_par_iter()
+                    .with_min_len(VERTEX_CHUNK)
                     .map(|i| {
                         let (p, nrm) = eye(i);
-                        Vertex { clip: clip[i], varying: lit(p, nrm, Face::Front) }
+                        Vertex {
+                            clip: clip[i],
+                            varying: lit(p, nrm, Face::Front),
+                        }
                     })
                     .collect();
-                illume_raster::draw(fb, state, &verts, tris, |f| if flat { f.provoking } else { f.varying });
+                illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
+                    if flat { f.provoking } else { f.varying }
+                });
             }
         }
     }

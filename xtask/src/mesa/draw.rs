@@ -114,6 +114,21 @@ struct Frame3 {
 
 /// Draws `scene` into the current context (cleared first).
 pub(crate) fn draw_scene(mesa: &Mesa, scene: &Scene) -> anyhow::Result<()> {
+    let mut phong = [None, None];
+    let result = draw_scene_keeping(mesa, scene, &mut phong);
+    for p in phong.into_iter().flatten() {
+        mesa.gl().glDeleteProgram(p);
+    }
+    result.and_then(|()| mesa.gl().check("drawing the scene"))
+}
+
+/// [`draw_scene`] keeping the linked phong programs in `phong` (by `normalize`) for the
+/// next frame, as a program that draws many frames does (used to time Mesa).
+pub(crate) fn draw_scene_keeping(
+    mesa: &Mesa,
+    scene: &Scene,
+    phong: &mut [Option<GLuint>; 2],
+) -> anyhow::Result<()> {
     let gl = mesa.gl();
     let (w, h) = (scene.output.width, scene.output.height);
 
@@ -206,7 +221,7 @@ pub(crate) fn draw_scene(mesa: &Mesa, scene: &Scene) -> anyhow::Result<()> {
 
     let mut frame = Frame3 {
         view,
-        phong: [None, None],
+        phong: *phong,
     };
 
     // Step 3: receivers, tagged 1, 2, ... in the stencil.
@@ -243,9 +258,7 @@ pub(crate) fn draw_scene(mesa: &Mesa, scene: &Scene) -> anyhow::Result<()> {
         draw_object(mesa, scene, &mut frame, i)?;
     }
     gl.glUseProgram(0);
-    for p in frame.phong.into_iter().flatten() {
-        gl.glDeleteProgram(p);
-    }
+    *phong = frame.phong;
     gl.check("drawing the scene")
 }
 

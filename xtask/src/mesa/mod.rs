@@ -23,8 +23,10 @@ mod draw;
 mod ffi;
 mod lit;
 mod phong;
+mod timing;
 
 pub use lit::write_lit_table;
+pub use timing::time_scene;
 
 /// Renders `scene` with Mesa; row 0 of the image is the top row.
 ///

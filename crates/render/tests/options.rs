@@ -1,0 +1,35 @@
+//! Every catalogue scene gives the same bytes on 1, 2 or 3 threads and with either kernel.
+
+use illume_render::{Kernel, RenderOptions, render_with};
+
+#[test]
+fn thread_count_and_kernel_do_not_change_a_pixel() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
+    let mut paths: Vec<_> = std::fs::read_dir(dir)
+        .expect("the catalogue")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    paths.sort();
+    assert!(paths.len() >= 10, "catalogue found: {paths:?}");
+    for path in &paths {
+        let scene = illume_scene::load(path).expect("catalogue scenes are valid");
+        let reference = render_with(
+            &scene,
+            &RenderOptions {
+                threads: Some(1),
+                kernel: Kernel::General,
+            },
+        );
+        for threads in [Some(1), Some(2), Some(3), None] {
+            for kernel in [Kernel::General, Kernel::Specialised] {
+                let frame = render_with(&scene, &RenderOptions { threads, kernel });
+                assert!(
+                    frame == reference,
+                    "{}: {threads:?} threads, {kernel:?} kernel differ from one thread, general kernel",
+                    path.display()
+                );
+            }
+        }
+    }
+}

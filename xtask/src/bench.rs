@@ -1,0 +1,210 @@
+//! `cargo xtask bench`: illume against Mesa's llvmpipe, side by side, on the scenes of `benches/scenes/`.
+//!
+//! 1. **Side by side.** Each scene is rendered at its size (1920x1080) by
+//!    illume ([`illume::render::render_with`], all cores, specialised kernel)
+//!    and by Mesa through the project's GL backend ([`crate::mesa::time_scene`]:
+//!    one context, warm-up frame, `glFinish` per frame) in the same run;
+//!    every figure is the median of `--frames` frames after one warm-up.
+//! 2. **Scaling** (`--scaling`): illume's time against resolution, triangle
+//!    count, number of lights and threads, each table varying one thing.
+//! 3. **Memory** (`--memory`): renders the dense scene once at 3840x2160 and
+//!    prints the process's peak resident set (`VmHWM`), nothing else.
+
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::Context as _;
+use illume::raster::Framebuffer;
+use illume::render::{Kernel, RenderOptions, render_into_options, render_with};
+use illume::scene::Scene;
+
+/// The median ms/frame of `frames` renders of `scene` with `options`, after one warm-up.
+///
+/// Like Mesa's timing (one context, its buffers allocated once), every frame is
+/// drawn into one framebuffer allocated before the clock starts
+/// ([`render_into_options`]: clear, all passes) and then copied out top-down into
+/// one reused RGBA buffer, as OSMesa copies its frame into the caller's buffer.
+pub fn time_illume(scene: &Scene, options: &RenderOptions, frames: u32) -> f64 {
+    let (w, h) = (scene.output.width, scene.output.height);
+    let mut fb = Framebuffer::new(w, h);
+    let mut out: Vec<[u8; 4]> = Vec::with_capacity(w as usize * h as usize);
+    let frame = |fb: &mut Framebuffer, out: &mut Vec<[u8; 4]>| {
+        render_into_options(std::hint::black_box(scene), fb, options);
+        out.clear();
+        if w > 0 {
+            for row in fb.color().chunks_exact(w as usize).rev() {
+                out.extend_from_slice(row);
+            }
+        }
+        std::hint::black_box(&out);
+    };
+    frame(&mut fb, &mut out);
+    let mut times: Vec<f64> = (0..frames.max(1))
+        .map(|_| {
+            let start = Instant::now();
+            frame(&mut fb, &mut out);
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+fn triangles(scene: &Scene) -> usize {
+    scene.objects.iter().map(|o| o.mesh.triangles.len()).sum()
+}
+
+fn parse(text: &str) -> anyhow::Result<Scene> {
+    illume::scene::parse(text, Path::new("bench.toml")).map_err(|e| anyhow::anyhow!("{e}"))
+}
+
+/// The `bench` task.
+pub fn run(root: &Path, frames: u32, scaling: bool, memory: bool) -> anyhow::Result<()> {
+    let dir = root.join("benches/scenes");
+    if memory {
+        let mut scene = crate::render::load_scene(&dir.join("dense.toml"), Some(3840), Some(2160))?;
+        scene.output.width = 3840;
+        let frame = render_with(&scene, &RenderOptions::default());
+        let status =
+            std::fs::read_to_string("/proc/self/status").context("reading /proc/self/status")?;
+        let peak = status
+            .lines()
+            .find(|l| l.starts_with("VmHWM:"))
+            .context("no VmHWM in /proc/self/status")?;
+        println!(
+            "dense.toml at {}x{} ({} triangles): peak resident memory {}",
+            frame.width,
+            frame.height,
+            triangles(&scene),
+            peak.trim_start_matches("VmHWM:").trim()
+        );
+        return Ok(());
+    }
+    let mut paths: Vec<_> = std::fs::read_dir(&dir)
+        .with_context(|| format!("reading {}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    paths.sort();
+    println!(
+        "{} threads, median of {frames} frames after a warm-up; Mesa through OSMesa (llvmpipe), glFinish per frame.\n",
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    );
+    println!(
+        "| scene | size | triangles | illume ms/frame | illume general | llvmpipe ms/frame | speed-up |"
+    );
+    println!("|---|---|---:|---:|---:|---:|---:|");
+    for path in &paths {
+        let scene = crate::render::load_scene(path, None, None)?;
+        let name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let fast = time_illume(&scene, &RenderOptions::default(), frames);
+        let general = time_illume(
+            &scene,
+            &RenderOptions {
+                threads: None,
+                kernel: Kernel::General,
+            },
+            frames,
+        );
+        let mesa = crate::mesa::time_scene(&scene, frames)?;
+        println!(
+            "| {name} | {}x{} | {} | {fast:.1} | {general:.1} | {mesa:.1} | {:.1}x |",
+            scene.output.width,
+            scene.output.height,
+            triangles(&scene),
+            mesa / fast
+        );
+    }
+    if scaling {
+        scaling_tables(&dir, frames)?;
+    }
+    Ok(())
+}
+
+fn scaling_tables(dir: &Path, frames: u32) -> anyhow::Result<()> {
+    let all = RenderOptions::default();
+    println!(
+        "\nResolution (phong-spot.toml):\n\n| size | pixels | ms/frame | ns/pixel |\n|---|---:|---:|---:|"
+    );
+    for (w, h) in [
+        (320, 240),
+        (640, 480),
+        (1280, 720),
+        (1920, 1080),
+        (3840, 2160),
+    ] {
+        let scene = crate::render::load_scene(&dir.join("phong-spot.toml"), Some(w), Some(h))?;
+        let ms = time_illume(&scene, &all, frames);
+        let px = f64::from(w * h);
+        println!("| {w}x{h} | {px} | {ms:.2} | {:.1} |", ms * 1e6 / px);
+    }
+    println!(
+        "\nTriangle count (a Gouraud sphere filling the 1920x1080 frame):\n\n| triangles | ms/frame | ns/triangle |\n|---:|---:|---:|"
+    );
+    for (slices, stacks) in [(32, 16), (100, 50), (320, 160), (1024, 512)] {
+        let scene = parse(&format!(
+            "[output]\nwidth = 1920\nheight = 1080\n[camera]\neye = [0.0, 0.0, 4.0]\ncenter = [0.0, 0.0, 0.0]\n\
+             perspective = {{ fovy = 40.0, near = 1.0, far = 20.0 }}\n[[light]]\nid = 0\nposition = [-1.0, 1.0, 1.0, 0.0]\n\
+             specular = [1.0, 1.0, 1.0, 1.0]\n[[object]]\nmesh = {{ shape = \"sphere\", radius = 1.3, slices = {slices}, stacks = {stacks} }}\n\
+             material = {{ specular = [0.8, 0.8, 0.8, 1.0], shininess = 60.0 }}\n"
+        ))?;
+        let ms = time_illume(&scene, &all, frames);
+        let n = triangles(&scene);
+        println!("| {n} | {ms:.2} | {:.0} |", ms * 1e6 / n as f64);
+    }
+    println!(
+        "\nLights (positional, phong sphere and floor at 1920x1080):\n\n| lights | ms/frame |\n|---:|---:|"
+    );
+    for n in 1..=8u32 {
+        let mut text = String::from(
+            "[output]\nwidth = 1920\nheight = 1080\n[camera]\neye = [0.0, 4.0, 6.0]\ncenter = [0.0, 0.5, 0.0]\n\
+             perspective = { fovy = 45.0, near = 1.0, far = 40.0 }\n",
+        );
+        for i in 0..n {
+            let a = f64::from(i) * std::f64::consts::TAU / 8.0;
+            text += &format!(
+                "[[light]]\nid = {i}\nposition = [{:.3}, 3.0, {:.3}, 1.0]\ndiffuse = [0.2, 0.2, 0.2, 1.0]\nspecular = [0.3, 0.3, 0.3, 1.0]\n",
+                3.0 * a.cos(),
+                3.0 * a.sin()
+            );
+        }
+        text += "[[object]]\nmesh = { shape = \"plane\", size = 12.0, divisions = 4 }\nshading = \"phong\"\n\
+                 material = { specular = [0.5, 0.5, 0.5, 1.0], shininess = 20.0 }\n\
+                 [[object]]\nmesh = { shape = \"sphere\", radius = 1.2, slices = 64, stacks = 32 }\n\
+                 transform = [{ translate = [0.0, 1.2, 0.0] }]\nshading = \"phong\"\n\
+                 material = { specular = [1.0, 1.0, 1.0, 1.0], shininess = 50.0 }\n";
+        let scene = parse(&text)?;
+        println!("| {n} | {:.2} |", time_illume(&scene, &all, frames));
+    }
+    println!(
+        "\nThreads (every bench scene):\n\n| scene | 1 thread ms | 2 threads ms | speed-up |\n|---|---:|---:|---:|"
+    );
+    let mut paths: Vec<_> = std::fs::read_dir(dir)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    paths.sort();
+    for path in &paths {
+        let scene = crate::render::load_scene(path, None, None)?;
+        let t = |n| {
+            time_illume(
+                &scene,
+                &RenderOptions {
+                    threads: Some(n),
+                    kernel: Kernel::Specialised,
+                },
+                frames,
+            )
+        };
+        let (one, two) = (t(1), t(2));
+        let name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        println!("| {name} | {one:.1} | {two:.1} | {:.2}x |", one / two);
+    }
+    Ok(())
+}
