@@ -12,7 +12,6 @@ mod test;
 
 use std::path::PathBuf;
 
-use anyhow::Context as _;
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
@@ -182,9 +181,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         } => {
             let s = render::load_scene(&scene, width, height)?;
             let img = mesa::render_scene(&s)?;
-            img.save(&output)
-                .with_context(|| format!("writing {}", output.display()))?;
-            Ok(())
+            let pixels: Vec<[u8; 4]> = img.pixels().map(|p| p.0).collect();
+            render::write_png(&output, img.width(), img.height(), &pixels)
         }
         Task::MesaLit { output, cases } => mesa::write_lit_table(&output, cases),
         Task::Report {

@@ -3,7 +3,7 @@
 //! 1. Mesa's OSMesa (Debian's `libosmesa6`) for the live conformance tests, and Debian's
 //!    `chromium` for the gallery page test: installed with apt-get when missing.
 //! 2. `cargo fmt --check`, `cargo clippy --workspace --all-targets -D warnings`,
-//!    `cargo test --workspace`.
+//!    `cargo doc --workspace --no-deps` with warnings denied, `cargo test --workspace`.
 
 use std::process::Command;
 
@@ -74,6 +74,12 @@ pub fn run(quick: bool) -> anyhow::Result<()> {
             "-D",
             "warnings",
         ]))?;
+    }
+    if !quick {
+        // Every public item documented, no broken intra-doc links.
+        sh(Command::new(&cargo)
+            .args(["doc", "--workspace", "--no-deps"])
+            .env("RUSTDOCFLAGS", "-D warnings"))?;
     }
     sh(Command::new(&cargo).args(["test", "--workspace"]))?;
     Ok(())

@@ -52,9 +52,29 @@ use std::path::Path;
 /// assert!(error.message.starts_with("no/such/scene.toml: cannot read"));
 /// ```
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
+    let meta = std::fs::metadata(path).map_err(|e| SceneError::io(path, &e))?;
+    let refuse = |why: String| SceneError::io(path, &std::io::Error::other(why));
+    if !meta.is_file() {
+        let what = if meta.is_dir() {
+            "a directory"
+        } else {
+            "a device, pipe or socket"
+        };
+        return Err(refuse(format!("not a regular file ({what})")));
+    }
+    if meta.len() > MAX_SCENE_BYTES {
+        return Err(refuse(format!(
+            "{} bytes is more than a scene file may have ({MAX_SCENE_BYTES}); meshes belong in OBJ files",
+            meta.len()
+        )));
+    }
     let text = std::fs::read_to_string(path).map_err(|e| SceneError::io(path, &e))?;
     parse(&text, path)
 }
+
+/// The largest scene file [`load`] reads: 16 MiB (scene files are a few kilobytes; a
+/// larger one is almost certainly the wrong file, and is refused before it is read).
+pub const MAX_SCENE_BYTES: u64 = 16 << 20;
 
 /// Parses and validates scene text; `path` names it in messages and anchors relative OBJ paths.
 ///
