@@ -7,6 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 seconds="${1:-60}"
+# FUZZ_SEED pins libFuzzer's random seed (CI sets it, so a CI run is reproducible);
+# unset or 0, libFuzzer picks a new seed every run.
+seed="${FUZZ_SEED:-0}"
 if ! command -v cargo-fuzz >/dev/null 2>&1; then
     cargo install cargo-fuzz --locked
 fi
@@ -24,7 +27,7 @@ for target in scene obj raster; do
     status=0
     # shellcheck disable=SC2086 # the seed list and dictionary option split on purpose
     cargo fuzz run "$target" -s none "corpus/$target" ${seeds[$target]} -- \
-        -max_total_time="$seconds" -rss_limit_mb=4096 -timeout=10 -print_final_stats=1 \
+        -max_total_time="$seconds" -seed="$seed" -rss_limit_mb=4096 -timeout=10 -print_final_stats=1 \
         ${dicts[$target]} >"$log" 2>&1 || status=$?
     grep -E "^(#[0-9]+ *(INITED|DONE)|Done |stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+== ERROR|SUMMARY|thread .* panicked|.*Test unit written)" "$log" || true
     if [ "$status" -ne 0 ]; then

@@ -60,8 +60,13 @@ proptest! {
         if t < e.cos_cutoff() {
             prop_assert_eq!(f, 0.0);
         }
-        let on_axis = e.spot_factor(-e.spot_axis());
-        prop_assert!((on_axis - 1.0).abs() < 1e-4, "{on_axis}");
+        // On the axis the factor is 1, except for a cone of (almost) zero width: there
+        // t = normalize(a).normalize(a) can round to 1 ulp under cos(0) = 1 and the step
+        // `t >= cos(cutoff)` decides (see `cutoff_zero_is_the_axis_alone`).
+        if cutoff > 0.1 {
+            let on_axis = e.spot_factor(-e.spot_axis());
+            prop_assert!((on_axis - 1.0).abs() < 1e-4, "{on_axis}");
+        }
     }
 
     /// f32 and f64 samples agree, away from the cone's edge (a step: excluded).
@@ -87,5 +92,20 @@ proptest! {
         prop_assert!((s.to_light.as_dvec3() - s64.to_light).length() < 1e-5);
         prop_assert!((f64::from(s.attenuation) - s64.attenuation).abs() < 1e-5);
         prop_assert!((f64::from(s.spot) - s64.spot).abs() < 1e-3, "{} vs {}", s.spot, s64.spot);
+    }
+}
+
+/// Hard case: `spot_cutoff = 0` lights only the axis itself, where `t` is 1 up to the
+/// rounding of the normalised spot direction; whatever that rounding gives, the factor
+/// is exactly 0 or exactly `1^e = 1`, never in between, and 0 off the axis.
+#[test]
+fn cutoff_zero_is_the_axis_alone() {
+    for axis in [Vec3::new(0.26485896, 0.93712854, -0.22724392), Vec3::Z, Vec3::new(1.0, 2.0, 3.0)] {
+        let l = Light { spot_direction: axis, spot_cutoff: 0.0, spot_exponent: 0.0, ..Light::gl_default(0) };
+        let e = l.to_eye(Mat4::IDENTITY);
+        let on_axis = e.spot_factor(-e.spot_axis());
+        assert!(on_axis == 0.0 || on_axis == 1.0, "{on_axis}");
+        let off = (-e.spot_axis() + Vec3::splat(1e-3)).normalize();
+        assert_eq!(e.spot_factor(off), 0.0);
     }
 }
