@@ -89,8 +89,12 @@ proptest! {
         prop_assume!((l + v).length() > 1e-2);
         let h = half_vector(l, v);
         prop_assert!((h.length() - 1.0).abs() < 1e-5);
-        prop_assert!((h.dot(l) - h.dot(v)).abs() < 1e-5);
-        prop_assert!(h.dot(l.cross(v)).abs() < 1e-5);
+        // The direction of l + v is known to about eps / |l + v| (its components lose
+        // that much relative precision when l and v nearly cancel): the tolerance of the
+        // bisection follows that conditioning.
+        let tol = 1e-5f32.max(8.0 * f32::EPSILON / (l + v).length());
+        prop_assert!((h.dot(l) - h.dot(v)).abs() < tol, "{} vs {tol}", (h.dot(l) - h.dot(v)).abs());
+        prop_assert!(h.dot(l.cross(v)).abs() < tol);
         prop_assert_eq!(try_half_vector(l, v), Some(h));
         prop_assert_eq!(half_vector_or_zero(l, v), h);
     }
