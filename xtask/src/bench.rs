@@ -1,7 +1,7 @@
 //! `cargo xtask bench`: illume against Mesa's llvmpipe, side by side, on the scenes of `benches/scenes/`.
 //!
 //! 1. **Side by side.** Each scene is rendered at its size (1920x1080) by
-//!    illume ([`illume::render::render_with`], all cores, specialised kernel)
+//!    illume ([`illume::render::render_with`], all cores, the default lane kernel)
 //!    and by Mesa through the project's GL backend ([`crate::mesa::time_scene`]:
 //!    one context, warm-up frame, `glFinish` per frame) in the same run;
 //!    every figure is the median of `--frames` frames after one warm-up.
@@ -194,7 +194,7 @@ fn scaling_tables(dir: &Path, frames: u32) -> anyhow::Result<()> {
                 &scene,
                 &RenderOptions {
                     threads: Some(n),
-                    kernel: Kernel::Specialised,
+                    kernel: Kernel::default(),
                 },
                 frames,
             )

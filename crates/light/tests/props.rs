@@ -100,8 +100,17 @@ proptest! {
 /// is exactly 0 or exactly `1^e = 1`, never in between, and 0 off the axis.
 #[test]
 fn cutoff_zero_is_the_axis_alone() {
-    for axis in [Vec3::new(0.26485896, 0.93712854, -0.22724392), Vec3::Z, Vec3::new(1.0, 2.0, 3.0)] {
-        let l = Light { spot_direction: axis, spot_cutoff: 0.0, spot_exponent: 0.0, ..Light::gl_default(0) };
+    for axis in [
+        Vec3::new(0.26485896, 0.93712854, -0.22724392),
+        Vec3::Z,
+        Vec3::new(1.0, 2.0, 3.0),
+    ] {
+        let l = Light {
+            spot_direction: axis,
+            spot_cutoff: 0.0,
+            spot_exponent: 0.0,
+            ..Light::gl_default(0)
+        };
         let e = l.to_eye(Mat4::IDENTITY);
         let on_axis = e.spot_factor(-e.spot_axis());
         assert!(on_axis == 0.0 || on_axis == 1.0, "{on_axis}");

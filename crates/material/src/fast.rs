@@ -19,6 +19,10 @@
 //! absent from the scene costs nothing: no spot test without a spotlight, no
 //! `powf` for a black specular, one `sqrt` per positional light.
 
+mod lanes;
+
+pub use lanes::{LANES, pow_lanes};
+
 use illume_light::EyeLight;
 use illume_math::Vec3;
 

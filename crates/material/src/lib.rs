@@ -90,7 +90,7 @@
 pub mod approx;
 mod fast;
 
-pub use fast::Specialised;
+pub use fast::{LANES, Specialised, pow_lanes};
 
 use core::fmt;
 

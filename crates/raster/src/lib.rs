@@ -73,11 +73,11 @@ pub use framebuffer::{
     unorm8,
 };
 pub use raster::{
-    Fragment, SUBPIXEL_BITS, SetupTriangle, Vertex, VertexTable, draw, rasterize,
-    rasterize_reference, setup, setup_each,
+    Fragment, LANES, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex, VertexTable, draw,
+    rasterize, rasterize_reference, rasterize_spans, setup, setup_each,
 };
 pub use state::{DrawState, StencilFunc, StencilOp, StencilState, blend_src_alpha};
-pub use tiled::{BATCH, TILE_ROWS, draw_tiled};
+pub use tiled::{BATCH, TILE_ROWS, draw_tiled, draw_tiled_spans};
 pub use varying::Varying;
 
 /// Which faces `glCullFace` discards (front faces wind counter-clockwise in window coordinates).

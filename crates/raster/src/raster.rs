@@ -1,5 +1,8 @@
 //! Clipping, setup and the per-pixel loop.
 
+// Lane loops index several arrays in lockstep, which is what vectorises.
+#![allow(clippy::needless_range_loop)]
+
 use illume_math::Vec4;
 
 use crate::framebuffer::{Rect, Target, depth24, rgba8};
@@ -618,10 +621,150 @@ pub fn rasterize<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
     if r.is_empty() {
         return;
     }
+    let mut sh = PerFragment(shader);
     if is_fast(state) {
-        rasterize_rows::<true, V, F>(target, r, tri, state, shader);
+        rasterize_rows::<true, V, _>(target, r, tri, state, &mut sh);
     } else {
-        rasterize_rows::<false, V, F>(target, r, tri, state, shader);
+        rasterize_rows::<false, V, _>(target, r, tri, state, &mut sh);
+    }
+}
+
+/// Up to [`LANES`] consecutive pixels of one row of a triangle, handed to a [`SpanShader`] at once.
+///
+/// Lane `k` is the pixel `(x + k, y)`; only the lanes with `mask[k]` set are
+/// covered and passed the stencil and depth tests (their depth and stencil are
+/// already written), and only their returned colours are stored. The weights are
+/// the perspective-correct barycentrics of [`Fragment::varying`]:
+/// `weights[i][k] = q_i / (q_0 + q_1 + q_2)` at the pixel centre (the screen-space
+/// `l_i` when that sum is not positive and finite), so
+/// `sum_i weights[i][k] v_i` is exactly lane `k`'s [`Varying::combine`].
+#[derive(Clone, Copy, Debug)]
+pub struct Span<'a, V> {
+    /// Window column of lane 0.
+    pub x: u32,
+    /// Window row in GL coordinates (0 = bottom).
+    pub y: u32,
+    /// The lanes to shade.
+    pub mask: [bool; LANES],
+    /// Window depth per lane, as [`Fragment::z`].
+    pub z: [f32; LANES],
+    /// Perspective-correct weights of the three vertices, per lane.
+    pub weights: [[f32; LANES]; 3],
+    /// The varyings of the three (clipped) vertices.
+    pub varying: [&'a V; 3],
+    /// The provoking vertex's varying, as [`Fragment::provoking`].
+    pub provoking: &'a V,
+    /// Counter-clockwise in window coordinates.
+    pub front_facing: bool,
+}
+
+impl<V: Varying> Span<'_, V> {
+    /// The fragment of lane `k`: what the per-fragment path would pass for pixel `(x + k, y)`.
+    #[inline]
+    #[must_use]
+    pub fn fragment(&self, k: usize) -> Fragment<V> {
+        let w = [self.weights[0][k], self.weights[1][k], self.weights[2][k]];
+        Fragment {
+            x: self.x + k as u32,
+            y: self.y,
+            z: self.z[k],
+            varying: V::combine(self.varying, w),
+            provoking: *self.provoking,
+            front_facing: self.front_facing,
+        }
+    }
+
+    /// Shades lane by lane with `shader` (masked-out lanes get zero): the per-fragment
+    /// reference of a [`SpanShader::span`].
+    #[inline]
+    pub fn per_fragment(&self, mut shader: impl FnMut(&Fragment<V>) -> Vec4) -> [[f32; LANES]; 4] {
+        let mut out = [[0.0; LANES]; 4];
+        for k in 0..LANES {
+            if self.mask[k] {
+                let c = shader(&self.fragment(k));
+                out[0][k] = c.x;
+                out[1][k] = c.y;
+                out[2][k] = c.z;
+                out[3][k] = c.w;
+            }
+        }
+        out
+    }
+}
+
+/// A shader that can colour [`LANES`] pixels at once (structure of arrays).
+///
+/// `fragment` colours one pixel (narrow triangles, and the reference);
+/// `span` colours the masked lanes of a [`Span`], one array per channel (r, g, b, a).
+/// [`Span::per_fragment`] is a valid (slow) `span`.
+pub trait SpanShader<V>: Sync {
+    /// The colour of one fragment.
+    fn fragment(&self, f: &Fragment<V>) -> Vec4;
+    /// The colours of the masked lanes of `span` (other lanes are ignored).
+    fn span(&self, span: &Span<'_, V>) -> [[f32; LANES]; 4];
+}
+
+/// How the row loop calls a shader: per fragment (closures) or per span.
+trait Shade<V> {
+    /// Whether full spans go through [`Shade::span`].
+    const SPANS: bool;
+    fn frag(&mut self, f: &Fragment<V>) -> Vec4;
+    fn span(&mut self, s: &Span<'_, V>) -> [[f32; LANES]; 4];
+}
+
+/// A per-fragment closure.
+struct PerFragment<'a, F>(&'a mut F);
+
+impl<V: Varying, F: FnMut(&Fragment<V>) -> Vec4> Shade<V> for PerFragment<'_, F> {
+    const SPANS: bool = false;
+    #[inline(always)]
+    fn frag(&mut self, f: &Fragment<V>) -> Vec4 {
+        (self.0)(f)
+    }
+    #[inline(always)]
+    fn span(&mut self, s: &Span<'_, V>) -> [[f32; LANES]; 4] {
+        s.per_fragment(&mut *self.0)
+    }
+}
+
+/// A [`SpanShader`].
+struct BySpan<'a, S>(&'a S);
+
+impl<V, S: SpanShader<V>> Shade<V> for BySpan<'_, S> {
+    const SPANS: bool = true;
+    #[inline(always)]
+    fn frag(&mut self, f: &Fragment<V>) -> Vec4 {
+        self.0.fragment(f)
+    }
+    #[inline(always)]
+    fn span(&mut self, s: &Span<'_, V>) -> [[f32; LANES]; 4] {
+        self.0.span(s)
+    }
+}
+
+/// [`rasterize`] with a [`SpanShader`]: the same coverage, tests and writes, but the
+/// covered pixels of wide rows are shaded [`LANES`] at a time through [`SpanShader::span`]
+/// (narrow bounding boxes, at most 8 pixels wide, still go pixel by pixel through
+/// [`SpanShader::fragment`]).
+///
+/// With a `span` that equals `fragment` lane by lane (such as [`Span::per_fragment`])
+/// the framebuffer is exactly [`rasterize`]'s (tested).
+pub fn rasterize_spans<V: Varying, S: SpanShader<V>>(
+    target: &mut Target<'_>,
+    rect: Rect,
+    tri: &SetupTriangle<V>,
+    state: &DrawState,
+    shader: &S,
+) {
+    let r = rect.intersect(&target.rect()).intersect(&tri.bounds);
+    if r.is_empty() {
+        return;
+    }
+    let mut sh = BySpan(shader);
+    if is_fast(state) {
+        rasterize_rows::<true, V, _>(target, r, tri, state, &mut sh);
+    } else {
+        rasterize_rows::<false, V, _>(target, r, tri, state, &mut sh);
     }
 }
 
@@ -637,12 +780,12 @@ fn is_fast(state: &DrawState) -> bool {
 }
 
 /// [`rasterize`] over the non-empty rectangle `r`; `FAST` when [`is_fast`]`(state)`.
-fn rasterize_rows<const FAST: bool, V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
+fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
     target: &mut Target<'_>,
     r: Rect,
     tri: &SetupTriangle<V>,
     state: &DrawState,
-    shader: &mut F,
+    shader: &mut S,
 ) {
     let width = target.width as usize;
     // Edge functions at the centre of pixel (r.x0, r.y0), and their steps.
@@ -682,7 +825,13 @@ fn rasterize_rows<const FAST: bool, V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
             // arithmetic as the per-pixel path.
             let (xa, xb) = (r.x0 + k0 as u32, r.x0 + k1 as u32);
             let mut x = xa;
-            while x < xb {
+            while S::SPANS && x < xb {
+                let n = ((xb - x) as usize).min(LANES);
+                let lanes = rp.lanes(tri, x);
+                span_group::<FAST, V, S>(target, base, x, y, n, &lanes, tri, state, shader);
+                x += n as u32;
+            }
+            while !S::SPANS && x < xb {
                 let n = ((xb - x) as usize).min(LANES);
                 let lanes = rp.lanes(tri, x);
                 for k in 0..n {
@@ -717,7 +866,7 @@ fn rasterize_rows<const FAST: bool, V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
 }
 
 /// Pixels whose planes the span loop evaluates together (two SSE registers, one AVX register).
-const LANES: usize = 8;
+pub const LANES: usize = 8;
 
 /// The planes of one triangle on one row: `c + b dy`, then `+ a dx` per pixel.
 #[derive(Clone, Copy)]
@@ -820,6 +969,7 @@ pub fn rasterize_reference<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
     let width = target.width as usize;
     let (row0, step_x, step_y) = edge_start(tri, r);
     let mut row = row0;
+    let mut shader = PerFragment(shader);
     for y in r.y0..r.y1 {
         let mut e = row;
         let base = (y - target.y0) as usize * width;
@@ -838,7 +988,7 @@ pub fn rasterize_reference<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
                     inv,
                     tri,
                     state,
-                    shader,
+                    &mut shader,
                 );
             }
             for i in 0..3 {
@@ -877,7 +1027,7 @@ fn edge_start<V>(tri: &SetupTriangle<V>, r: Rect) -> ([i64; 3], [i64; 3], [i64; 
 /// they fall back to the screen-space barycentrics `l_i = q_i w_i`.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn fragment<const FAST: bool, V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
+fn fragment<const FAST: bool, V: Varying, S: Shade<V>>(
     target: &mut Target<'_>,
     idx: usize,
     x: u32,
@@ -888,37 +1038,12 @@ fn fragment<const FAST: bool, V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
     inv: f32,
     tri: &SetupTriangle<V>,
     state: &DrawState,
-    shader: &mut F,
+    shader: &mut S,
 ) {
-    if FAST {
-        // No stencil, depth test and write on, colour written unblended (see `is_fast`).
-        if depth >= target.depth[idx] {
-            return;
-        }
-        target.depth[idx] = depth;
-    } else if let Some(st) = &state.stencil {
-        let s = target.stencil[idx];
-        if !st.func.passes(st.reference, st.value_mask, s) {
-            target.stencil[idx] = st.update(st.fail, s);
-            return;
-        }
-        if state.depth_test && depth >= target.depth[idx] {
-            target.stencil[idx] = st.update(st.depth_fail, s);
-            return;
-        }
-        target.stencil[idx] = st.update(st.depth_pass, s);
-    } else if state.depth_test && depth >= target.depth[idx] {
+    if !tests::<FAST>(target, idx, depth, state) {
         return;
     }
-    if !FAST && state.depth_test && state.depth_write {
-        target.depth[idx] = depth;
-    }
-
-    let wts = if inv > 0.0 && inv.is_finite() {
-        [q[0] * inv, q[1] * inv, q[2] * inv]
-    } else {
-        [q[0] / tri.oow[0], q[1] / tri.oow[1], q[2] / tri.oow[2]]
-    };
+    let wts = weights(q, inv, tri);
     let frag = Fragment {
         x,
         y,
@@ -927,15 +1052,173 @@ fn fragment<const FAST: bool, V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
         provoking: tri.provoking,
         front_facing: tri.front_facing,
     };
-    let c = shader(&frag);
+    let c = shader.frag(&frag);
+    store::<FAST>(target, idx, rgba8(c), state);
+}
+
+/// The perspective-correct weights `q_i * inv`, or the screen-space `l_i = q_i / (1/w_i)`
+/// when `inv` is not positive and finite.
+#[inline(always)]
+fn weights<V>(q: [f32; 3], inv: f32, tri: &SetupTriangle<V>) -> [f32; 3] {
+    if inv > 0.0 && inv.is_finite() {
+        [q[0] * inv, q[1] * inv, q[2] * inv]
+    } else {
+        [q[0] / tri.oow[0], q[1] / tri.oow[1], q[2] / tri.oow[2]]
+    }
+}
+
+/// Stencil test, depth test, stencil update and depth write of one pixel; whether it passed.
+#[inline(always)]
+fn tests<const FAST: bool>(
+    target: &mut Target<'_>,
+    idx: usize,
+    depth: u32,
+    state: &DrawState,
+) -> bool {
+    if FAST {
+        // No stencil, depth test and write on, colour written unblended (see `is_fast`).
+        if depth >= target.depth[idx] {
+            return false;
+        }
+        target.depth[idx] = depth;
+        return true;
+    } else if let Some(st) = &state.stencil {
+        let s = target.stencil[idx];
+        if !st.func.passes(st.reference, st.value_mask, s) {
+            target.stencil[idx] = st.update(st.fail, s);
+            return false;
+        }
+        if state.depth_test && depth >= target.depth[idx] {
+            target.stencil[idx] = st.update(st.depth_fail, s);
+            return false;
+        }
+        target.stencil[idx] = st.update(st.depth_pass, s);
+    } else if state.depth_test && depth >= target.depth[idx] {
+        return false;
+    }
+    if state.depth_test && state.depth_write {
+        target.depth[idx] = depth;
+    }
+    true
+}
+
+/// Writes the 8-bit colour `src` of one pixel that passed (blended when `state.blend`).
+#[inline(always)]
+fn store<const FAST: bool>(target: &mut Target<'_>, idx: usize, src: [u8; 4], state: &DrawState) {
     if FAST || state.color_write {
-        let src = rgba8(c);
         let dst = &mut target.color[idx];
         *dst = if !FAST && state.blend {
             blend_src_alpha(src, *dst)
         } else {
             src
         };
+    }
+}
+
+/// [`rgba8`] of [`LANES`] colours given channel by channel (the same bytes, computed per channel in lanes).
+#[inline(always)]
+fn rgba8_lanes(c: &[[f32; LANES]; 4]) -> [[u8; 4]; LANES] {
+    const MAGIC: f32 = 8_388_608.0; // 2^23, as in `rgba8`
+    let mut u = [[0u8; LANES]; 4];
+    for i in 0..4 {
+        for k in 0..LANES {
+            let v = c[i][k];
+            let v = if v > 0.0 { v } else { 0.0 };
+            let v = if v < 1.0 { v } else { 1.0 };
+            u[i][k] = (v * 255.0 + MAGIC).to_bits() as u8;
+        }
+    }
+    let mut px = [[0u8; 4]; LANES];
+    for k in 0..LANES {
+        px[k] = [u[0][k], u[1][k], u[2][k], u[3][k]];
+    }
+    px
+}
+
+/// One group of `n <= LANES` covered pixels from `(x, y)` on: per-pixel tests in order,
+/// then one [`Shade::span`] call for those that passed, then their colour writes.
+///
+/// The same framebuffer as [`fragment`] pixel by pixel, because the shader sees
+/// neither the framebuffer nor the other pixels.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn span_group<const FAST: bool, V: Varying, S: Shade<V>>(
+    target: &mut Target<'_>,
+    base: usize,
+    x: u32,
+    y: u32,
+    n: usize,
+    lanes: &Lanes,
+    tri: &SetupTriangle<V>,
+    state: &DrawState,
+    shader: &mut S,
+) {
+    let mut mask = [false; LANES];
+    let mut any = false;
+    let start = base + x as usize;
+    if FAST && n == LANES {
+        // A full group in the common state: the depth test and write branch-free.
+        let dst = &mut target.depth[start..start + LANES];
+        for k in 0..LANES {
+            let pass = lanes.depth[k] < dst[k];
+            mask[k] = pass;
+            dst[k] = if pass { lanes.depth[k] } else { dst[k] };
+        }
+        for &m in &mask {
+            any |= m;
+        }
+    } else {
+        for (k, m) in mask.iter_mut().enumerate().take(n) {
+            *m = tests::<FAST>(target, start + k, lanes.depth[k], state);
+            any |= *m;
+        }
+    }
+    if !any {
+        return;
+    }
+    let mut w = [[0.0f32; LANES]; 3];
+    let mut perspective = true;
+    for k in 0..LANES {
+        perspective &= lanes.inv[k] > 0.0 && lanes.inv[k] < f32::INFINITY;
+    }
+    if perspective {
+        for i in 0..3 {
+            for k in 0..LANES {
+                w[i][k] = lanes.q[i][k] * lanes.inv[k];
+            }
+        }
+    } else {
+        for k in 0..LANES {
+            let q = [lanes.q[0][k], lanes.q[1][k], lanes.q[2][k]];
+            let wk = weights(q, lanes.inv[k], tri);
+            w[0][k] = wk[0];
+            w[1][k] = wk[1];
+            w[2][k] = wk[2];
+        }
+    }
+    let span = Span {
+        x,
+        y,
+        mask,
+        z: lanes.z,
+        weights: w,
+        varying: [&tri.varying[0], &tri.varying[1], &tri.varying[2]],
+        provoking: &tri.provoking,
+        front_facing: tri.front_facing,
+    };
+    let c = shader.span(&span);
+    let px = rgba8_lanes(&c);
+    if FAST && n == LANES {
+        let dst = &mut target.color[start..start + LANES];
+        for k in 0..LANES {
+            dst[k] = if mask[k] { px[k] } else { dst[k] };
+        }
+    } else {
+        for k in 0..n {
+            if mask[k] {
+                store::<FAST>(target, start + k, px[k], state);
+            }
+        }
     }
 }
 

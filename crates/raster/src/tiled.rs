@@ -16,8 +16,10 @@
 use illume_math::Vec4;
 use rayon::prelude::*;
 
-use crate::raster::{VertexTable, rasterize};
-use crate::{DrawState, Fragment, Framebuffer, SetupTriangle, Varying, Vertex};
+use crate::raster::{VertexTable, rasterize, rasterize_spans};
+use crate::{
+    DrawState, Fragment, Framebuffer, Rect, SetupTriangle, SpanShader, Target, Varying, Vertex,
+};
 
 /// Rows per band (tile height), llvmpipe's tile size.
 pub const TILE_ROWS: u32 = 64;
@@ -51,6 +53,60 @@ pub fn draw_tiled<V, F>(
 ) where
     V: Varying + Send + Sync,
     F: Fn(&Fragment<V>) -> Vec4 + Sync,
+{
+    draw_bins(fb, state, vertices, triangles, &|band, rect, t| {
+        let mut sh = |f: &Fragment<V>| shader(f);
+        rasterize(band, rect, t, state, &mut sh);
+    });
+}
+
+/// [`draw_tiled`] with a [`SpanShader`]: each triangle goes through [`rasterize_spans`],
+/// so wide rows are shaded [`crate::LANES`] pixels at a time.
+///
+/// The same bytes whatever the thread count; with a `span` equal to `fragment` lane by
+/// lane, the same bytes as [`draw_tiled`] with `fragment`.
+///
+/// ```
+/// use illume_math::{Vec2, Vec4};
+/// use illume_raster::{draw_tiled, draw_tiled_spans, DrawState, Fragment, Framebuffer, Span, SpanShader, Vertex, LANES};
+///
+/// struct Red;
+/// impl SpanShader<Vec2> for Red {
+///     fn fragment(&self, f: &Fragment<Vec2>) -> Vec4 { Vec4::new(f.varying.x, 0.0, 0.0, 1.0) }
+///     fn span(&self, s: &Span<'_, Vec2>) -> [[f32; LANES]; 4] { s.per_fragment(|f| self.fragment(f)) }
+/// }
+/// let v = |x: f32, y: f32| Vertex { clip: Vec4::new(x, y, 0.0, 1.0), varying: Vec2::new(x, y) };
+/// let verts = [v(-1.0, -1.0), v(1.0, -0.8), v(0.2, 1.0)];
+/// let (mut a, mut b) = (Framebuffer::new(300, 200), Framebuffer::new(300, 200));
+/// draw_tiled(&mut a, &DrawState::default(), &verts, &[[0, 1, 2]], &|f: &Fragment<Vec2>| Red.fragment(f));
+/// draw_tiled_spans(&mut b, &DrawState::default(), &verts, &[[0, 1, 2]], &Red);
+/// assert_eq!(a, b);
+/// ```
+pub fn draw_tiled_spans<V, S>(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    vertices: &[Vertex<V>],
+    triangles: &[[u32; 3]],
+    shader: &S,
+) where
+    V: Varying + Send + Sync,
+    S: SpanShader<V>,
+{
+    draw_bins(fb, state, vertices, triangles, &|band, rect, t| {
+        rasterize_spans(band, rect, t, state, shader);
+    });
+}
+
+/// Setup, binning and the parallel band loop; `raster` draws one set-up triangle into one band.
+fn draw_bins<V, R>(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    vertices: &[Vertex<V>],
+    triangles: &[[u32; 3]],
+    raster: &R,
+) where
+    V: Varying + Send + Sync,
+    R: Fn(&mut Target<'_>, Rect, &SetupTriangle<V>) + Sync,
 {
     let (w, h) = (fb.width(), fb.height());
     let rect = match state.scissor {
@@ -89,10 +145,133 @@ pub fn draw_tiled<V, F>(
             .zip(bins.par_iter())
             .with_max_len(1)
             .for_each(|(mut band, bin)| {
-                let mut sh = |f: &Fragment<V>| shader(f);
                 for &i in bin {
-                    rasterize(&mut band, rect, &setups[i as usize], state, &mut sh);
+                    raster(&mut band, rect, &setups[i as usize]);
                 }
             });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{CullFace, LANES, Span, StencilFunc, StencilOp, StencilState};
+
+    /// Colour from the varying; `span` is the per-fragment reference, or (`lanes`) the
+    /// same weighted sum written per channel over the lanes.
+    struct Colour {
+        lanes: bool,
+    }
+
+    impl SpanShader<Vec4> for Colour {
+        fn fragment(&self, f: &Fragment<Vec4>) -> Vec4 {
+            f.varying
+        }
+        fn span(&self, s: &Span<'_, Vec4>) -> [[f32; LANES]; 4] {
+            if !self.lanes {
+                return s.per_fragment(|f| self.fragment(f));
+            }
+            let [a, b, c] = s.varying;
+            let w = &s.weights;
+            core::array::from_fn(|i| {
+                core::array::from_fn(|k| a[i] * w[0][k] + b[i] * w[1][k] + c[i] * w[2][k])
+            })
+        }
+    }
+
+    /// xorshift32 in [0, 1).
+    fn rng(state: &mut u32) -> f32 {
+        *state ^= *state << 13;
+        *state ^= *state >> 17;
+        *state ^= *state << 5;
+        (*state >> 8) as f32 / (1u32 << 24) as f32
+    }
+
+    #[test]
+    fn spans_give_the_per_fragment_bytes_in_every_state() {
+        let states = [
+            DrawState::default(),
+            DrawState {
+                cull: CullFace::Back,
+                blend: true,
+                ..DrawState::default()
+            },
+            DrawState {
+                depth_test: false,
+                stencil: Some(StencilState {
+                    func: StencilFunc::Always,
+                    depth_pass: StencilOp::IncrWrap,
+                    ..StencilState::default()
+                }),
+                ..DrawState::default()
+            },
+            DrawState {
+                stencil: Some(StencilState {
+                    func: StencilFunc::Equal,
+                    reference: 1,
+                    depth_pass: StencilOp::Invert,
+                    ..StencilState::default()
+                }),
+                blend: true,
+                ..DrawState::default()
+            },
+        ];
+        let mut seed = 0x2545_f491u32;
+        for round in 0..40 {
+            let verts: Vec<Vertex<Vec4>> = (0..30)
+                .map(|_| {
+                    let w = 0.3 + 1.7 * rng(&mut seed);
+                    let c = |s: &mut u32| (rng(s) * 3.2 - 1.6) * w;
+                    Vertex {
+                        clip: Vec4::new(
+                            c(&mut seed),
+                            c(&mut seed),
+                            (rng(&mut seed) * 2.6 - 1.3) * w,
+                            w,
+                        ),
+                        varying: Vec4::new(
+                            rng(&mut seed),
+                            rng(&mut seed),
+                            rng(&mut seed),
+                            rng(&mut seed),
+                        ),
+                    }
+                })
+                .collect();
+            let tris: Vec<[u32; 3]> = (0..40)
+                .map(|_| core::array::from_fn(|_| (rng(&mut seed) * 30.0) as u32 % 30))
+                .collect();
+            for state in &states {
+                let mut want = Framebuffer::new(197, 131);
+                // Some stencil values so that GL_EQUAL passes on part of the frame.
+                draw_tiled(
+                    &mut want,
+                    &DrawState {
+                        depth_test: false,
+                        stencil: Some(StencilState {
+                            depth_pass: StencilOp::Replace,
+                            reference: 1,
+                            ..StencilState::default()
+                        }),
+                        ..DrawState::default()
+                    },
+                    &verts,
+                    &tris[..5],
+                    &|f: &Fragment<Vec4>| f.varying,
+                );
+                let mut got = want.clone();
+                let mut lanes = want.clone();
+                draw_tiled(&mut want, state, &verts, &tris, &|f: &Fragment<Vec4>| {
+                    f.varying
+                });
+                draw_tiled_spans(&mut got, state, &verts, &tris, &Colour { lanes: false });
+                draw_tiled_spans(&mut lanes, state, &verts, &tris, &Colour { lanes: true });
+                assert!(
+                    got == want,
+                    "round {round}, {state:?}: per-fragment spans differ"
+                );
+                assert!(lanes == want, "round {round}, {state:?}: lane spans differ");
+            }
+        }
     }
 }

@@ -67,7 +67,7 @@ pub struct RenderOptions {
 
 pub use illume_shade::Kernel;
 
-/// Renders `scene` at its `[output]` size, on all cores with the specialised kernel.
+/// Renders `scene` at its `[output]` size, on all cores with the default (lane) kernel.
 ///
 /// The same as [`render_with`] with [`RenderOptions::default`].
 pub fn render(scene: &Scene) -> Frame {
@@ -87,8 +87,11 @@ pub fn render(scene: &Scene) -> Frame {
 ///     std::path::Path::new("inline.toml"),
 /// ).unwrap();
 /// let one = render_with(&scene, &RenderOptions { threads: Some(1), kernel: Kernel::General });
-/// let all = render_with(&scene, &RenderOptions::default());
+/// let all = render_with(&scene, &RenderOptions { threads: None, kernel: Kernel::Specialised });
 /// assert_eq!(one, all);
+/// // The default lane kernel differs from them only by its polynomial pow.
+/// let lanes = render_with(&scene, &RenderOptions::default());
+/// assert!(lanes.pixels.iter().zip(&one.pixels).all(|(a, b)| (0..4).all(|i| a[i].abs_diff(b[i]) <= 1)));
 /// ```
 pub fn render_with(scene: &Scene, options: &RenderOptions) -> Frame {
     match options.threads {
@@ -162,7 +165,7 @@ struct Camera {
     objects: Vec<Mat4>,
 }
 
-/// Renders `scene` into `fb` (whose size is used for the projection's aspect ratio), with the specialised kernel.
+/// Renders `scene` into `fb` (whose size is used for the projection's aspect ratio), with the default (lane) kernel.
 pub fn render_into(scene: &Scene, fb: &mut Framebuffer) {
     render_into_with(scene, fb, Kernel::default());
 }
@@ -362,4 +365,66 @@ fn draw_shadow(
     };
     let quad = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
     illume_raster::draw_tiled(fb, &clear, &quad, &[[0, 1, 2], [0, 2, 3]], &|_| Vec4::ZERO);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The lane kernel on every catalogue scene: the same bytes on 1, 2 and 3 threads, and
+    /// every channel within one 8-bit level of the general (scalar reference) kernel.
+    #[test]
+    fn lane_kernel_is_thread_independent_and_within_a_level_of_the_reference() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
+        let mut paths: Vec<_> = std::fs::read_dir(dir)
+            .expect("the catalogue")
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+            .collect();
+        paths.sort();
+        assert!(paths.len() >= 10, "catalogue found: {paths:?}");
+        let mut differing = 0usize;
+        for path in &paths {
+            let scene = illume_scene::load(path).expect("catalogue scenes are valid");
+            let general = render_with(
+                &scene,
+                &RenderOptions {
+                    threads: Some(1),
+                    kernel: Kernel::General,
+                },
+            );
+            let one = render_with(
+                &scene,
+                &RenderOptions {
+                    threads: Some(1),
+                    kernel: Kernel::Lanes,
+                },
+            );
+            for threads in [2, 3] {
+                let frame = render_with(
+                    &scene,
+                    &RenderOptions {
+                        threads: Some(threads),
+                        kernel: Kernel::Lanes,
+                    },
+                );
+                assert!(
+                    frame == one,
+                    "{}: {threads} threads differ from one",
+                    path.display()
+                );
+            }
+            for (a, b) in one.pixels.iter().zip(&general.pixels) {
+                let d = (0..4).map(|i| a[i].abs_diff(b[i])).max().unwrap_or(0);
+                assert!(
+                    d <= 1,
+                    "{}: lane kernel {a:?}, general {b:?}",
+                    path.display()
+                );
+                differing += usize::from(d > 0);
+            }
+        }
+        // Informative only: how many pixels the polynomial pow moved by one level.
+        eprintln!("{differing} pixels differ by one level from the general kernel");
+    }
 }

@@ -56,7 +56,7 @@ use std::borrow::Cow;
 use illume_material::{Face, Lighting, Specialised};
 use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
-use illume_raster::{DrawState, Framebuffer, Vertex};
+use illume_raster::{DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex};
 use rayon::prelude::*;
 
 /// Vertices per parallel task of the vertex stage.
@@ -184,14 +184,164 @@ pub fn draw(
 }
 
 /// Which implementation of the lighting equation shades vertices and pixels.
+///
+/// `General` and `Specialised` give identical pixels; `Lanes` differs from them only
+/// by its `pow` (within a quarter of an 8-bit level per channel before rounding, tested).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Kernel {
-    /// The lighting analysed once per draw ([`illume_material::Specialised`]):
-    /// constants hoisted, one monomorphised kernel per light kind. The default.
+    /// [`Kernel::Specialised`] with phong pixels lit [`illume_material::LANES`] at a time
+    /// ([`Specialised::eval_lanes`]: structure of arrays, polynomial `pow`). The default.
     #[default]
+    Lanes,
+    /// The lighting analysed once per draw ([`illume_material::Specialised`]):
+    /// constants hoisted, one monomorphised kernel per light kind, scalar per pixel.
     Specialised,
     /// The straightforward reference: [`Lighting::eval`] at every vertex or pixel.
     General,
+}
+
+const _: () = assert!(illume_raster::LANES == illume_material::LANES);
+const LANES: usize = illume_raster::LANES;
+
+/// `sum_i w_i[k] c_i` per channel and lane: [`illume_raster::Varying::combine`] of a `Vec4`, in lanes.
+#[inline(always)]
+fn combine4(v: [&Vec4; 3], w: &[[f32; LANES]; 3]) -> [[f32; LANES]; 4] {
+    let v = [v[0].to_array(), v[1].to_array(), v[2].to_array()];
+    let mut o = [[0.0; LANES]; 4];
+    for i in 0..4 {
+        for k in 0..LANES {
+            o[i][k] = v[0][i] * w[0][k] + v[1][i] * w[1][k] + v[2][i] * w[2][k];
+        }
+    }
+    o
+}
+
+/// `sum_i w_i[k] v_i` per component and lane: `Vec3` [`illume_raster::Varying::combine`], in lanes.
+#[inline(always)]
+fn combine3(v: [&Vec3; 3], w: &[[f32; LANES]; 3]) -> [[f32; LANES]; 3] {
+    let v = [v[0].to_array(), v[1].to_array(), v[2].to_array()];
+    let mut o = [[0.0; LANES]; 3];
+    for i in 0..3 {
+        for k in 0..LANES {
+            o[i][k] = v[0][i] * w[0][k] + v[1][i] * w[1][k] + v[2][i] * w[2][k];
+        }
+    }
+    o
+}
+
+/// Interpolated colours (Gouraud): the varying itself, combined in lanes (the same bits).
+struct Smooth;
+
+impl SpanShader<Vec4> for Smooth {
+    fn fragment(&self, f: &Fragment<Vec4>) -> Vec4 {
+        f.varying
+    }
+    #[inline(always)]
+    fn span(&self, s: &Span<'_, Vec4>) -> [[f32; LANES]; 4] {
+        combine4(s.varying, &s.weights)
+    }
+}
+
+/// Two-sided interpolated colours: front or back by the triangle's facing.
+struct SmoothTwoSided;
+
+impl SpanShader<(Vec4, Vec4)> for SmoothTwoSided {
+    fn fragment(&self, f: &Fragment<(Vec4, Vec4)>) -> Vec4 {
+        if f.front_facing {
+            f.varying.0
+        } else {
+            f.varying.1
+        }
+    }
+    #[inline(always)]
+    fn span(&self, s: &Span<'_, (Vec4, Vec4)>) -> [[f32; LANES]; 4] {
+        let [a, b, c] = s.varying;
+        if s.front_facing {
+            combine4([&a.0, &b.0, &c.0], &s.weights)
+        } else {
+            combine4([&a.1, &b.1, &c.1], &s.weights)
+        }
+    }
+}
+
+/// One colour per triangle (flat shading, unlit): `pick` of the provoking vertex.
+struct Constant<F>(F);
+
+impl<V: Varying, F: Fn(&V, bool) -> Vec4 + Sync> SpanShader<V> for Constant<F> {
+    fn fragment(&self, f: &Fragment<V>) -> Vec4 {
+        (self.0)(&f.provoking, f.front_facing)
+    }
+    #[inline(always)]
+    fn span(&self, s: &Span<'_, V>) -> [[f32; LANES]; 4] {
+        let c = (self.0)(s.provoking, s.front_facing).to_array();
+        [[c[0]; LANES], [c[1]; LANES], [c[2]; LANES], [c[3]; LANES]]
+    }
+}
+
+/// Phong with the lane kernel: position and normal combined in lanes, the normal
+/// renormalised as [`renormalize`] does, then [`Specialised::eval_lanes`].
+struct PhongLanes(Specialised);
+
+impl SpanShader<(Vec3, Vec3)> for PhongLanes {
+    fn fragment(&self, f: &Fragment<(Vec3, Vec3)>) -> Vec4 {
+        let (p, n) = f.varying;
+        self.0
+            .eval(p, renormalize(n), face_of(f.front_facing))
+            .color()
+    }
+    fn span(&self, s: &Span<'_, (Vec3, Vec3)>) -> [[f32; LANES]; 4] {
+        let [a, b, c] = s.varying;
+        let mut p = combine3([&a.0, &b.0, &c.0], &s.weights);
+        let mut n = combine3([&a.1, &b.1, &c.1], &s.weights);
+        // Masked-out lanes repeat a live one, so that they cannot send the group to the
+        // scalar fallback.
+        let mut live = LANES;
+        for k in (0..LANES).rev() {
+            if s.mask[k] {
+                live = k;
+            }
+        }
+        if live < LANES {
+            for k in 0..LANES {
+                if !s.mask[k] {
+                    for i in 0..3 {
+                        p[i][k] = p[i][live];
+                        n[i][k] = n[i][live];
+                    }
+                }
+            }
+        }
+        let mut len2 = [0.0f32; LANES];
+        for k in 0..LANES {
+            len2[k] = n[0][k] * n[0][k] + n[1][k] * n[1][k] + n[2][k] * n[2][k];
+        }
+        let mut ok = [false; LANES];
+        let mut all_ok = true;
+        let mut inv = [0.0f32; LANES];
+        for k in 0..LANES {
+            ok[k] = len2[k] > 0.0 && len2[k] < f32::INFINITY;
+            all_ok &= ok[k];
+            inv[k] = if ok[k] { 1.0 / len2[k].sqrt() } else { 0.0 };
+        }
+        let raw = n;
+        for c in &mut n {
+            for k in 0..LANES {
+                c[k] *= inv[k];
+            }
+        }
+        if !all_ok {
+            for k in 0..LANES {
+                if !ok[k] {
+                    let v =
+                        illume_math::normalize_or_zero(Vec3::new(raw[0][k], raw[1][k], raw[2][k]));
+                    for (i, c) in n.iter_mut().enumerate() {
+                        c[k] = v[i];
+                    }
+                }
+            }
+        }
+        self.0.eval_lanes(&p, &n, face_of(s.front_facing))
+    }
 }
 
 /// The lit colour of one point with either kernel; both give the same bits.
@@ -239,15 +389,17 @@ pub fn draw_with(
                     varying: (),
                 })
                 .collect();
-            illume_raster::draw_tiled(fb, state, &verts, tris, &|_| color);
+            let shader = Constant(|_: &(), _| color);
+            illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
             return;
         }
         Coloring::Lit(l) => l,
     };
     let two_side = lighting.model.two_side;
+    let general = lighting;
     let lighting = match kernel {
         Kernel::General => Eval::General(lighting),
-        Kernel::Specialised => Eval::Specialised(Specialised::new(lighting)),
+        Kernel::Specialised | Kernel::Lanes => Eval::Specialised(Specialised::new(lighting)),
     };
     let nm = normal_matrix(surface.modelview);
     let eye = |i: usize| -> (Vec3, Vec3) {
@@ -269,12 +421,17 @@ pub fn draw_with(
                     varying: eye(i),
                 })
                 .collect();
-            illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
-                let (p, n) = f.varying;
-                lighting
-                    .eval(p, renormalize(n), face_of(f.front_facing))
-                    .color()
-            });
+            if kernel == Kernel::Lanes {
+                let shader = PhongLanes(Specialised::new(general));
+                illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
+            } else {
+                illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
+                    let (p, n) = f.varying;
+                    lighting
+                        .eval(p, renormalize(n), face_of(f.front_facing))
+                        .color()
+                });
+            }
         }
         ShadeModel::Smooth | ShadeModel::Flat => {
             let flat = surface.shading == ShadeModel::Flat;
@@ -294,10 +451,16 @@ pub fn draw_with(
                         }
                     })
                     .collect();
-                illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
-                    let (front, back) = if flat { f.provoking } else { f.varying };
-                    if f.front_facing { front } else { back }
-                });
+                if flat {
+                    let shader = Constant(
+                        |v: &(Vec4, Vec4), front: bool| {
+                            if front { v.0 } else { v.1 }
+                        },
+                    );
+                    illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
+                } else {
+                    illume_raster::draw_tiled_spans(fb, state, &verts, tris, &SmoothTwoSided);
+                }
             } else {
                 let verts: Vec<Vertex<Vec4>> = (0..n)
                     .into_par_iter()
@@ -310,9 +473,12 @@ pub fn draw_with(
                         }
                     })
                     .collect();
-                illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
-                    if flat { f.provoking } else { f.varying }
-                });
+                if flat {
+                    let shader = Constant(|v: &Vec4, _| *v);
+                    illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
+                } else {
+                    illume_raster::draw_tiled_spans(fb, state, &verts, tris, &Smooth);
+                }
             }
         }
     }
