@@ -4,9 +4,7 @@
 use std::path::Path;
 
 use illume::math::Vec4;
-use illume::raster::{
-    CullFace, DrawState, Framebuffer, Rect, StencilFunc, StencilOp, StencilState, Vertex, draw,
-};
+use illume::raster::{DrawState, Framebuffer, Vertex, draw};
 
 /// The `scene` fuzz target's check: `Ok`, or an error located inside the text.
 fn scene(text: &str) {
@@ -104,87 +102,12 @@ fn hard_triangles() {
     );
 }
 
-/// The `raster` fuzz target, byte for byte (see `fuzz/fuzz_targets/raster.rs` for the layout).
+/// The `raster` fuzz target's own check (the same file the fuzz target compiles).
+#[path = "../../fuzz/fuzz_targets/raster_input.rs"]
+mod raster_input;
+
 fn raster_bytes(data: &[u8]) {
-    let byte = |i: usize| data.get(i).copied().unwrap_or(0);
-    let (w, h) = (u32::from(byte(0) % 64) + 1, u32::from(byte(1) % 64) + 1);
-    let flags = byte(2);
-    let funcs = [
-        StencilFunc::Never,
-        StencilFunc::Less,
-        StencilFunc::Equal,
-        StencilFunc::Lequal,
-        StencilFunc::Greater,
-        StencilFunc::Notequal,
-        StencilFunc::Gequal,
-        StencilFunc::Always,
-    ];
-    let ops = [
-        StencilOp::Keep,
-        StencilOp::Zero,
-        StencilOp::Replace,
-        StencilOp::Incr,
-        StencilOp::Decr,
-        StencilOp::Invert,
-        StencilOp::IncrWrap,
-        StencilOp::DecrWrap,
-    ];
-    let op = ops[usize::from(byte(8) % 8)];
-    let scissor = Rect::new(
-        u32::from(byte(3)),
-        u32::from(byte(4)),
-        u32::from(byte(5)),
-        u32::from(byte(6)),
-    );
-    let state = DrawState {
-        cull: [
-            CullFace::None,
-            CullFace::Back,
-            CullFace::Front,
-            CullFace::None,
-        ][usize::from(flags & 3)],
-        depth_test: flags & 4 != 0,
-        depth_write: flags & 8 != 0,
-        color_write: true,
-        blend: flags & 16 != 0,
-        stencil: (flags & 32 != 0).then(|| StencilState {
-            func: funcs[usize::from(byte(7) % 8)],
-            reference: byte(7),
-            value_mask: 0xFF,
-            fail: op,
-            depth_fail: op,
-            depth_pass: op,
-            write_mask: 0xFF,
-        }),
-        scissor: (flags & 64 != 0).then_some(scissor),
-    };
-    let triangle_count = usize::from(byte(9) % 32);
-    let vertex_bytes = data.get(10 + 3 * triangle_count..).unwrap_or(&[]);
-    let vertices: Vec<Vertex<f32>> = vertex_bytes
-        .chunks_exact(20)
-        .map(|c| {
-            let f =
-                |k: usize| f32::from_le_bytes([c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3]]);
-            Vertex {
-                clip: Vec4::new(f(0), f(1), f(2), f(3)),
-                varying: f(4),
-            }
-        })
-        .collect();
-    let modulus = vertices.len() as u32 + 2;
-    let triangles: Vec<[u32; 3]> = (0..triangle_count)
-        .map(|t| [0, 1, 2].map(|k| u32::from(byte(10 + 3 * t + k)) % modulus))
-        .collect();
-    let mut fb = Framebuffer::new(w, h);
-    let allowed = match state.scissor {
-        Some(s) => s.intersect(&fb.rect()),
-        None => fb.rect(),
-    };
-    draw(&mut fb, &state, &vertices, &triangles, |f| {
-        assert!(f.x >= allowed.x0 && f.x < allowed.x1 && f.y >= allowed.y0 && f.y < allowed.y1);
-        assert!(f.z.is_finite(), "depth {} at ({}, {})", f.z, f.x, f.y);
-        Vec4::new(f.varying, 0.5, 0.25, 0.5)
-    });
+    raster_input::check(data);
 }
 
 fn unhex(chunks: &[&str]) -> Vec<u8> {
