@@ -137,3 +137,43 @@ fn a_light_in_the_receiving_plane_casts_no_shadow() {
     // The plane x = -1 contains the light (-1, 5, 0.5): P.L = 0.
     assert_eq!(render_text(&text).pixels, render_text(BASE).pixels);
 }
+
+/// Receivers are drawn in file order (scene-format.md "Meaning", step 3), whatever order
+/// the shadows name them in. Order decides only exact depth ties, so the second receiver
+/// is the same plane as the floor (bit-identical depths): with GL_LESS the one drawn
+/// first, the floor, keeps every pixel, and the red mat never shows.
+#[test]
+fn receivers_are_drawn_in_file_order_not_shadow_order() {
+    let two_floors = BASE.replace(
+        "[[object]]\nname = \"ball\"",
+        "[[object]]\nname = \"mat\"\nmesh = { shape = \"plane\", size = 6.0, divisions = 4 }\n\
+         material = { diffuse = [0.9, 0.1, 0.1, 1.0] }\n\n[[object]]\nname = \"ball\"",
+    );
+    let shadow_on = |r: &str| {
+        format!(
+            "\n[[shadow]]\nreceiver = \"{r}\"\nlight = 0\ncolor = [0.0, 0.0, 0.2, 0.5]\ncasters = [\"ball\"]\n"
+        )
+    };
+    let differing = |x: &Frame, y: &Frame| {
+        x.pixels
+            .iter()
+            .zip(&y.pixels)
+            .filter(|(p, q)| p != q)
+            .count()
+    };
+    let a = render_text(&(two_floors.clone() + &shadow_on("floor") + &shadow_on("mat")));
+    let b = render_text(&(two_floors.clone() + &shadow_on("mat") + &shadow_on("floor")));
+    assert_eq!(
+        differing(&a, &b),
+        0,
+        "the shadows' order changed which receiver was drawn first"
+    );
+    let plain = render_text(BASE);
+    let floor_only = render_text(&(BASE.to_string() + &shadow_on("floor")));
+    assert_eq!(
+        differing(&a, &floor_only),
+        0,
+        "the floor, drawn first, owns every tied pixel"
+    );
+    assert!(differing(&a, &plain) > 200, "the floor's shadow shows");
+}

@@ -185,15 +185,15 @@ pub fn render_into_with(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
     };
     let lighting = scene_lighting(scene, &cam);
 
-    // Receivers first, each tagging its pixels (the last one drawn over a pixel owns it).
+    // Receivers first, in file order, each tagging its pixels (the last one drawn over a
+    // pixel owns it).
     let mut tags = vec![0u8; scene.objects.len()];
-    let receivers: Vec<usize> = scene.shadows.iter().map(|s| s.receiver).collect();
-    let mut seen = vec![false; scene.objects.len()];
+    let mut receiver = vec![false; scene.objects.len()];
+    for s in &scene.shadows {
+        receiver[s.receiver] = true;
+    }
     let mut next_tag = 0usize;
-    for &r in &receivers {
-        if std::mem::replace(&mut seen[r], true) {
-            continue;
-        }
+    for r in (0..scene.objects.len()).filter(|&i| receiver[i]) {
         next_tag = next_tag % MAX_TAG + 1;
         tags[r] = next_tag as u8;
         let stencil = StencilState {
@@ -212,8 +212,8 @@ pub fn render_into_with(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
         draw_shadow(fb, &cam, scene, shadow, tags[shadow.receiver]);
     }
 
-    for (i, _) in scene.objects.iter().enumerate() {
-        if !seen[i] {
+    for i in 0..scene.objects.len() {
+        if !receiver[i] {
             draw_object(fb, &cam, &lighting, scene, i, None, kernel);
         }
     }
