@@ -212,10 +212,8 @@ pub fn render_into_with(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
         draw_shadow(fb, &cam, scene, shadow, tags[shadow.receiver]);
     }
 
-    for i in 0..scene.objects.len() {
-        if !receiver[i] {
-            draw_object(fb, &cam, &lighting, scene, i, None, kernel);
-        }
+    for (i, _) in receiver.iter().enumerate().filter(|(_, r)| !**r) {
+        draw_object(fb, &cam, &lighting, scene, i, None, kernel);
     }
 }
 
