@@ -374,12 +374,11 @@ mod tests {
     #[test]
     fn lane_kernel_is_thread_independent_and_within_a_level_of_the_reference() {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
-        let mut paths: Vec<_> = std::fs::read_dir(dir)
+        let paths: Vec<_> = illume_scene::catalogue(std::path::Path::new(dir))
             .expect("the catalogue")
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+            .into_iter()
+            .map(|e| e.path)
             .collect();
-        paths.sort();
         assert!(paths.len() >= 10, "catalogue found: {paths:?}");
         let mut differing = 0usize;
         for path in &paths {

@@ -1,16 +1,15 @@
-//! Every catalogue scene gives the same bytes on 1, 2 or 3 threads and with either kernel.
+//! Every catalogue scene (`illume_scene::catalogue`: examples/ and its gallery) gives the same bytes on 1, 2 or 3 threads and with either kernel.
 
 use illume_render::{Kernel, RenderOptions, render_with};
 
 #[test]
 fn thread_count_and_kernel_do_not_change_a_pixel() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
-    let mut paths: Vec<_> = std::fs::read_dir(dir)
+    let paths: Vec<_> = illume_scene::catalogue(std::path::Path::new(dir))
         .expect("the catalogue")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .into_iter()
+        .map(|e| e.path)
         .collect();
-    paths.sort();
     assert!(paths.len() >= 10, "catalogue found: {paths:?}");
     for path in &paths {
         let scene = illume_scene::load(path).expect("catalogue scenes are valid");
