@@ -58,8 +58,28 @@ fn parse(text: &str) -> anyhow::Result<Scene> {
     illume::scene::parse(text, Path::new("bench.toml")).map_err(|e| anyhow::anyhow!("{e}"))
 }
 
+/// What `cargo xtask bench` was asked for.
+pub struct Options {
+    /// Frames timed per measurement (the median is reported).
+    pub frames: u32,
+    /// Also print the scaling tables.
+    pub scaling: bool,
+    /// Only measure the peak memory of the 4K dense frame.
+    pub memory: bool,
+    /// Only the scenes whose file name contains this.
+    pub only: Option<String>,
+    /// Time Mesa beside illume.
+    pub mesa: bool,
+}
+
 /// The `bench` task.
-pub fn run(root: &Path, frames: u32, scaling: bool, memory: bool) -> anyhow::Result<()> {
+pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
+    let &Options {
+        frames,
+        scaling,
+        memory,
+        ..
+    } = opts;
     let dir = root.join("benches/scenes");
     if memory {
         let mut scene = crate::render::load_scene(&dir.join("dense.toml"), Some(3840), Some(2160))?;
@@ -84,6 +104,12 @@ pub fn run(root: &Path, frames: u32, scaling: bool, memory: bool) -> anyhow::Res
         .with_context(|| format!("reading {}", dir.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .filter(|p| {
+            opts.only.as_deref().is_none_or(|f| {
+                p.file_name()
+                    .is_some_and(|n| n.to_string_lossy().contains(f))
+            })
+        })
         .collect();
     paths.sort();
     println!(
@@ -109,7 +135,11 @@ pub fn run(root: &Path, frames: u32, scaling: bool, memory: bool) -> anyhow::Res
             },
             frames,
         );
-        let mesa = crate::mesa::time_scene(&scene, frames)?;
+        let mesa = if opts.mesa {
+            crate::mesa::time_scene(&scene, frames)?
+        } else {
+            f64::NAN
+        };
         println!(
             "| {name} | {}x{} | {} | {fast:.1} | {general:.1} | {mesa:.1} | {:.1}x |",
             scene.output.width,

@@ -84,6 +84,12 @@ enum Task {
         /// Only measure the peak memory of the dense scene at 3840x2160.
         #[arg(long)]
         memory: bool,
+        /// Only the bench scenes whose file name contains this.
+        #[arg(long)]
+        only: Option<String>,
+        /// Time illume alone (no Mesa column; for profiling illume).
+        #[arg(long)]
+        no_mesa: bool,
     },
     /// Regenerate the reference images in tests/reference/ through Mesa.
     Bless {
@@ -170,7 +176,18 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             frames,
             scaling,
             memory,
-        } => bench::run(&workspace_root(), frames, scaling, memory),
+            only,
+            no_mesa,
+        } => bench::run(
+            &workspace_root(),
+            &bench::Options {
+                frames,
+                scaling,
+                memory,
+                only,
+                mesa: !no_mesa,
+            },
+        ),
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
         Task::Test { quick } => test::run(quick),
         Task::Mesa {

@@ -1,9 +1,10 @@
-//! The lighting equation per vertex or pixel: the general `Lighting::eval` against the specialised kernel.
+//! The lighting equation per vertex or pixel: the general `Lighting::eval` against the specialised
+//! kernel, point by point, and the lane kernel `Specialised::eval_lanes`, 8 points per call.
 #![allow(missing_docs)]
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use illume_light::Light;
-use illume_material::{Face, LightModel, Lighting, Material, Specialised};
+use illume_material::{Face, LANES, LightModel, Lighting, Material, Specialised};
 use illume_math::{Mat4, Vec3, Vec4};
 
 fn lighting(lights: usize, spot: bool) -> Lighting {
@@ -43,8 +44,28 @@ fn points() -> Vec<(Vec3, Vec3)> {
         .collect()
 }
 
+/// The points in groups of [`LANES`], structure of arrays (position, normal).
+type Group = ([[f32; LANES]; 3], [[f32; LANES]; 3]);
+
+fn groups(pts: &[(Vec3, Vec3)]) -> Vec<Group> {
+    pts.chunks_exact(LANES)
+        .map(|c| {
+            let mut p = [[0.0; LANES]; 3];
+            let mut n = [[0.0; LANES]; 3];
+            for (k, (pk, nk)) in c.iter().enumerate() {
+                for i in 0..3 {
+                    p[i][k] = pk[i];
+                    n[i][k] = nk[i];
+                }
+            }
+            (p, n)
+        })
+        .collect()
+}
+
 fn bench(c: &mut Criterion) {
     let pts = points();
+    let grouped = groups(&pts);
     let mut group = c.benchmark_group("lighting 1024 points");
     for (name, n, spot) in [
         ("1 light", 1, false),
@@ -66,6 +87,18 @@ fn bench(c: &mut Criterion) {
                 pts.iter()
                     .map(|&(p, n)| fast.eval(p, n, Face::Front).color())
                     .sum::<Vec4>()
+            });
+        });
+        group.bench_with_input(BenchmarkId::new("lanes", name), &grouped, |b, groups| {
+            b.iter(|| {
+                let mut acc = [0.0f32; LANES];
+                for (p, n) in groups {
+                    let c = fast.eval_lanes(p, n, Face::Front);
+                    for k in 0..LANES {
+                        acc[k] += c[0][k] + c[1][k] + c[2][k] + c[3][k];
+                    }
+                }
+                acc
             });
         });
     }

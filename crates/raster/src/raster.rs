@@ -4,6 +4,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use illume_math::Vec4;
+use wide::{f32x8, i32x8, u32x8};
 
 use crate::framebuffer::{Rect, Target, depth24, rgba8};
 use crate::{CullFace, DrawState, Framebuffer, Varying, blend_src_alpha};
@@ -383,10 +384,25 @@ fn setup_one<V: Varying>(
         let (dx, dy) = (x as f32 + 0.5 - ox, y as f32 + 0.5 - oy);
         (p[0] + p[2] * dy) + p[1] * dx
     };
-    let finite = corners.iter().all(|&(x, y)| {
-        eval(&planes.z, x, y).is_finite() && planes.q.iter().all(|q| eval(q, x, y).is_finite())
-    });
-    if !finite {
+    // Fast path: when `|c| + |a| max|dx| + |b| max|dy|` is far below f32::MAX for every
+    // plane, no evaluation in the box can overflow (nor is any coefficient NaN, which
+    // fails the comparison), so the exact corner test below cannot fail.
+    let (mdx, mdy) = (
+        (bounds.x0 as f32 + 0.5 - ox)
+            .abs()
+            .max((bounds.x1 as f32 + 0.5 - ox).abs()),
+        (bounds.y0 as f32 + 0.5 - oy)
+            .abs()
+            .max((bounds.y1 as f32 + 0.5 - oy).abs()),
+    );
+    let small = |p: &[f32; 3]| p[0].abs() + p[1].abs() * mdx + p[2].abs() * mdy < 1.0e37;
+    let surely_finite =
+        small(&planes.z) && small(&planes.q[0]) && small(&planes.q[1]) && small(&planes.q[2]);
+    if !surely_finite
+        && !corners.iter().all(|&(x, y)| {
+            eval(&planes.z, x, y).is_finite() && planes.q.iter().all(|q| eval(q, x, y).is_finite())
+        })
+    {
         return None;
     }
     Some(SetupTriangle {
@@ -794,7 +810,54 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
     for y in r.y0..r.y1 {
         let base = (y - target.y0) as usize * width;
         let rp = RowPlanes::new(tri, y);
-        if cols <= SPAN_MIN_WIDTH {
+        if S::SPANS && cols <= SPAN_MIN_WIDTH {
+            // Narrow boxes with a span shader: the row's coverage as one lane mask (the
+            // edge values stepped in i32 lanes when they fit, else pixel by pixel), then
+            // one lane group, like a span's.
+            if let Some(cover) = cover_lanes(&row, &step_x, cols) {
+                if cover != 0 {
+                    let lanes = rp.lanes(tri, r.x0);
+                    span_group::<FAST, V, S>(
+                        target,
+                        base,
+                        r.x0,
+                        y,
+                        cols as usize,
+                        cover,
+                        &lanes,
+                        tri,
+                        state,
+                        shader,
+                    );
+                }
+            } else {
+                let mut e = row;
+                let mut cover = 0u32;
+                for k in 0..cols {
+                    if (e[0] | e[1] | e[2]) >= 0 {
+                        cover |= 1 << k;
+                    }
+                    for i in 0..3 {
+                        e[i] += step_x[i];
+                    }
+                }
+                if cover != 0 {
+                    let lanes = rp.lanes(tri, r.x0);
+                    span_group::<FAST, V, S>(
+                        target,
+                        base,
+                        r.x0,
+                        y,
+                        cols as usize,
+                        cover,
+                        &lanes,
+                        tri,
+                        state,
+                        shader,
+                    );
+                }
+            }
+        } else if cols <= SPAN_MIN_WIDTH {
             // Narrow boxes: testing each pixel is cheaper than three divisions.
             let mut e = row;
             for x in r.x0..r.x1 {
@@ -828,32 +891,29 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
             while S::SPANS && x < xb {
                 let n = ((xb - x) as usize).min(LANES);
                 let lanes = rp.lanes(tri, x);
-                span_group::<FAST, V, S>(target, base, x, y, n, &lanes, tri, state, shader);
+                let cover = (1u32 << n) - 1;
+                span_group::<FAST, V, S>(target, base, x, y, n, cover, &lanes, tri, state, shader);
                 x += n as u32;
             }
             while !S::SPANS && x < xb {
                 let n = ((xb - x) as usize).min(LANES);
                 let lanes = rp.lanes(tri, x);
+                let (z, depth, inv) = (
+                    lanes.z.to_array(),
+                    lanes.depth.to_array(),
+                    lanes.inv.to_array(),
+                );
+                let qs = lanes.q.map(f32x8::to_array);
                 for k in 0..n {
                     let xk = x + k as u32;
                     let idx = base + xk as usize;
-                    if FAST && lanes.depth[k] >= target.depth[idx] {
+                    if FAST && depth[k] >= target.depth[idx] {
                         // Occluded: skip before gathering the lanes.
                         continue;
                     }
-                    let q = [lanes.q[0][k], lanes.q[1][k], lanes.q[2][k]];
+                    let q = [qs[0][k], qs[1][k], qs[2][k]];
                     fragment::<FAST, _, _>(
-                        target,
-                        idx,
-                        xk,
-                        y,
-                        lanes.z[k],
-                        lanes.depth[k],
-                        q,
-                        lanes.inv[k],
-                        tri,
-                        state,
-                        shader,
+                        target, idx, xk, y, z[k], depth[k], q, inv[k], tri, state, shader,
                     );
                 }
                 x += n as u32;
@@ -875,12 +935,12 @@ struct RowPlanes {
     q: [f32; 3],
 }
 
-/// z, `q_i` and `1 / sum q` for [`LANES`] consecutive pixels.
+/// z, `q_i` and `1 / sum q` for [`LANES`] consecutive pixels, in SIMD registers.
 struct Lanes {
-    z: [f32; LANES],
-    depth: [u32; LANES],
-    q: [[f32; LANES]; 3],
-    inv: [f32; LANES],
+    z: f32x8,
+    depth: u32x8,
+    q: [f32x8; 3],
+    inv: f32x8,
 }
 
 impl RowPlanes {
@@ -911,18 +971,79 @@ impl RowPlanes {
         (self.z + p.z[1] * dx, q, 1.0 / (q[0] + q[1] + q[2]))
     }
 
-    /// [`Self::at`] for the pixels `x..x + LANES`, written lane-wise so that it vectorises.
+    /// [`Self::at`] for the pixels `x..x + LANES`, the same arithmetic in [`f32x8`] lanes.
     #[inline(always)]
     fn lanes<V>(&self, tri: &SetupTriangle<V>, x: u32) -> Lanes {
         let p = &tri.planes;
-        let dx: [f32; LANES] = core::array::from_fn(|k| ((x + k as u32) as f32 + 0.5) - tri.ox);
-        let z = core::array::from_fn(|k| self.z + p.z[1] * dx[k]);
-        let q: [[f32; LANES]; 3] =
-            core::array::from_fn(|i| core::array::from_fn(|k| self.q[i] + p.q[i][1] * dx[k]));
-        let inv = core::array::from_fn(|k| 1.0 / (q[0][k] + q[1][k] + q[2][k]));
-        let depth = core::array::from_fn(|k| depth24(z[k]));
-        Lanes { z, depth, q, inv }
+        // x + k is exact in f32 (x < 2^24), as in `at`.
+        let dx = (f32x8::splat(x as f32) + STEPS + f32x8::splat(0.5)) - f32x8::splat(tri.ox);
+        let z = f32x8::splat(self.z) + f32x8::splat(p.z[1]) * dx;
+        let q = [
+            f32x8::splat(self.q[0]) + f32x8::splat(p.q[0][1]) * dx,
+            f32x8::splat(self.q[1]) + f32x8::splat(p.q[1][1]) * dx,
+            f32x8::splat(self.q[2]) + f32x8::splat(p.q[2][1]) * dx,
+        ];
+        let inv = f32x8::ONE / (q[0] + q[1] + q[2]);
+        Lanes {
+            z,
+            depth: depth24_lanes(z),
+            q,
+            inv,
+        }
     }
+}
+
+/// Bit `k` (`k < cols <= LANES`) set where all three edge values `e_i + k step_i` are `>= 0`,
+/// computed in i32 lanes; `None` when some value might not fit in an i32 (the caller then
+/// tests pixel by pixel, in i64).
+#[inline(always)]
+fn cover_lanes(e: &[i64; 3], step: &[i64; 3], cols: i64) -> Option<u32> {
+    const LIMIT: i64 = 1 << 30;
+    let mut acc = i32x8::ZERO;
+    let k = i32x8::new([0, 1, 2, 3, 4, 5, 6, 7]);
+    for i in 0..3 {
+        // |e| < 2^30 and |8 step| < 2^30: every e + k step (k < 8) is below 2^31.
+        if e[i].abs() >= LIMIT || step[i].abs() >= LIMIT / LANES as i64 {
+            return None;
+        }
+        acc |= i32x8::splat(e[i] as i32) + k * i32x8::splat(step[i] as i32);
+    }
+    // A lane is inside when the OR of its values is non-negative (no sign bit).
+    let inside = acc.simd_gt(i32x8::splat(-1)).to_bitmask();
+    Some(inside & ((1u32 << cols) - 1))
+}
+
+/// Bit `k` of `bits` as lane `k` (bits at and above [`LANES`] are ignored).
+///
+/// Spread in one `u64` (bit `k` moved to bit `8 k` by the multiply, then masked), so the
+/// eight bytes are written at once rather than bool by bool.
+#[inline(always)]
+fn bool_lanes(bits: u32) -> [bool; LANES] {
+    const SPREAD: u64 = 0x0002_0408_1020_4081;
+    let bytes = ((u64::from(bits & 0x7f) * SPREAD) & 0x0101_0101_0101_0101)
+        | (u64::from(bits & 0x80) << 49);
+    bytes.to_le_bytes().map(|b| b != 0)
+}
+
+/// `0, 1, ..., LANES - 1`: the column offsets of a lane group.
+const STEPS: f32x8 = f32x8::new([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
+
+/// [`depth24`] in lanes: the same clamp (NaN to 0), product and round-half-even.
+#[inline(always)]
+fn depth24_lanes(z: f32x8) -> u32x8 {
+    let c = clamp_unit_lanes(z) * f32x8::splat(16_777_215.0);
+    // `round_half_even_unit`: below 2^23 the magic sum rounds; above, c is an integer.
+    let magic = f32x8::splat(8_388_608.0);
+    let r = c.simd_lt(magic).select((c + magic) - magic, c);
+    // 0 <= r <= 2^24 - 1 is an integer: the conversion is exact.
+    r.trunc_int().cast_unsigned()
+}
+
+/// `clamp(v, 0, 1)` in lanes with NaN to 0 (as `clamp_unit`: comparisons with NaN are false).
+#[inline(always)]
+fn clamp_unit_lanes(v: f32x8) -> f32x8 {
+    let v = v.simd_gt(f32x8::ZERO).select(v, f32x8::ZERO);
+    v.simd_lt(f32x8::ONE).select(v, f32x8::ONE)
 }
 
 /// Bounding boxes at most this wide are scanned pixel by pixel; wider ones span by span.
@@ -1116,27 +1237,22 @@ fn store<const FAST: bool>(target: &mut Target<'_>, idx: usize, src: [u8; 4], st
 }
 
 /// [`rgba8`] of [`LANES`] colours given channel by channel (the same bytes, computed per channel in lanes).
+///
+/// Each channel's byte is the low byte of `clamp(v) 255 + 2^23` (see [`rgba8`]); the four
+/// bytes of a lane are assembled with shifts into a `u32` (little-endian `[r, g, b, a]`).
 #[inline(always)]
-fn rgba8_lanes(c: &[[f32; LANES]; 4]) -> [[u8; 4]; LANES] {
-    const MAGIC: f32 = 8_388_608.0; // 2^23, as in `rgba8`
-    let mut u = [[0u8; LANES]; 4];
-    for i in 0..4 {
-        for k in 0..LANES {
-            let v = c[i][k];
-            let v = if v > 0.0 { v } else { 0.0 };
-            let v = if v < 1.0 { v } else { 1.0 };
-            u[i][k] = (v * 255.0 + MAGIC).to_bits() as u8;
-        }
-    }
-    let mut px = [[0u8; 4]; LANES];
-    for k in 0..LANES {
-        px[k] = [u[0][k], u[1][k], u[2][k], u[3][k]];
-    }
-    px
+fn rgba8_lanes(c: &[[f32; LANES]; 4]) -> u32x8 {
+    let magic = f32x8::splat(8_388_608.0); // 2^23, as in `rgba8`
+    let byte = |i: usize| {
+        let v = clamp_unit_lanes(f32x8::new(c[i]));
+        (v * f32x8::splat(255.0) + magic).to_bits() & u32x8::splat(0xff)
+    };
+    byte(0) | (byte(1) << 8) | (byte(2) << 16) | (byte(3) << 24)
 }
 
-/// One group of `n <= LANES` covered pixels from `(x, y)` on: per-pixel tests in order,
-/// then one [`Shade::span`] call for those that passed, then their colour writes.
+/// One group of the pixels `x + k` (`k < n <= LANES`, bit `k` of `cover` set) of row `y`:
+/// per-pixel tests in order, then one [`Shade::span`] call for those that passed, then
+/// their colour writes.
 ///
 /// The same framebuffer as [`fragment`] pixel by pixel, because the shader sees
 /// neither the framebuffer nor the other pixels.
@@ -1148,59 +1264,67 @@ fn span_group<const FAST: bool, V: Varying, S: Shade<V>>(
     x: u32,
     y: u32,
     n: usize,
+    cover: u32,
     lanes: &Lanes,
     tri: &SetupTriangle<V>,
     state: &DrawState,
     shader: &mut S,
 ) {
-    let mut mask = [false; LANES];
-    let mut any = false;
     let start = base + x as usize;
-    if FAST && n == LANES {
-        // A full group in the common state: the depth test and write branch-free.
-        let dst = &mut target.depth[start..start + LANES];
-        for k in 0..LANES {
-            let pass = lanes.depth[k] < dst[k];
-            mask[k] = pass;
-            dst[k] = if pass { lanes.depth[k] } else { dst[k] };
-        }
-        for &m in &mask {
-            any |= m;
-        }
+    let mut mask = [false; LANES];
+    // Bit k: lane k passed its tests.
+    let mut live = 0u32;
+    // In the common state, when the row has LANES pixels from x on: the depth test and
+    // write branch-free in lanes. `pass` is the all-ones mask of the lanes that passed.
+    let simd = FAST && x as usize + LANES <= target.width as usize;
+    let mut pass = i32x8::ZERO;
+    if simd {
+        // Depths are below 2^24, so the signed comparison is the unsigned one.
+        let dst: &mut [u32; LANES] = (&mut target.depth[start..start + LANES])
+            .try_into()
+            .expect("LANES pixels left in the row");
+        let new = lanes.depth.cast_signed();
+        let old = u32x8::new(*dst).cast_signed();
+        let bit = i32x8::new([1, 2, 4, 8, 16, 32, 64, 128]);
+        let covered = (i32x8::splat(cover as i32) & bit).simd_eq(bit);
+        pass = new.simd_lt(old) & covered;
+        *dst = pass.select(new, old).cast_unsigned().to_array();
+        live = pass.to_bitmask();
+        mask = bool_lanes(live);
     } else {
+        let depth = lanes.depth.to_array();
         for (k, m) in mask.iter_mut().enumerate().take(n) {
-            *m = tests::<FAST>(target, start + k, lanes.depth[k], state);
-            any |= *m;
-        }
-    }
-    if !any {
-        return;
-    }
-    let mut w = [[0.0f32; LANES]; 3];
-    let mut perspective = true;
-    for k in 0..LANES {
-        perspective &= lanes.inv[k] > 0.0 && lanes.inv[k] < f32::INFINITY;
-    }
-    if perspective {
-        for i in 0..3 {
-            for k in 0..LANES {
-                w[i][k] = lanes.q[i][k] * lanes.inv[k];
+            if cover & (1 << k) != 0 {
+                *m = tests::<FAST>(target, start + k, depth[k], state);
+                live |= u32::from(*m) << k;
             }
         }
+    }
+    if live == 0 {
+        return;
+    }
+    // Only the lanes that passed need their weights (the others are never written), so
+    // outside-the-triangle lanes of a narrow group, whose `sum q` may be negative or zero,
+    // don't send the group to the per-lane fallback.
+    let finite = lanes.inv.simd_gt(f32x8::ZERO) & lanes.inv.simd_lt(f32x8::splat(f32::INFINITY));
+    let w = if finite.to_bitmask() & live == live {
+        lanes.q.map(|q| (q * lanes.inv).to_array())
     } else {
+        let (inv, qs) = (lanes.inv.to_array(), lanes.q.map(f32x8::to_array));
+        let mut w = [[0.0f32; LANES]; 3];
         for k in 0..LANES {
-            let q = [lanes.q[0][k], lanes.q[1][k], lanes.q[2][k]];
-            let wk = weights(q, lanes.inv[k], tri);
+            let wk = weights([qs[0][k], qs[1][k], qs[2][k]], inv[k], tri);
             w[0][k] = wk[0];
             w[1][k] = wk[1];
             w[2][k] = wk[2];
         }
-    }
+        w
+    };
     let span = Span {
         x,
         y,
         mask,
-        z: lanes.z,
+        z: lanes.z.to_array(),
         weights: w,
         varying: [&tri.varying[0], &tri.varying[1], &tri.varying[2]],
         provoking: &tri.provoking,
@@ -1208,15 +1332,20 @@ fn span_group<const FAST: bool, V: Varying, S: Shade<V>>(
     };
     let c = shader.span(&span);
     let px = rgba8_lanes(&c);
-    if FAST && n == LANES {
-        let dst = &mut target.color[start..start + LANES];
+    if simd {
+        let dst: &mut [[u8; 4]; LANES] = (&mut target.color[start..start + LANES])
+            .try_into()
+            .expect("a full lane group");
+        let old = u32x8::new(dst.map(u32::from_le_bytes));
+        let out = pass.cast_unsigned().select(px, old).to_array();
         for k in 0..LANES {
-            dst[k] = if mask[k] { px[k] } else { dst[k] };
+            dst[k] = out[k].to_le_bytes();
         }
     } else {
+        let px = px.to_array();
         for k in 0..n {
             if mask[k] {
-                store::<FAST>(target, start + k, px[k], state);
+                store::<FAST>(target, start + k, px[k].to_le_bytes(), state);
             }
         }
     }
@@ -1262,4 +1391,69 @@ pub fn draw<V: Varying>(
     setup_each(w, h, state.cull, vertices, triangles, |t| {
         rasterize(&mut target, rect, &t, state, &mut shader);
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bool_lanes_is_bit_k_of_every_byte() {
+        for bits in 0..=u32::from(u8::MAX) {
+            let want: [bool; LANES] = core::array::from_fn(|k| bits & (1 << k) != 0);
+            assert_eq!(bool_lanes(bits), want, "{bits:#010b}");
+        }
+    }
+
+    #[test]
+    fn depth24_lanes_is_depth24() {
+        let mut v = [0.0f32, 1.0, 0.5, -0.0, f32::NAN, 2.0, -1.0, 1.0e-8];
+        let mut seed = 0x9e37_79b9u32;
+        for round in 0..20_000 {
+            if round > 0 {
+                for x in &mut v {
+                    seed ^= seed << 13;
+                    seed ^= seed >> 17;
+                    seed ^= seed << 5;
+                    // Near 0 and 1 half the time, anywhere in [-0.25, 1.25] otherwise.
+                    let u = (seed >> 8) as f32 / (1u32 << 24) as f32;
+                    *x = match seed % 3 {
+                        0 => u * 1.5 - 0.25,
+                        1 => 1.0 - u * 1e-6,
+                        _ => u * 1e-6,
+                    };
+                }
+            }
+            let got = depth24_lanes(f32x8::new(v)).to_array();
+            for k in 0..LANES {
+                assert_eq!(got[k], depth24(v[k]), "z = {:e}", v[k]);
+            }
+        }
+    }
+
+    #[test]
+    fn rgba8_lanes_is_rgba8() {
+        let specials = [0.0f32, 1.0, 0.5, -0.0, f32::NAN, 2.0, -1.0, 127.5 / 255.0];
+        let mut seed = 0x2545_f491u32;
+        for round in 0..5_000 {
+            let mut c = [[0.0f32; LANES]; 4];
+            for ch in &mut c {
+                for (k, x) in ch.iter_mut().enumerate() {
+                    seed ^= seed << 13;
+                    seed ^= seed >> 17;
+                    seed ^= seed << 5;
+                    *x = if round == 0 {
+                        specials[k]
+                    } else {
+                        (seed >> 8) as f32 / (1u32 << 24) as f32 * 1.2 - 0.1
+                    };
+                }
+            }
+            let got = rgba8_lanes(&c).to_array();
+            for k in 0..LANES {
+                let want = rgba8(Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]));
+                assert_eq!(got[k].to_le_bytes(), want);
+            }
+        }
+    }
 }

@@ -120,14 +120,17 @@ fn draw_bins<V, R>(
     let nbands = h.div_ceil(TILE_ROWS) as usize;
     let mut bins: Vec<Vec<u32>> = vec![Vec::new(); nbands];
     for batch in triangles.chunks(BATCH) {
-        let setups: Vec<SetupTriangle<V>> = batch
+        // Set up chunk by chunk, then listed in draw order by reference (a set-up
+        // triangle is a few hundred bytes: it is written once, never copied).
+        let chunks: Vec<Vec<SetupTriangle<V>>> = batch
             .par_chunks(SETUP_CHUNK)
-            .flat_map_iter(|chunk| {
+            .map(|chunk| {
                 let mut out = Vec::with_capacity(chunk.len());
                 table.setup_triangles(state.cull, vertices, chunk, |t| out.push(t));
                 out
             })
             .collect();
+        let setups: Vec<&SetupTriangle<V>> = chunks.iter().flatten().collect();
         for bin in &mut bins {
             bin.clear();
         }
@@ -146,7 +149,7 @@ fn draw_bins<V, R>(
             .with_max_len(1)
             .for_each(|(mut band, bin)| {
                 for &i in bin {
-                    raster(&mut band, rect, &setups[i as usize]);
+                    raster(&mut band, rect, setups[i as usize]);
                 }
             });
     }

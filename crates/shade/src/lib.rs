@@ -58,6 +58,7 @@ use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::{DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex};
 use rayon::prelude::*;
+use wide::{f32x8, u32x8};
 
 /// Vertices per parallel task of the vertex stage.
 const VERTEX_CHUNK: usize = 2048;
@@ -203,30 +204,31 @@ pub enum Kernel {
 const _: () = assert!(illume_raster::LANES == illume_material::LANES);
 const LANES: usize = illume_raster::LANES;
 
+/// `(w0 v0 + w1 v1) + w2 v2` of one component in lanes: [`illume_raster::Varying::combine`]'s order.
+#[inline(always)]
+fn combine_lanes(v: [f32; 3], w: &[f32x8; 3]) -> [f32; LANES] {
+    (f32x8::splat(v[0]) * w[0] + f32x8::splat(v[1]) * w[1] + f32x8::splat(v[2]) * w[2]).to_array()
+}
+
+/// The span's weights in SIMD registers.
+#[inline(always)]
+fn weights(w: &[[f32; LANES]; 3]) -> [f32x8; 3] {
+    [f32x8::new(w[0]), f32x8::new(w[1]), f32x8::new(w[2])]
+}
+
 /// `sum_i w_i[k] c_i` per channel and lane: [`illume_raster::Varying::combine`] of a `Vec4`, in lanes.
 #[inline(always)]
 fn combine4(v: [&Vec4; 3], w: &[[f32; LANES]; 3]) -> [[f32; LANES]; 4] {
-    let v = [v[0].to_array(), v[1].to_array(), v[2].to_array()];
-    let mut o = [[0.0; LANES]; 4];
-    for i in 0..4 {
-        for k in 0..LANES {
-            o[i][k] = v[0][i] * w[0][k] + v[1][i] * w[1][k] + v[2][i] * w[2][k];
-        }
-    }
-    o
+    let w = weights(w);
+    let c = |i: usize| combine_lanes([v[0][i], v[1][i], v[2][i]], &w);
+    [c(0), c(1), c(2), c(3)]
 }
 
 /// `sum_i w_i[k] v_i` per component and lane: `Vec3` [`illume_raster::Varying::combine`], in lanes.
 #[inline(always)]
-fn combine3(v: [&Vec3; 3], w: &[[f32; LANES]; 3]) -> [[f32; LANES]; 3] {
-    let v = [v[0].to_array(), v[1].to_array(), v[2].to_array()];
-    let mut o = [[0.0; LANES]; 3];
-    for i in 0..3 {
-        for k in 0..LANES {
-            o[i][k] = v[0][i] * w[0][k] + v[1][i] * w[1][k] + v[2][i] * w[2][k];
-        }
-    }
-    o
+fn combine3(v: [&Vec3; 3], w: &[f32x8; 3]) -> [f32x8; 3] {
+    let c = |i: usize| f32x8::new(combine_lanes([v[0][i], v[1][i], v[2][i]], w));
+    [c(0), c(1), c(2)]
 }
 
 /// Interpolated colours (Gouraud): the varying itself, combined in lanes (the same bits).
@@ -291,47 +293,30 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes {
     }
     fn span(&self, s: &Span<'_, (Vec3, Vec3)>) -> [[f32; LANES]; 4] {
         let [a, b, c] = s.varying;
-        let mut p = combine3([&a.0, &b.0, &c.0], &s.weights);
-        let mut n = combine3([&a.1, &b.1, &c.1], &s.weights);
+        let w = weights(&s.weights);
+        let mut p = combine3([&a.0, &b.0, &c.0], &w);
+        let mut n = combine3([&a.1, &b.1, &c.1], &w);
         // Masked-out lanes repeat a live one, so that they cannot send the group to the
         // scalar fallback.
-        let mut live = LANES;
-        for k in (0..LANES).rev() {
-            if s.mask[k] {
-                live = k;
+        if let Some(live) = s.mask.iter().position(|&m| m)
+            && !s.mask.iter().all(|&m| m)
+        {
+            let keep = u32x8::new(s.mask.map(|m| if m { !0 } else { 0 }));
+            for v in p.iter_mut().chain(n.iter_mut()) {
+                *v = keep.select(*v, f32x8::splat(v.to_array()[live]));
             }
         }
-        if live < LANES {
+        // `renormalize` in lanes: n (1 / sqrt(n.n)), or `normalize_or_zero` where n.n is not
+        // positive and finite.
+        let len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+        let ok = len2.simd_gt(f32x8::ZERO) & len2.simd_lt(f32x8::splat(f32::INFINITY));
+        let inv = ok.select(f32x8::ONE / len2.sqrt(), f32x8::ZERO);
+        let raw = n.map(f32x8::to_array);
+        let mut n = n.map(|c| (c * inv).to_array());
+        if !ok.all() {
+            let ok = ok.to_bitmask();
             for k in 0..LANES {
-                if !s.mask[k] {
-                    for i in 0..3 {
-                        p[i][k] = p[i][live];
-                        n[i][k] = n[i][live];
-                    }
-                }
-            }
-        }
-        let mut len2 = [0.0f32; LANES];
-        for k in 0..LANES {
-            len2[k] = n[0][k] * n[0][k] + n[1][k] * n[1][k] + n[2][k] * n[2][k];
-        }
-        let mut ok = [false; LANES];
-        let mut all_ok = true;
-        let mut inv = [0.0f32; LANES];
-        for k in 0..LANES {
-            ok[k] = len2[k] > 0.0 && len2[k] < f32::INFINITY;
-            all_ok &= ok[k];
-            inv[k] = if ok[k] { 1.0 / len2[k].sqrt() } else { 0.0 };
-        }
-        let raw = n;
-        for c in &mut n {
-            for k in 0..LANES {
-                c[k] *= inv[k];
-            }
-        }
-        if !all_ok {
-            for k in 0..LANES {
-                if !ok[k] {
+                if ok & (1 << k) == 0 {
                     let v =
                         illume_math::normalize_or_zero(Vec3::new(raw[0][k], raw[1][k], raw[2][k]));
                     for (i, c) in n.iter_mut().enumerate() {
@@ -340,8 +325,38 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes {
                 }
             }
         }
+        let p = p.map(f32x8::to_array);
         self.0.eval_lanes(&p, &n, face_of(s.front_facing))
     }
+}
+
+/// The colours [`Specialised::eval_lanes`] gives the points `eyes` (eye position, normal)
+/// for `face`, [`LANES`] at a time, chunks over rayon's threads.
+///
+/// A last, partial group repeats its first point in the unused lanes (a real point, so
+/// the group is not sent to the scalar fallback by padding).
+fn lit_lanes(fast: &Specialised, eyes: &[(Vec3, Vec3)], face: Face) -> Vec<Vec4> {
+    let mut out = vec![Vec4::ZERO; eyes.len()];
+    out.par_chunks_mut(VERTEX_CHUNK)
+        .zip(eyes.par_chunks(VERTEX_CHUNK))
+        .for_each(|(out, eyes)| {
+            for (out, group) in out.chunks_mut(LANES).zip(eyes.chunks(LANES)) {
+                let mut p = [[0.0f32; LANES]; 3];
+                let mut n = [[0.0f32; LANES]; 3];
+                for k in 0..LANES {
+                    let (pk, nk) = group.get(k).unwrap_or(&group[0]);
+                    for i in 0..3 {
+                        p[i][k] = pk[i];
+                        n[i][k] = nk[i];
+                    }
+                }
+                let c = fast.eval_lanes(&p, &n, face);
+                for (k, o) in out.iter_mut().enumerate() {
+                    *o = Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]);
+                }
+            }
+        });
+    out
 }
 
 /// The lit colour of one point with either kernel; both give the same bits.
@@ -439,6 +454,51 @@ pub fn draw_with(
                 let c = lighting.eval(p, n, face);
                 c.primary + c.secondary
             };
+            if kernel == Kernel::Lanes && !general.model.separate_specular {
+                // Vertices lit LANES at a time. Without separate specular the secondary
+                // colour is 0, so `clamp(primary) + clamp(secondary)` is the lane kernel's
+                // clamped colour.
+                let fast = Specialised::new(general);
+                let eyes: Vec<(Vec3, Vec3)> = (0..n)
+                    .into_par_iter()
+                    .with_min_len(VERTEX_CHUNK)
+                    .map(eye)
+                    .collect();
+                let front = lit_lanes(&fast, &eyes, Face::Front);
+                if two_side {
+                    let back = lit_lanes(&fast, &eyes, Face::Back);
+                    let verts: Vec<Vertex<(Vec4, Vec4)>> = (0..n)
+                        .map(|i| Vertex {
+                            clip: clip[i],
+                            varying: (front[i], back[i]),
+                        })
+                        .collect();
+                    if flat {
+                        let shader = Constant(
+                            |v: &(Vec4, Vec4), front: bool| {
+                                if front { v.0 } else { v.1 }
+                            },
+                        );
+                        illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
+                    } else {
+                        illume_raster::draw_tiled_spans(fb, state, &verts, tris, &SmoothTwoSided);
+                    }
+                } else {
+                    let verts: Vec<Vertex<Vec4>> = (0..n)
+                        .map(|i| Vertex {
+                            clip: clip[i],
+                            varying: front[i],
+                        })
+                        .collect();
+                    if flat {
+                        let shader = Constant(|v: &Vec4, _| *v);
+                        illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
+                    } else {
+                        illume_raster::draw_tiled_spans(fb, state, &verts, tris, &Smooth);
+                    }
+                }
+                return;
+            }
             if two_side {
                 let verts: Vec<Vertex<(Vec4, Vec4)>> = (0..n)
                     .into_par_iter()

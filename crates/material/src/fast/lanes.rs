@@ -1,37 +1,34 @@
 //! [`Specialised`] over [`LANES`] points at once, in structure-of-arrays form.
 //!
-//! The lane kernel runs the specialised plan on `[f32; LANES]` arrays, one
-//! array per vector component, written as plain loops over the lanes so that
-//! they compile to SIMD instructions (SSE2 on the x86-64 baseline, two
-//! registers per array) without `unsafe` or a SIMD crate. Per light, the
-//! light's kind is branched on once per group, not per lane.
+//! The lane kernel runs the specialised plan on [`wide::f32x8`] vectors, one
+//! vector per vector component of the eight points: the arrays are loaded
+//! once at entry, every operation works across the eight lanes, and the
+//! colours are stored once at exit. `wide` lowers each operation to SIMD
+//! instructions (two SSE2 registers per vector on the x86-64 baseline, one
+//! AVX register where enabled) without `unsafe` in this crate. Plain loops
+//! over `[f32; 8]` arrays, what this kernel used to be, left the choice to
+//! LLVM's SLP vectoriser, which often vectorised across the 3 or 4
+//! components of a vector instead of across the lanes (transposes, stack
+//! spills, store-forwarding stalls); explicit vectors fix the axis. Per
+//! light, the light's kind is branched on once per group, not per lane.
 //!
 //! It is not bit-identical to [`crate::Lighting::eval`]: `powf` is replaced by
 //! [`pow_lanes`] (`2^(s log2 x)` with polynomials, relative error below
 //! `1.5e-5`, the bound of llvmpipe's own `pow`), and the other operations are
-//! the scalar kernel's in the same order. The tests bound the difference of the
-//! final colour by a quarter of an 8-bit level on random inputs. A group with a
-//! non-finite input, a degenerate light distance or a degenerate local-viewer
-//! position is evaluated lane by lane with the scalar kernel instead.
+//! the scalar kernel's in the same order (no fused multiply-add, no
+//! approximate reciprocals, comparisons and selects written to keep the
+//! scalar code's NaN rules). The tests bound the difference of the final
+//! colour by a quarter of an 8-bit level on random inputs. A group with a
+//! non-finite input, a degenerate light distance or a degenerate
+//! local-viewer position is evaluated lane by lane with the scalar kernel
+//! instead.
 
-// Lane loops index several arrays in lockstep, which is what vectorises.
-#![allow(clippy::needless_range_loop)]
-
+use illume_light::EyeLight;
 use illume_math::Vec3;
+use wide::{f32x8, u32x8};
 
 use super::{FacePlan, Kind, Specialised};
 use crate::Face;
-
-/// `[f(0), .., f(N - 1)]` as a plain loop (`core::array::from_fn` did not inline in these loops).
-macro_rules! each {
-    ($n:expr, |$k:ident| $e:expr) => {{
-        let mut o = [Default::default(); $n];
-        for $k in 0..$n {
-            o[$k] = $e;
-        }
-        o
-    }};
-}
 
 /// Points evaluated together.
 pub const LANES: usize = 8;
@@ -39,61 +36,93 @@ pub const LANES: usize = 8;
 /// One component of [`LANES`] points.
 type F8 = [f32; LANES];
 
+/// A vector of [`LANES`] points, one SIMD vector per component.
+type V3 = [f32x8; 3];
+
+const ZERO: f32x8 = f32x8::ZERO;
+const ONE: f32x8 = f32x8::ONE;
+const MAX: f32x8 = f32x8::MAX;
+
 #[inline(always)]
-fn splat(v: f32) -> F8 {
-    [v; LANES]
+fn splat(v: f32) -> f32x8 {
+    f32x8::splat(v)
 }
 
 #[inline(always)]
-fn dot(a: &[F8; 3], b: &[F8; 3]) -> F8 {
-    each!(LANES, |k| a[0][k] * b[0][k]
-        + a[1][k] * b[1][k]
-        + a[2][k] * b[2][k])
+fn splat3(v: Vec3) -> V3 {
+    [splat(v.x), splat(v.y), splat(v.z)]
+}
+
+#[inline(always)]
+fn load(a: &[F8; 3]) -> V3 {
+    [f32x8::new(a[0]), f32x8::new(a[1]), f32x8::new(a[2])]
+}
+
+/// `a.b`, summed left to right as `glam`'s `dot`.
+#[inline(always)]
+fn dot(a: &V3, b: &V3) -> f32x8 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// `log2(x)` for positive normal `x`: the exponent plus `(2 / ln 2) atanh((m - 1) / (m + 1))`
 /// to the `t^9` term, with the mantissa `m` in `[sqrt(1/2), sqrt(2))` (absolute error below 1e-8 + rounding).
 #[inline(always)]
-fn log2_lane(x: f32) -> f32 {
-    let bits = x.to_bits();
-    let e = ((bits >> 23) & 0xff) as i32 - 127;
-    let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
-    let big = m > core::f32::consts::SQRT_2;
-    let m = if big { m * 0.5 } else { m };
-    let e = e + i32::from(big);
-    let t = (m - 1.0) / (m + 1.0);
-    let t2 = t * t;
+fn log2_x8(x: f32x8) -> f32x8 {
     // 2 / ln 2 times 1, 1/3, 1/5, 1/7, 1/9.
-    const C1: f32 = 2.885_39;
-    const C3: f32 = 0.961_796_7;
-    const C5: f32 = 0.577_078;
-    const C7: f32 = 0.412_198_6;
-    const C9: f32 = 0.320_598_9;
-    e as f32 + t * (C1 + t2 * (C3 + t2 * (C5 + t2 * (C7 + t2 * C9))))
+    const C1: f32x8 = f32x8::splat(2.885_39);
+    const C3: f32x8 = f32x8::splat(0.961_796_7);
+    const C5: f32x8 = f32x8::splat(0.577_078);
+    const C7: f32x8 = f32x8::splat(0.412_198_6);
+    const C9: f32x8 = f32x8::splat(0.320_598_9);
+    // 2^23 + 127: the biased exponent placed in a mantissa, minus this, is the exponent.
+    const EXP_BIAS: f32x8 = f32x8::splat(8_388_608.0 + 127.0);
+    let bits = x.to_bits();
+    // The exponent as a float, exactly (an integer in -127..=128), without an
+    // int-to-float conversion (lane by lane in `wide` without AVX2).
+    let biased = ((bits >> 23) & u32x8::splat(0xff)) | u32x8::splat(0x4b00_0000);
+    let e = f32x8::from_bits(biased) - EXP_BIAS;
+    let m = f32x8::from_bits((bits & u32x8::splat(0x007f_ffff)) | u32x8::splat(0x3f80_0000));
+    let big = m.simd_gt(f32x8::SQRT_2);
+    let m = big.select(m * f32x8::HALF, m);
+    let e = e + big.select(ONE, ZERO);
+    let t = (m - ONE) / (m + ONE);
+    let t2 = t * t;
+    e + t * (C1 + t2 * (C3 + t2 * (C5 + t2 * (C7 + t2 * C9))))
 }
 
 /// `2^y` for `y <= 127`: `2^round(y)` built in the exponent bits times the degree-6 Taylor
 /// polynomial of `2^f = e^(f ln 2)`, `|f| <= 1/2` (relative error below 2e-7); `y < -127` gives 0.
 #[inline(always)]
-fn exp2_lane(y: f32) -> f32 {
-    const ROUND: f32 = 12_582_912.0; // 1.5 * 2^23: adding and subtracting rounds to an integer
-    let y = if y < -127.0 { -127.0 } else { y };
-    let y = if y > 127.0 { 127.0 } else { y };
+fn exp2_x8(y: f32x8) -> f32x8 {
+    const ROUND: f32x8 = f32x8::splat(12_582_912.0); // 1.5 * 2^23: adding and subtracting rounds to an integer
+    const LO: f32x8 = f32x8::splat(-127.0);
+    const HI: f32x8 = f32x8::splat(127.0);
+    // (ln 2)^k / k!
+    const A1: f32x8 = f32x8::LN_2;
+    const A2: f32x8 = f32x8::splat(0.240_226_5);
+    const A3: f32x8 = f32x8::splat(0.055_504_11);
+    const A4: f32x8 = f32x8::splat(0.009_618_129);
+    const A5: f32x8 = f32x8::splat(0.001_333_356);
+    const A6: f32x8 = f32x8::splat(0.000_154_035_3);
+    const MAGIC: f32x8 = f32x8::splat(127.0 + 8_388_608.0);
+    let y = y.simd_lt(LO).select(LO, y);
+    let y = y.simd_gt(HI).select(HI, y);
     let r = (y + ROUND) - ROUND;
     let f = y - r;
-    // (ln 2)^k / k!
-    const A1: f32 = core::f32::consts::LN_2;
-    const A2: f32 = 0.240_226_5;
-    const A3: f32 = 0.055_504_11;
-    const A4: f32 = 0.009_618_129;
-    const A5: f32 = 0.001_333_356;
-    const A6: f32 = 0.000_154_035_3;
-    let p = 1.0 + f * (A1 + f * (A2 + f * (A3 + f * (A4 + f * (A5 + f * A6)))));
+    let p = ONE + f * (A1 + f * (A2 + f * (A3 + f * (A4 + f * (A5 + f * A6)))));
     // 2^r: the biased exponent r + 127 (0..=254) read from the low bits of a magic-biased
     // float and shifted into the exponent field (no float-to-int conversion).
-    let biased = (r + (127.0 + 8_388_608.0)).to_bits();
-    let scale = f32::from_bits(biased << 23);
+    let biased = (r + MAGIC).to_bits();
+    let scale = f32x8::from_bits(biased << 23);
     p * scale
+}
+
+/// [`pow_lanes`] on a vector: `2^(s log2 x)`, 0 where `x <= 0` (or NaN), at most `f32::MAX`.
+#[inline(always)]
+fn pow_x8(x: f32x8, s: f32) -> f32x8 {
+    let v = exp2_x8(splat(s) * log2_x8(x));
+    let v = v.simd_lt(MAX).select(v, MAX);
+    x.simd_gt(ZERO).select(v, ZERO)
 }
 
 /// `x^s` per lane for `s > 0`: `2^(s log2 x)`, and 0 where `x <= 0`, at most `f32::MAX`.
@@ -103,35 +132,22 @@ fn exp2_lane(y: f32) -> f32 {
 #[inline(always)]
 #[must_use]
 pub fn pow_lanes(x: &F8, s: f32) -> F8 {
-    each!(LANES, |k| {
-        let v = exp2_lane(s * log2_lane(x[k]));
-        let v = if v < f32::MAX { v } else { f32::MAX };
-        if x[k] > 0.0 { v } else { 0.0 }
-    })
-}
-
-/// Whether `f` holds on every lane (a plain loop: iterator adaptors did not inline here).
-#[inline(always)]
-fn all(x: &F8, f: impl Fn(f32) -> bool) -> bool {
-    let mut ok = true;
-    for &v in x {
-        ok &= f(v);
-    }
-    ok
+    pow_x8(f32x8::new(*x), s).to_array()
 }
 
 /// `v * (1 / sqrt(v.v))` per lane, zero where `v.v` is not positive and finite.
 #[inline(always)]
-fn normalize_lanes(v: &[F8; 3]) -> [F8; 3] {
+fn normalize_x8(v: &V3) -> V3 {
     let len2 = dot(v, v);
-    let inv: F8 = each!(LANES, |k| {
-        if len2[k] > 0.0 && len2[k] < f32::INFINITY {
-            1.0 / len2[k].sqrt()
-        } else {
-            0.0
-        }
-    });
-    each!(3, |i| each!(LANES, |k| v[i][k] * inv[k]))
+    let ok = len2.simd_gt(ZERO) & len2.simd_lt(f32x8::INFINITY);
+    let inv = ok.select(ONE / len2.sqrt(), ZERO);
+    [v[0] * inv, v[1] * inv, v[2] * inv]
+}
+
+/// `clamp(x, 0, 1)` per lane as the scalar kernel writes it: NaN gives 0.
+#[inline(always)]
+fn clamp01(x: f32x8) -> f32x8 {
+    x.simd_gt(ZERO).select(x.simd_lt(ONE).select(x, ONE), ZERO)
 }
 
 impl Specialised {
@@ -162,19 +178,18 @@ impl Specialised {
             (Face::Back, Some(b)) => b,
             _ => &self.front,
         };
-        let mut finite = true;
-        for i in 0..3 {
-            for k in 0..LANES {
-                finite &= position[i][k].is_finite() & normal[i][k].is_finite();
-            }
-        }
+        let p = load(position);
+        let n = load(normal);
+        let finite = (p[0].is_finite()
+            & p[1].is_finite()
+            & p[2].is_finite()
+            & n[0].is_finite()
+            & n[1].is_finite()
+            & n[2].is_finite())
+        .all();
         let lanes = if finite {
-            let n: [F8; 3] = if plan.flip {
-                each!(3, |i| each!(LANES, |k| -normal[i][k]))
-            } else {
-                *normal
-            };
-            self.plan_lanes(plan, position, &n)
+            let n = if plan.flip { [-n[0], -n[1], -n[2]] } else { n };
+            self.plan_lanes(plan, &p, &n)
         } else {
             None
         };
@@ -194,19 +209,22 @@ impl Specialised {
 
     /// The lane kernel proper; `None` when a lane is degenerate (the caller then goes scalar).
     #[inline(always)]
-    fn plan_lanes(&self, plan: &FacePlan, p: &[F8; 3], n: &[F8; 3]) -> Option<[F8; 4]> {
-        let ve: [F8; 3] = if self.local_viewer {
+    fn plan_lanes(&self, plan: &FacePlan, p: &V3, n: &V3) -> Option<[F8; 4]> {
+        // `l` in [MIN_POSITIVE, inf) on every lane.
+        let normal_len2 =
+            |l: f32x8| (l.simd_ge(f32x8::MIN_POSITIVE) & l.simd_lt(f32x8::INFINITY)).all();
+        let ve: V3 = if self.local_viewer {
             let len2 = dot(p, p);
-            if !all(&len2, |l| l > f32::MIN_POSITIVE && l < f32::INFINITY) {
+            if !(len2.simd_gt(f32x8::MIN_POSITIVE) & len2.simd_lt(f32x8::INFINITY)).all() {
                 return None;
             }
-            let v = normalize_lanes(p);
-            each!(3, |i| each!(LANES, |k| -v[i][k]))
+            let v = normalize_x8(p);
+            [-v[0], -v[1], -v[2]]
         } else {
-            [splat(0.0), splat(0.0), splat(1.0)]
+            [ZERO, ZERO, ONE]
         };
-        let mut primary: [F8; 3] = each!(3, |i| splat(plan.base[i]));
-        let mut secondary = [splat(0.0); 3];
+        let mut primary: V3 = splat3(plan.base);
+        let mut secondary: V3 = [ZERO; 3];
         let s = plan.shininess;
         for l in &plan.lights {
             let light = &l.light;
@@ -214,134 +232,108 @@ impl Specialised {
                 Kind::Directional(spot, spec, h) => (false, spot, false, spec, h),
                 Kind::Positional(spot, att, spec) => (true, spot, att, spec, false),
             };
-            let (vp, scale): ([F8; 3], F8) = if pos {
-                let lp = light.position().truncate();
-                let d: [F8; 3] = each!(3, |i| each!(LANES, |k| lp[i] - p[i][k]));
+            let (vp, scale): (V3, f32x8) = if pos {
+                let lp = splat3(light.position().truncate());
+                let d: V3 = [lp[0] - p[0], lp[1] - p[1], lp[2] - p[2]];
                 let len2 = dot(&d, &d);
-                if !all(&len2, |l| (f32::MIN_POSITIVE..f32::INFINITY).contains(&l)) {
+                if !normal_len2(len2) {
                     return None;
                 }
-                let len: F8 = each!(LANES, |k| len2[k].sqrt());
-                let vp: [F8; 3] = each!(3, |i| each!(LANES, |k| d[i][k] * (1.0 / len[k])));
-                let a: F8 = if att {
-                    each!(LANES, |k| light.attenuation(len[k]))
+                let len = len2.sqrt();
+                let inv = ONE / len;
+                let vp: V3 = [d[0] * inv, d[1] * inv, d[2] * inv];
+                let a = if att {
+                    attenuation_x8(light, len)
                 } else {
                     splat(l.att)
                 };
-                let scale = if spot {
-                    let f = spot_lanes(light, &vp);
-                    each!(LANES, |k| a[k] * f[k])
-                } else {
-                    a
-                };
+                let scale = if spot { a * spot_x8(light, &vp) } else { a };
                 (vp, scale)
             } else {
-                let vp = each!(3, |i| splat(l.vp[i]));
+                let vp = splat3(l.vp);
                 (vp, splat(if spot { light.spot_factor(l.vp) } else { 1.0 }))
             };
-            // Lanes the light reaches; the scale clamped to finite.
-            let live: [bool; LANES] = each!(LANES, |k| scale[k] != 0.0 && !scale[k].is_nan());
-            let mut any = false;
-            for &b in &live {
-                any |= b;
-            }
-            if !any {
+            // Lanes the light reaches (`scale != 0`, not NaN); the scale clamped to finite.
+            let live = scale.simd_ne(ZERO) & scale.simd_eq(scale);
+            if !live.any() {
                 continue;
             }
-            let scale: F8 = each!(LANES, |k| scale[k].clamp(-f32::MAX, f32::MAX));
+            let scale = scale.simd_lt(-MAX).select(-MAX, scale);
+            let scale = scale.simd_gt(MAX).select(MAX, scale);
             let ndv = dot(n, &vp);
-            let lit: [bool; LANES] = each!(LANES, |k| ndv[k] > 0.0);
-            let mut sum: [F8; 3] = each!(3, |i| {
-                each!(LANES, |k| {
-                    let d = if ndv[k] < f32::MAX { ndv[k] } else { f32::MAX };
-                    l.ambient[i] + if lit[k] { l.diffuse[i] * d } else { 0.0 }
-                })
-            });
+            let lit = ndv.simd_gt(ZERO);
+            let diffuse = ndv.simd_lt(MAX).select(ndv, MAX);
+            let mut sum: V3 = [0, 1, 2]
+                .map(|i| splat(l.ambient[i]) + lit.select(splat(l.diffuse[i]) * diffuse, ZERO));
             if spec {
-                let base: F8 = if self.reflection {
-                    let r: [F8; 3] = each!(3, |i| {
-                        each!(LANES, |k| n[i][k] * (2.0 * ndv[k]) - vp[i][k])
-                    });
+                let base = if self.reflection {
+                    let twice = splat(2.0) * ndv;
+                    let r: V3 = [0, 1, 2].map(|i| n[i] * twice - vp[i]);
                     dot(&r, &ve)
                 } else if const_h {
-                    let h = each!(3, |i| splat(l.h[i]));
-                    dot(n, &h)
+                    dot(n, &splat3(l.h))
                 } else {
-                    let hv: [F8; 3] = each!(3, |i| each!(LANES, |k| vp[i][k] + ve[i][k]));
-                    dot(n, &normalize_lanes(&hv))
+                    let hv: V3 = [vp[0] + ve[0], vp[1] + ve[1], vp[2] + ve[2]];
+                    dot(n, &normalize_x8(&hv))
                 };
-                let base: F8 = each!(LANES, |k| if base[k] > 0.0 { base[k] } else { 0.0 });
-                let f = if s == 0.0 {
-                    splat(1.0)
-                } else {
-                    pow_lanes(&base, s)
-                };
+                let base = base.simd_gt(ZERO).select(base, ZERO);
+                let f = if s == 0.0 { ONE } else { pow_x8(base, s) };
                 for i in 0..3 {
-                    for k in 0..LANES {
-                        let v = if lit[k] { l.specular[i] * f[k] } else { 0.0 };
-                        if self.separate {
-                            secondary[i][k] += if live[k] { v * scale[k] } else { 0.0 };
-                        } else {
-                            sum[i][k] += v;
-                        }
+                    let v = lit.select(splat(l.specular[i]) * f, ZERO);
+                    if self.separate {
+                        secondary[i] += live.select(v * scale, ZERO);
+                    } else {
+                        sum[i] += v;
                     }
                 }
             }
             let scaled = pos || spot;
             for i in 0..3 {
-                for k in 0..LANES {
-                    let v = if scaled {
-                        sum[i][k] * scale[k]
-                    } else {
-                        sum[i][k]
-                    };
-                    primary[i][k] += if live[k] { v } else { 0.0 };
-                }
+                let v = if scaled { sum[i] * scale } else { sum[i] };
+                primary[i] += live.select(v, ZERO);
             }
         }
-        let clamp = |x: f32| {
-            if x > 0.0 {
-                if x < 1.0 { x } else { 1.0 }
-            } else {
-                0.0
-            }
-        };
-        let alpha = clamp(plan.alpha);
-        Some([
-            each!(LANES, |k| clamp(
-                clamp(primary[0][k]) + clamp(secondary[0][k])
-            )),
-            each!(LANES, |k| clamp(
-                clamp(primary[1][k]) + clamp(secondary[1][k])
-            )),
-            each!(LANES, |k| clamp(
-                clamp(primary[2][k]) + clamp(secondary[2][k])
-            )),
-            splat(alpha),
-        ])
+        let alpha = clamp01(splat(plan.alpha));
+        let color = |i: usize| clamp01(clamp01(primary[i]) + clamp01(secondary[i])).to_array();
+        Some([color(0), color(1), color(2), alpha.to_array()])
     }
+}
+
+/// [`EyeLight::attenuation`] per lane of `distance`: `1 / (kc + kl d + kq d^2)` with the
+/// rules of its `saturating_recip` (`+-0 -> MAX`, NaN -> 0, clamped to `[-MAX, MAX]`).
+#[inline(always)]
+fn attenuation_x8(light: &EyeLight, distance: f32x8) -> f32x8 {
+    if !(light.is_positional() && light.is_attenuated()) {
+        // 1 or the constant `1/kc`, whatever the distance.
+        return splat(light.attenuation(0.0));
+    }
+    let [kc, kl, kq] = light.attenuation_factors().map(splat);
+    let d = distance;
+    let x = kc + kl * d + kq * d * d;
+    let r = ONE / x;
+    let r = r.simd_lt(-MAX).select(-MAX, r);
+    let r = r.simd_gt(MAX).select(MAX, r);
+    let r = x.is_nan().select(ZERO, r);
+    x.simd_eq(ZERO).select(MAX, r)
 }
 
 /// The spot factor per lane: `max(-VP.s, 0)^e` inside the cone (`-VP.s >= cos cutoff`), else 0;
 /// 0 for a zero axis, 1 for exponent 0 (the rules of `EyeLight::spot_factor`).
 #[inline(always)]
-fn spot_lanes(light: &illume_light::EyeLight, vp: &[F8; 3]) -> F8 {
+fn spot_x8(light: &EyeLight, vp: &V3) -> f32x8 {
     let axis = light.spot_axis();
     if axis == Vec3::ZERO {
-        return splat(0.0);
+        return ZERO;
     }
-    let ax = each!(3, |i| splat(axis[i]));
-    let d = dot(vp, &ax);
-    let t: F8 = each!(LANES, |k| -d[k]);
-    let cos = light.cos_cutoff();
+    let t = -dot(vp, &splat3(axis));
+    let cos = splat(light.cos_cutoff());
     let e = light.spot_exponent();
     let f = if e == 0.0 {
-        splat(1.0)
+        ONE
     } else {
-        let base = each!(LANES, |k| if t[k] > 0.0 { t[k] } else { 0.0 });
-        pow_lanes(&base, e)
+        pow_x8(t.simd_gt(ZERO).select(t, ZERO), e)
     };
-    each!(LANES, |k| if t[k] >= cos { f[k] } else { 0.0 })
+    t.simd_ge(cos).select(f, ZERO)
 }
 
 #[cfg(test)]
@@ -388,6 +380,110 @@ mod tests {
         assert_eq!(pow_lanes(&[0.0; LANES], 3.0), [0.0; LANES]);
         assert_eq!(pow_lanes(&[-0.5; LANES], 3.0), [0.0; LANES]);
         assert!((pow_lanes(&[1.0; LANES], 77.0)[0] - 1.0).abs() < 1e-6);
+    }
+
+    fn eye_light(spot: (f32, f32, Vec3), att: [f32; 3], positional: bool) -> EyeLight {
+        Light {
+            position: Vec4::new(0.5, 1.0, 2.0, if positional { 1.0 } else { 0.0 }),
+            spot_exponent: spot.0,
+            spot_cutoff: spot.1,
+            spot_direction: spot.2,
+            constant_attenuation: att[0],
+            linear_attenuation: att[1],
+            quadratic_attenuation: att[2],
+            ..Light::gl_default(0)
+        }
+        .to_eye(Mat4::IDENTITY)
+    }
+
+    #[test]
+    fn attenuation_lanes_are_the_scalar_attenuation_bit_for_bit() {
+        let mut rng = Rng(0x2545_f491);
+        let mut d: Vec<f32> = vec![
+            0.0,
+            -0.0,
+            1.0,
+            f32::MIN_POSITIVE,
+            1e-30,
+            1e-20,
+            1e19,
+            1e20,
+            f32::MAX,
+            f32::INFINITY,
+            f32::NAN,
+            -1.0,
+        ];
+        d.extend((0..4000).map(|_| rng.range(0.0, 20.0)));
+        d.truncate(d.len() / LANES * LANES);
+        let factors = [
+            [1.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0],
+            [1.0, 0.5, 0.0],
+            [0.5, 0.25, 0.125],
+            [0.0, 0.0, 1e-30],
+            [0.0, 1e-38, 0.0],
+            [1.0, -1.0, 0.0],
+            [-1e-39, 0.0, 0.0],
+            [3.0, 2.0, 1e30],
+            // -0 + 0 * -0 + (-1 * -0) * -0 = -0 at distance -0: MAX, not -MAX.
+            [-0.0, 0.0, -1.0],
+        ];
+        for att in factors {
+            for positional in [true, false] {
+                let light = eye_light((0.0, 180.0, Vec3::NEG_Z), att, positional);
+                for chunk in d.chunks_exact(LANES) {
+                    let x: F8 = chunk.try_into().unwrap();
+                    let got = attenuation_x8(&light, f32x8::new(x)).to_array();
+                    for k in 0..LANES {
+                        assert_eq!(
+                            got[k].to_bits(),
+                            light.attenuation(x[k]).to_bits(),
+                            "{att:?} positional {positional} distance {}",
+                            x[k]
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn spot_lanes_follow_the_scalar_spot_factor() {
+        let mut rng = Rng(0x6a09_e667);
+        let axes = [Vec3::NEG_Z, Vec3::new(0.3, -1.0, -2.0), Vec3::ZERO];
+        for axis in axes {
+            for cutoff in [0.0, 15.0, 45.0, 89.0, 90.0] {
+                for e in [0.0, 0.5, 7.0, 128.0] {
+                    let light = eye_light((e, cutoff, axis), [1.0, 0.0, 0.0], true);
+                    for _ in 0..200 {
+                        let v: [Vec3; LANES] = core::array::from_fn(|k| match k {
+                            0 => -light.spot_axis(),
+                            1 => Vec3::new(f32::NAN, 0.0, 0.0),
+                            _ => Vec3::new(
+                                rng.range(-1.0, 1.0),
+                                rng.range(-1.0, 1.0),
+                                rng.range(-1.0, 1.0),
+                            )
+                            .normalize_or_zero(),
+                        });
+                        let vp: V3 = [0, 1, 2].map(|i| f32x8::new(v.map(|v| v[i])));
+                        let got = spot_x8(&light, &vp).to_array();
+                        for k in 0..LANES {
+                            let want = light.spot_factor(v[k]);
+                            // Bit for bit without `pow` (exponent 0, outside the cone, no
+                            // axis); else within `pow_lanes`' bound.
+                            if e == 0.0 || want == 0.0 || axis == Vec3::ZERO {
+                                assert_eq!(got[k].to_bits(), want.to_bits(), "{axis} {cutoff} {e}");
+                            } else if want >= 2f32.powi(-100) {
+                                let rel = ((got[k] - want) / want).abs();
+                                assert!(rel < 1.5e-5, "{axis} {cutoff} {e}: {} vs {want}", got[k]);
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]
