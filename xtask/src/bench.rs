@@ -23,19 +23,15 @@ use illume::scene::Scene;
 /// Like Mesa's timing (one context, its buffers allocated once), every frame is
 /// drawn into one framebuffer allocated before the clock starts
 /// ([`render_into_options`]: clear, all passes) and then copied out top-down into
-/// one reused RGBA buffer, as OSMesa copies its frame into the caller's buffer.
+/// one reused RGBA buffer ([`Framebuffer::read_top_down`], rows on all cores), as OSMesa copies
+/// its frame into the caller's buffer.
 pub fn time_illume(scene: &Scene, options: &RenderOptions, frames: u32) -> f64 {
     let (w, h) = (scene.output.width, scene.output.height);
     let mut fb = Framebuffer::new(w, h);
-    let mut out: Vec<[u8; 4]> = Vec::with_capacity(w as usize * h as usize);
+    let mut out: Vec<[u8; 4]> = vec![[0; 4]; w as usize * h as usize];
     let frame = |fb: &mut Framebuffer, out: &mut Vec<[u8; 4]>| {
         render_into_options(std::hint::black_box(scene), fb, options);
-        out.clear();
-        if w > 0 {
-            for row in fb.color().chunks_exact(w as usize).rev() {
-                out.extend_from_slice(row);
-            }
-        }
+        fb.read_top_down(out);
         std::hint::black_box(&out);
     };
     frame(&mut fb, &mut out);

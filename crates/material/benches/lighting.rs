@@ -1,5 +1,5 @@
 //! The lighting equation per vertex or pixel: the general `Lighting::eval` against the specialised
-//! kernel, point by point, and the lane kernel `Specialised::eval_lanes`, 8 points per call.
+//! kernel, point by point, and the lane kernel `Specialised::eval_lanes`, `LANES` (16) points per call.
 #![allow(missing_docs)]
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};

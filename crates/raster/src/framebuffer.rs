@@ -130,6 +130,7 @@ impl Rect {
     }
 
     /// The common part of two rectangles (possibly empty).
+    #[inline]
     #[must_use]
     pub fn intersect(&self, other: &Rect) -> Rect {
         Rect::new(
@@ -255,6 +256,25 @@ impl Framebuffer {
         self.stencil.fill(0);
     }
 
+    /// `glClearStencil(value); glStencilMask(write_mask); glClear(GL_STENCIL_BUFFER_BIT)`:
+    /// every stencil value becomes `(s & !write_mask) | (value & write_mask)`.
+    ///
+    /// ```
+    /// use illume_raster::Framebuffer;
+    /// let mut fb = Framebuffer::new(2, 1);
+    /// fb.clear_stencil_masked(0xFF, 0x81);
+    /// fb.clear_stencil_masked(0x00, 0x80);
+    /// assert_eq!(fb.stencil(), &[0x01, 0x01]);
+    /// ```
+    #[doc(alias = "glStencilMask")]
+    pub fn clear_stencil_masked(&mut self, value: u8, write_mask: u8) {
+        use rayon::prelude::*;
+        let set = value & write_mask;
+        self.stencil
+            .par_chunks_mut(1 << 16)
+            .for_each(|c| c.iter_mut().for_each(|s| *s = (*s & !write_mask) | set));
+    }
+
     fn index(&self, x: u32, y: u32) -> Option<usize> {
         (x < self.width && y < self.height).then(|| y as usize * self.width as usize + x as usize)
     }
@@ -312,6 +332,33 @@ impl Framebuffer {
             }
         }
         out
+    }
+
+    /// Copies the colour buffer into `out`, top row first (image order), rows over rayon's threads.
+    ///
+    /// `out` is resized to `width * height`; pixel `(x, r)` of the image is window pixel
+    /// `(x, height - 1 - r)`, as in [`Self::to_rgba8_top_down`].
+    ///
+    /// ```
+    /// use illume_math::Vec4;
+    /// use illume_raster::Framebuffer;
+    /// let mut fb = Framebuffer::new(3, 2);
+    /// fb.clear(Vec4::new(1.0, 0.0, 0.0, 1.0));
+    /// let mut out = Vec::new();
+    /// fb.read_top_down(&mut out);
+    /// assert_eq!(out.concat(), fb.to_rgba8_top_down());
+    /// ```
+    pub fn read_top_down(&self, out: &mut Vec<[u8; 4]>) {
+        use rayon::prelude::*;
+        let w = self.width as usize;
+        out.resize(self.color.len(), [0; 4]);
+        if w == 0 {
+            return;
+        }
+        out.par_chunks_mut(w)
+            .zip(self.color.par_chunks_exact(w).rev())
+            .with_min_len(64)
+            .for_each(|(dst, src)| dst.copy_from_slice(src));
     }
 
     /// A mutable view of the whole framebuffer to rasterize into.

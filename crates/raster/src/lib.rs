@@ -73,8 +73,8 @@ pub use framebuffer::{
     unorm8,
 };
 pub use raster::{
-    Fragment, LANES, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex, VertexTable, draw,
-    rasterize, rasterize_reference, rasterize_spans, setup, setup_each,
+    BLOCK, Fragment, LANES, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex, VertexTable,
+    draw, rasterize, rasterize_reference, rasterize_spans, setup, setup_each,
 };
 pub use state::{DrawState, StencilFunc, StencilOp, StencilState, blend_src_alpha};
 pub use tiled::{BATCH, TILE_ROWS, draw_tiled, draw_tiled_spans};

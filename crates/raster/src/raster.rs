@@ -4,7 +4,14 @@
 #![allow(clippy::needless_range_loop)]
 
 use illume_math::Vec4;
-use wide::{f32x8, i32x8, u32x8};
+use wide::{f32x16, i32x16, u32x16};
+
+/// [`LANES`] f32 lanes: one AVX-512 register (two AVX, four SSE2 ones).
+type F32s = f32x16;
+/// [`LANES`] i32 lanes.
+type I32s = i32x16;
+/// [`LANES`] u32 lanes.
+type U32s = u32x16;
 
 use crate::framebuffer::{Rect, Target, depth24, rgba8};
 use crate::{CullFace, DrawState, Framebuffer, Varying, blend_src_alpha};
@@ -614,7 +621,8 @@ pub fn setup<V: Varying>(
 /// horizontal bottom edge. Edge functions are stepped incrementally, and for
 /// boxes wider than 8 pixels each row's covered span is solved exactly in
 /// integers (`ceil(-E / step)`, `floor(E / -step)`), so covered pixels take no
-/// per-pixel edge test ([`rasterize_reference`] tests every pixel: same
+/// per-pixel edge test (with a [`SpanShader`], [`rasterize_spans`] tests boxes up to
+/// [`LANES`] wide in lanes instead) ([`rasterize_reference`] tests every pixel: same
 /// pixels, same order). Attributes are evaluated from absolute pixel
 /// coordinates, so the result does not depend on how the framebuffer is cut
 /// into rectangles.
@@ -658,8 +666,11 @@ pub fn rasterize<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
 pub struct Span<'a, V> {
     /// Window column of lane 0.
     pub x: u32,
-    /// Window row in GL coordinates (0 = bottom).
+    /// Window row in GL coordinates (0 = bottom) of lane 0.
     pub y: u32,
+    /// Lanes per row: lane `k` is pixel `(x + k % width, y + k / width)`. [`LANES`] for a
+    /// run along one row; [`BLOCK`] for a `BLOCK` x `BLOCK` block (a small triangle).
+    pub width: u32,
     /// The lanes to shade.
     pub mask: [bool; LANES],
     /// Window depth per lane, as [`Fragment::z`].
@@ -675,14 +686,16 @@ pub struct Span<'a, V> {
 }
 
 impl<V: Varying> Span<'_, V> {
-    /// The fragment of lane `k`: what the per-fragment path would pass for pixel `(x + k, y)`.
+    /// The fragment of lane `k`: what the per-fragment path would pass for its pixel
+    /// `(x + k % width, y + k / width)`.
     #[inline]
     #[must_use]
     pub fn fragment(&self, k: usize) -> Fragment<V> {
         let w = [self.weights[0][k], self.weights[1][k], self.weights[2][k]];
+        let k32 = k as u32;
         Fragment {
-            x: self.x + k as u32,
-            y: self.y,
+            x: self.x + k32 % self.width,
+            y: self.y + k32 / self.width,
             z: self.z[k],
             varying: V::combine(self.varying, w),
             provoking: *self.provoking,
@@ -760,8 +773,8 @@ impl<V, S: SpanShader<V>> Shade<V> for BySpan<'_, S> {
 
 /// [`rasterize`] with a [`SpanShader`]: the same coverage, tests and writes, but the
 /// covered pixels of wide rows are shaded [`LANES`] at a time through [`SpanShader::span`]
-/// (narrow bounding boxes, at most 8 pixels wide, still go pixel by pixel through
-/// [`SpanShader::fragment`]).
+/// (a bounding box at most [`LANES`] wide is one lane group per row, its coverage tested
+/// in lanes), so [`SpanShader::fragment`] is not called.
 ///
 /// With a `span` that equals `fragment` lane by lane (such as [`Span::per_fragment`])
 /// the framebuffer is exactly [`rasterize`]'s (tested).
@@ -807,22 +820,54 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
     // Edge functions at the centre of pixel (r.x0, r.y0), and their steps.
     let (mut row, step_x, step_y) = edge_start(tri, r);
     let cols = i64::from(r.x1 - r.x0);
+    let (bw, bh) = (r.x1 - r.x0, r.y1 - r.y0);
+    let block = BLOCK as u32;
+    if S::SPANS && bw <= LANES as u32 && bw.div_ceil(block) * bh.div_ceil(block) < bh {
+        // A small box: BLOCK x BLOCK lane groups, fewer than its rows would take.
+        for by in (r.y0..r.y1).step_by(BLOCK) {
+            for bx in (r.x0..r.x1).step_by(BLOCK) {
+                let (c, rr) = (i64::from(bx - r.x0), i64::from(by - r.y0));
+                let e: [i64; 3] = core::array::from_fn(|i| row[i] + c * step_x[i] + rr * step_y[i]);
+                let (cols, rows) = ((r.x1 - bx).min(block), (r.y1 - by).min(block));
+                let cover = cover_block(&e, &step_x, &step_y, cols, rows);
+                if cover != 0 {
+                    let lanes = block_lanes(tri, bx, by);
+                    let base = (by - target.y0) as usize * width;
+                    span_group::<FAST, BLOCK, V, S>(
+                        target,
+                        base,
+                        bx,
+                        by,
+                        LANES,
+                        rows as usize,
+                        cover,
+                        &lanes,
+                        tri,
+                        state,
+                        shader,
+                    );
+                }
+            }
+        }
+        return;
+    }
     for y in r.y0..r.y1 {
         let base = (y - target.y0) as usize * width;
         let rp = RowPlanes::new(tri, y);
-        if S::SPANS && cols <= SPAN_MIN_WIDTH {
+        if S::SPANS && cols <= LANES as i64 {
             // Narrow boxes with a span shader: the row's coverage as one lane mask (the
             // edge values stepped in i32 lanes when they fit, else pixel by pixel), then
             // one lane group, like a span's.
             if let Some(cover) = cover_lanes(&row, &step_x, cols) {
                 if cover != 0 {
                     let lanes = rp.lanes(tri, r.x0);
-                    span_group::<FAST, V, S>(
+                    span_group::<FAST, LANES, V, S>(
                         target,
                         base,
                         r.x0,
                         y,
                         cols as usize,
+                        1,
                         cover,
                         &lanes,
                         tri,
@@ -843,12 +888,13 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
                 }
                 if cover != 0 {
                     let lanes = rp.lanes(tri, r.x0);
-                    span_group::<FAST, V, S>(
+                    span_group::<FAST, LANES, V, S>(
                         target,
                         base,
                         r.x0,
                         y,
                         cols as usize,
+                        1,
                         cover,
                         &lanes,
                         tri,
@@ -892,7 +938,9 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
                 let n = ((xb - x) as usize).min(LANES);
                 let lanes = rp.lanes(tri, x);
                 let cover = (1u32 << n) - 1;
-                span_group::<FAST, V, S>(target, base, x, y, n, cover, &lanes, tri, state, shader);
+                span_group::<FAST, LANES, V, S>(
+                    target, base, x, y, n, 1, cover, &lanes, tri, state, shader,
+                );
                 x += n as u32;
             }
             while !S::SPANS && x < xb {
@@ -903,7 +951,7 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
                     lanes.depth.to_array(),
                     lanes.inv.to_array(),
                 );
-                let qs = lanes.q.map(f32x8::to_array);
+                let qs = lanes.q.map(F32s::to_array);
                 for k in 0..n {
                     let xk = x + k as u32;
                     let idx = base + xk as usize;
@@ -925,8 +973,9 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
     }
 }
 
-/// Pixels whose planes the span loop evaluates together (two SSE registers, one AVX register).
-pub const LANES: usize = 8;
+/// Pixels whose planes the span loop evaluates and the shader colours together: one
+/// AVX-512 register of f32 (two AVX ones, four SSE2 ones).
+pub const LANES: usize = 16;
 
 /// The planes of one triangle on one row: `c + b dy`, then `+ a dx` per pixel.
 #[derive(Clone, Copy)]
@@ -937,10 +986,10 @@ struct RowPlanes {
 
 /// z, `q_i` and `1 / sum q` for [`LANES`] consecutive pixels, in SIMD registers.
 struct Lanes {
-    z: f32x8,
-    depth: u32x8,
-    q: [f32x8; 3],
-    inv: f32x8,
+    z: F32s,
+    depth: U32s,
+    q: [F32s; 3],
+    inv: F32s,
 }
 
 impl RowPlanes {
@@ -971,19 +1020,19 @@ impl RowPlanes {
         (self.z + p.z[1] * dx, q, 1.0 / (q[0] + q[1] + q[2]))
     }
 
-    /// [`Self::at`] for the pixels `x..x + LANES`, the same arithmetic in [`f32x8`] lanes.
+    /// [`Self::at`] for the pixels `x..x + LANES`, the same arithmetic in [`F32s`] lanes.
     #[inline(always)]
     fn lanes<V>(&self, tri: &SetupTriangle<V>, x: u32) -> Lanes {
         let p = &tri.planes;
         // x + k is exact in f32 (x < 2^24), as in `at`.
-        let dx = (f32x8::splat(x as f32) + STEPS + f32x8::splat(0.5)) - f32x8::splat(tri.ox);
-        let z = f32x8::splat(self.z) + f32x8::splat(p.z[1]) * dx;
+        let dx = (F32s::splat(x as f32) + STEPS + F32s::splat(0.5)) - F32s::splat(tri.ox);
+        let z = F32s::splat(self.z) + F32s::splat(p.z[1]) * dx;
         let q = [
-            f32x8::splat(self.q[0]) + f32x8::splat(p.q[0][1]) * dx,
-            f32x8::splat(self.q[1]) + f32x8::splat(p.q[1][1]) * dx,
-            f32x8::splat(self.q[2]) + f32x8::splat(p.q[2][1]) * dx,
+            F32s::splat(self.q[0]) + F32s::splat(p.q[0][1]) * dx,
+            F32s::splat(self.q[1]) + F32s::splat(p.q[1][1]) * dx,
+            F32s::splat(self.q[2]) + F32s::splat(p.q[2][1]) * dx,
         ];
-        let inv = f32x8::ONE / (q[0] + q[1] + q[2]);
+        let inv = F32s::ONE / (q[0] + q[1] + q[2]);
         Lanes {
             z,
             depth: depth24_lanes(z),
@@ -999,51 +1048,170 @@ impl RowPlanes {
 #[inline(always)]
 fn cover_lanes(e: &[i64; 3], step: &[i64; 3], cols: i64) -> Option<u32> {
     const LIMIT: i64 = 1 << 30;
-    let mut acc = i32x8::ZERO;
-    let k = i32x8::new([0, 1, 2, 3, 4, 5, 6, 7]);
+    let mut acc = I32s::ZERO;
+    let k = LANE_INDEX;
     for i in 0..3 {
-        // |e| < 2^30 and |8 step| < 2^30: every e + k step (k < 8) is below 2^31.
+        // |e| < 2^30 and |LANES step| < 2^30: every e + k step (k < LANES) is below 2^31.
         if e[i].abs() >= LIMIT || step[i].abs() >= LIMIT / LANES as i64 {
             return None;
         }
-        acc |= i32x8::splat(e[i] as i32) + k * i32x8::splat(step[i] as i32);
+        acc |= I32s::splat(e[i] as i32) + k * I32s::splat(step[i] as i32);
     }
     // A lane is inside when the OR of its values is non-negative (no sign bit).
-    let inside = acc.simd_gt(i32x8::splat(-1)).to_bitmask();
+    let inside = acc.simd_gt(I32s::splat(-1)).to_bitmask();
     Some(inside & ((1u32 << cols) - 1))
 }
 
 /// Bit `k` of `bits` as lane `k` (bits at and above [`LANES`] are ignored).
 ///
-/// Spread in one `u64` (bit `k` moved to bit `8 k` by the multiply, then masked), so the
-/// eight bytes are written at once rather than bool by bool.
+/// Eight bits at a time spread in one `u64` (bit `k` moved to bit `8 k` by the multiply,
+/// then masked), so eight bytes are written at once rather than bool by bool.
 #[inline(always)]
 fn bool_lanes(bits: u32) -> [bool; LANES] {
     const SPREAD: u64 = 0x0002_0408_1020_4081;
-    let bytes = ((u64::from(bits & 0x7f) * SPREAD) & 0x0101_0101_0101_0101)
-        | (u64::from(bits & 0x80) << 49);
-    bytes.to_le_bytes().map(|b| b != 0)
+    let spread = |b: u32| {
+        ((u64::from(b & 0x7f) * SPREAD) & 0x0101_0101_0101_0101) | (u64::from(b & 0x80) << 49)
+    };
+    let mut out = [false; LANES];
+    for (h, chunk) in out.chunks_exact_mut(8).enumerate() {
+        let bytes = spread(bits >> (8 * h)).to_le_bytes();
+        for (o, b) in chunk.iter_mut().zip(bytes) {
+            *o = b != 0;
+        }
+    }
+    out
 }
 
+/// The side of the square blocks small triangles are shaded in: `BLOCK * BLOCK == LANES`.
+pub const BLOCK: usize = 4;
+const _: () = assert!(BLOCK * BLOCK == LANES);
+
+/// `k % BLOCK` in lane `k` (the column in a block).
+const BLOCK_DX: F32s = F32s::new([
+    0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0,
+]);
+/// `k / BLOCK` in lane `k` (the row in a block).
+const BLOCK_DY: F32s = F32s::new([
+    0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0, 2.0, 3.0, 3.0, 3.0, 3.0,
+]);
+/// `k % BLOCK` as integers.
+const BLOCK_COL: I32s = I32s::new([0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3]);
+/// `k / BLOCK` as integers.
+const BLOCK_ROW: I32s = I32s::new([0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3]);
+
+/// [`RowPlanes::lanes`] for the block of pixels `(x + k % BLOCK, y + k / BLOCK)`: per lane
+/// the same operations in the same order (`(c + b dy) + a dx`), so each pixel gets the
+/// bits the row form gives it.
+#[inline(always)]
+fn block_lanes<V>(tri: &SetupTriangle<V>, x: u32, y: u32) -> Lanes {
+    let p = &tri.planes;
+    // x + col and y + row are exact in f32 (both below 2^24).
+    let dx = (F32s::splat(x as f32) + BLOCK_DX + F32s::splat(0.5)) - F32s::splat(tri.ox);
+    let dy = (F32s::splat(y as f32) + BLOCK_DY + F32s::splat(0.5)) - F32s::splat(tri.oy);
+    let plane =
+        |c: &[f32; 3]| (F32s::splat(c[0]) + F32s::splat(c[2]) * dy) + F32s::splat(c[1]) * dx;
+    let z = plane(&p.z);
+    let q = [plane(&p.q[0]), plane(&p.q[1]), plane(&p.q[2])];
+    let inv = F32s::ONE / (q[0] + q[1] + q[2]);
+    Lanes {
+        z,
+        depth: depth24_lanes(z),
+        q,
+        inv,
+    }
+}
+
+/// The coverage of a block at most `cols` x `rows` (`<= BLOCK`) from the pixel where the
+/// edge values are `e`: bit `k` set where all three `e_i + col step_x_i + row step_y_i`
+/// are `>= 0` (`col = k % BLOCK < cols`, `row = k / BLOCK < rows`). In i32 lanes when the
+/// values fit, else in i64 lane by lane.
+#[inline(always)]
+fn cover_block(e: &[i64; 3], sx: &[i64; 3], sy: &[i64; 3], cols: u32, rows: u32) -> u32 {
+    const LIMIT: i64 = 1 << 29;
+    let fits =
+        (0..3).all(|i| e[i].abs() < LIMIT && sx[i].abs() < LIMIT / 4 && sy[i].abs() < LIMIT / 4);
+    let inside = if fits {
+        let mut acc = I32s::ZERO;
+        for i in 0..3 {
+            acc |= I32s::splat(e[i] as i32)
+                + BLOCK_COL * I32s::splat(sx[i] as i32)
+                + BLOCK_ROW * I32s::splat(sy[i] as i32);
+        }
+        acc.simd_gt(I32s::splat(-1)).to_bitmask()
+    } else {
+        let mut bits = 0u32;
+        for k in 0..LANES {
+            let (c, r) = ((k % BLOCK) as i64, (k / BLOCK) as i64);
+            if (0..3).all(|i| e[i] + c * sx[i] + r * sy[i] >= 0) {
+                bits |= 1 << k;
+            }
+        }
+        bits
+    };
+    // The lanes inside the cols x rows corner of the block.
+    let col_mask = (1u32 << cols) - 1;
+    let mut in_rect = 0u32;
+    for r in 0..rows {
+        in_rect |= col_mask << (BLOCK as u32 * r);
+    }
+    inside & in_rect
+}
+
+/// `k` in lane `k`.
+const LANE_INDEX: I32s = I32s::new([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]);
+
+/// `1 << k` in lane `k`.
+const LANE_BIT: I32s = I32s::new([
+    1,
+    1 << 1,
+    1 << 2,
+    1 << 3,
+    1 << 4,
+    1 << 5,
+    1 << 6,
+    1 << 7,
+    1 << 8,
+    1 << 9,
+    1 << 10,
+    1 << 11,
+    1 << 12,
+    1 << 13,
+    1 << 14,
+    1 << 15,
+]);
+
 /// `0, 1, ..., LANES - 1`: the column offsets of a lane group.
-const STEPS: f32x8 = f32x8::new([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
+const STEPS: F32s = F32s::new([
+    0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0,
+]);
 
 /// [`depth24`] in lanes: the same clamp (NaN to 0), product and round-half-even.
 #[inline(always)]
-fn depth24_lanes(z: f32x8) -> u32x8 {
-    let c = clamp_unit_lanes(z) * f32x8::splat(16_777_215.0);
+fn depth24_lanes(z: F32s) -> U32s {
+    let c = clamp_unit_lanes(z) * F32s::splat(16_777_215.0);
     // `round_half_even_unit`: below 2^23 the magic sum rounds; above, c is an integer.
-    let magic = f32x8::splat(8_388_608.0);
+    let magic = F32s::splat(8_388_608.0);
     let r = c.simd_lt(magic).select((c + magic) - magic, c);
-    // 0 <= r <= 2^24 - 1 is an integer: the conversion is exact.
-    r.trunc_int().cast_unsigned()
+    // 0 <= r <= 2^24 - 1 is an integer (never NaN): the plain conversion is exact.
+    r.fast_trunc_int().cast_unsigned()
 }
 
 /// `clamp(v, 0, 1)` in lanes with NaN to 0 (as `clamp_unit`: comparisons with NaN are false).
+///
+/// On x86-64 this is `minps(maxps(v, 0), 1)`: `maxps` returns its second operand when
+/// the first is NaN and when both are zeros of either sign, which is exactly
+/// `if v > 0 { v } else { 0 }` (tested through [`rgba8_lanes`] and [`depth24_lanes`]).
 #[inline(always)]
-fn clamp_unit_lanes(v: f32x8) -> f32x8 {
-    let v = v.simd_gt(f32x8::ZERO).select(v, f32x8::ZERO);
-    v.simd_lt(f32x8::ONE).select(v, f32x8::ONE)
+fn clamp_unit_lanes(v: F32s) -> F32s {
+    #[cfg(target_arch = "x86_64")]
+    {
+        v.fast_max(F32s::ZERO).fast_min(F32s::ONE)
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let v = v.simd_gt(F32s::ZERO).select(v, F32s::ZERO);
+        v.simd_lt(F32s::ONE).select(v, F32s::ONE)
+    }
 }
 
 /// Bounding boxes at most this wide are scanned pixel by pixel; wider ones span by span.
@@ -1241,29 +1409,32 @@ fn store<const FAST: bool>(target: &mut Target<'_>, idx: usize, src: [u8; 4], st
 /// Each channel's byte is the low byte of `clamp(v) 255 + 2^23` (see [`rgba8`]); the four
 /// bytes of a lane are assembled with shifts into a `u32` (little-endian `[r, g, b, a]`).
 #[inline(always)]
-fn rgba8_lanes(c: &[[f32; LANES]; 4]) -> u32x8 {
-    let magic = f32x8::splat(8_388_608.0); // 2^23, as in `rgba8`
+fn rgba8_lanes(c: &[[f32; LANES]; 4]) -> U32s {
+    let magic = F32s::splat(8_388_608.0); // 2^23, as in `rgba8`
     let byte = |i: usize| {
-        let v = clamp_unit_lanes(f32x8::new(c[i]));
-        (v * f32x8::splat(255.0) + magic).to_bits() & u32x8::splat(0xff)
+        let v = clamp_unit_lanes(F32s::new(c[i]));
+        (v * F32s::splat(255.0) + magic).to_bits() & U32s::splat(0xff)
     };
     byte(0) | (byte(1) << 8) | (byte(2) << 16) | (byte(3) << 24)
 }
 
-/// One group of the pixels `x + k` (`k < n <= LANES`, bit `k` of `cover` set) of row `y`:
-/// per-pixel tests in order, then one [`Shade::span`] call for those that passed, then
-/// their colour writes.
+/// One group of pixels: lane `k` (`k < n <= LANES`, bit `k` of `cover` set) is pixel
+/// `(x + k % COLS, y + k / COLS)` (`COLS` is [`LANES`] for a run along row `y`, [`BLOCK`]
+/// for a block, of which only the first `rows` rows are in `target` and may be covered):
+/// per-pixel tests in lane
+/// order, then one [`Shade::span`] call for those that passed, then their colour writes.
 ///
 /// The same framebuffer as [`fragment`] pixel by pixel, because the shader sees
 /// neither the framebuffer nor the other pixels.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn span_group<const FAST: bool, V: Varying, S: Shade<V>>(
+fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Shade<V>>(
     target: &mut Target<'_>,
     base: usize,
     x: u32,
     y: u32,
     n: usize,
+    rows: usize,
     cover: u32,
     lanes: &Lanes,
     tri: &SetupTriangle<V>,
@@ -1271,31 +1442,38 @@ fn span_group<const FAST: bool, V: Varying, S: Shade<V>>(
     shader: &mut S,
 ) {
     let start = base + x as usize;
+    let width = target.width as usize;
+    // The framebuffer index of lane k.
+    let index = |k: usize| start + (k / COLS) * width + k % COLS;
     let mut mask = [false; LANES];
     // Bit k: lane k passed its tests.
     let mut live = 0u32;
-    // In the common state, when the row has LANES pixels from x on: the depth test and
-    // write branch-free in lanes. `pass` is the all-ones mask of the lanes that passed.
-    let simd = FAST && x as usize + LANES <= target.width as usize;
-    let mut pass = i32x8::ZERO;
+    // In the common state, when each row of the group has COLS pixels from x on: the depth
+    // test and write branch-free in lanes. `pass` is the all-ones mask of the lanes that passed.
+    let simd = FAST && x as usize + COLS <= width;
+    let mut pass = I32s::ZERO;
     if simd {
+        let mut old = [0u32; LANES];
+        for (r, o) in old.chunks_exact_mut(COLS).enumerate().take(rows) {
+            o.copy_from_slice(&target.depth[start + r * width..][..COLS]);
+        }
         // Depths are below 2^24, so the signed comparison is the unsigned one.
-        let dst: &mut [u32; LANES] = (&mut target.depth[start..start + LANES])
-            .try_into()
-            .expect("LANES pixels left in the row");
         let new = lanes.depth.cast_signed();
-        let old = u32x8::new(*dst).cast_signed();
-        let bit = i32x8::new([1, 2, 4, 8, 16, 32, 64, 128]);
-        let covered = (i32x8::splat(cover as i32) & bit).simd_eq(bit);
+        let old = U32s::new(old).cast_signed();
+        let bit = LANE_BIT;
+        let covered = (I32s::splat(cover as i32) & bit).simd_eq(bit);
         pass = new.simd_lt(old) & covered;
-        *dst = pass.select(new, old).cast_unsigned().to_array();
+        let out = pass.select(new, old).cast_unsigned().to_array();
+        for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
+            target.depth[start + r * width..][..COLS].copy_from_slice(o);
+        }
         live = pass.to_bitmask();
         mask = bool_lanes(live);
     } else {
         let depth = lanes.depth.to_array();
         for (k, m) in mask.iter_mut().enumerate().take(n) {
             if cover & (1 << k) != 0 {
-                *m = tests::<FAST>(target, start + k, depth[k], state);
+                *m = tests::<FAST>(target, index(k), depth[k], state);
                 live |= u32::from(*m) << k;
             }
         }
@@ -1306,11 +1484,15 @@ fn span_group<const FAST: bool, V: Varying, S: Shade<V>>(
     // Only the lanes that passed need their weights (the others are never written), so
     // outside-the-triangle lanes of a narrow group, whose `sum q` may be negative or zero,
     // don't send the group to the per-lane fallback.
-    let finite = lanes.inv.simd_gt(f32x8::ZERO) & lanes.inv.simd_lt(f32x8::splat(f32::INFINITY));
+    let finite = lanes.inv.simd_gt(F32s::ZERO) & lanes.inv.simd_lt(F32s::splat(f32::INFINITY));
     let w = if finite.to_bitmask() & live == live {
-        lanes.q.map(|q| (q * lanes.inv).to_array())
+        [
+            (lanes.q[0] * lanes.inv).to_array(),
+            (lanes.q[1] * lanes.inv).to_array(),
+            (lanes.q[2] * lanes.inv).to_array(),
+        ]
     } else {
-        let (inv, qs) = (lanes.inv.to_array(), lanes.q.map(f32x8::to_array));
+        let (inv, qs) = (lanes.inv.to_array(), lanes.q.map(F32s::to_array));
         let mut w = [[0.0f32; LANES]; 3];
         for k in 0..LANES {
             let wk = weights([qs[0][k], qs[1][k], qs[2][k]], inv[k], tri);
@@ -1323,6 +1505,7 @@ fn span_group<const FAST: bool, V: Varying, S: Shade<V>>(
     let span = Span {
         x,
         y,
+        width: COLS as u32,
         mask,
         z: lanes.z.to_array(),
         weights: w,
@@ -1333,19 +1516,23 @@ fn span_group<const FAST: bool, V: Varying, S: Shade<V>>(
     let c = shader.span(&span);
     let px = rgba8_lanes(&c);
     if simd {
-        let dst: &mut [[u8; 4]; LANES] = (&mut target.color[start..start + LANES])
-            .try_into()
-            .expect("a full lane group");
-        let old = u32x8::new(dst.map(u32::from_le_bytes));
-        let out = pass.cast_unsigned().select(px, old).to_array();
-        for k in 0..LANES {
-            dst[k] = out[k].to_le_bytes();
+        let mut old = [0u32; LANES];
+        for (r, o) in old.chunks_exact_mut(COLS).enumerate().take(rows) {
+            for (o, c) in o.iter_mut().zip(&target.color[start + r * width..][..COLS]) {
+                *o = u32::from_le_bytes(*c);
+            }
+        }
+        let out = pass.cast_unsigned().select(px, U32s::new(old)).to_array();
+        for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
+            for (c, o) in target.color[start + r * width..][..COLS].iter_mut().zip(o) {
+                *c = o.to_le_bytes();
+            }
         }
     } else {
         let px = px.to_array();
         for k in 0..n {
             if mask[k] {
-                store::<FAST>(target, start + k, px[k].to_le_bytes(), state);
+                store::<FAST>(target, index(k), px[k].to_le_bytes(), state);
             }
         }
     }
@@ -1399,7 +1586,7 @@ mod tests {
 
     #[test]
     fn bool_lanes_is_bit_k_of_every_byte() {
-        for bits in 0..=u32::from(u8::MAX) {
+        for bits in 0..=u32::from(u16::MAX) {
             let want: [bool; LANES] = core::array::from_fn(|k| bits & (1 << k) != 0);
             assert_eq!(bool_lanes(bits), want, "{bits:#010b}");
         }
@@ -1407,7 +1594,8 @@ mod tests {
 
     #[test]
     fn depth24_lanes_is_depth24() {
-        let mut v = [0.0f32, 1.0, 0.5, -0.0, f32::NAN, 2.0, -1.0, 1.0e-8];
+        let mut v = [0.0f32; LANES];
+        v[..8].copy_from_slice(&[0.0f32, 1.0, 0.5, -0.0, f32::NAN, 2.0, -1.0, 1.0e-8]);
         let mut seed = 0x9e37_79b9u32;
         for round in 0..20_000 {
             if round > 0 {
@@ -1424,7 +1612,7 @@ mod tests {
                     };
                 }
             }
-            let got = depth24_lanes(f32x8::new(v)).to_array();
+            let got = depth24_lanes(F32s::new(v)).to_array();
             for k in 0..LANES {
                 assert_eq!(got[k], depth24(v[k]), "z = {:e}", v[k]);
             }
@@ -1433,7 +1621,24 @@ mod tests {
 
     #[test]
     fn rgba8_lanes_is_rgba8() {
-        let specials = [0.0f32, 1.0, 0.5, -0.0, f32::NAN, 2.0, -1.0, 127.5 / 255.0];
+        let specials = [
+            0.0f32,
+            1.0,
+            0.5,
+            -0.0,
+            f32::NAN,
+            2.0,
+            -1.0,
+            127.5 / 255.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            1.0e-30,
+            0.999_999,
+            1.0 / 510.0,
+            3.0 / 510.0,
+            -1.0e-30,
+            1.5,
+        ];
         let mut seed = 0x2545_f491u32;
         for round in 0..5_000 {
             let mut c = [[0.0f32; LANES]; 4];

@@ -190,6 +190,72 @@ mod tests {
         (*state >> 8) as f32 / (1u32 << 24) as f32
     }
 
+    /// Small triangles (a few pixels, so most go through the BLOCK x BLOCK lane groups),
+    /// including ones cut by the band boundaries and the framebuffer's edges.
+    #[test]
+    fn small_triangles_in_blocks_give_the_per_fragment_bytes() {
+        let (w, h) = (97u32, 150u32);
+        let mut seed = 0x1234_5678u32;
+        for round in 0..30 {
+            let mut verts: Vec<Vertex<Vec4>> = Vec::new();
+            let mut tris: Vec<[u32; 3]> = Vec::new();
+            for t in 0..400u32 {
+                // A centre anywhere (also just outside), corners within `size` pixels.
+                let size = 0.3 + 7.0 * rng(&mut seed);
+                let (cx, cy) = (
+                    rng(&mut seed) * (w as f32 + 8.0) - 4.0,
+                    rng(&mut seed) * (h as f32 + 8.0) - 4.0,
+                );
+                for _ in 0..3 {
+                    let x = cx + (rng(&mut seed) - 0.5) * size;
+                    let y = cy + (rng(&mut seed) - 0.5) * size;
+                    let ww = 0.5 + rng(&mut seed);
+                    verts.push(Vertex {
+                        clip: Vec4::new(
+                            (x / w as f32 * 2.0 - 1.0) * ww,
+                            (y / h as f32 * 2.0 - 1.0) * ww,
+                            (rng(&mut seed) * 1.8 - 0.9) * ww,
+                            ww,
+                        ),
+                        varying: Vec4::new(
+                            rng(&mut seed),
+                            rng(&mut seed),
+                            rng(&mut seed),
+                            rng(&mut seed),
+                        ),
+                    });
+                }
+                tris.push([3 * t, 3 * t + 1, 3 * t + 2]);
+            }
+            let states = [
+                DrawState::default(),
+                DrawState {
+                    blend: true,
+                    stencil: Some(StencilState {
+                        func: StencilFunc::Always,
+                        depth_pass: StencilOp::IncrWrap,
+                        ..StencilState::default()
+                    }),
+                    ..DrawState::default()
+                },
+            ];
+            for state in &states {
+                let mut want = Framebuffer::new(w, h);
+                let (mut got, mut lanes) = (want.clone(), want.clone());
+                draw_tiled(&mut want, state, &verts, &tris, &|f: &Fragment<Vec4>| {
+                    f.varying
+                });
+                draw_tiled_spans(&mut got, state, &verts, &tris, &Colour { lanes: false });
+                draw_tiled_spans(&mut lanes, state, &verts, &tris, &Colour { lanes: true });
+                assert!(
+                    got == want,
+                    "round {round}, {state:?}: per-fragment spans differ"
+                );
+                assert!(lanes == want, "round {round}, {state:?}: lane spans differ");
+            }
+        }
+    }
+
     #[test]
     fn spans_give_the_per_fragment_bytes_in_every_state() {
         let states = [

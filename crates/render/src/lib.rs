@@ -30,9 +30,7 @@ pub mod transform;
 
 use illume_material::Lighting;
 use illume_math::{Mat4, Vec4};
-use illume_raster::{
-    CullFace, DrawState, Framebuffer, StencilFunc, StencilOp, StencilState, Vertex,
-};
+use illume_raster::{CullFace, DrawState, Framebuffer, StencilFunc, StencilOp, StencilState};
 use illume_scene::{Frame as LightFrame, Object, Scene};
 use illume_shade::{Coloring, Surface};
 
@@ -111,12 +109,8 @@ fn render_frame(scene: &Scene, kernel: Kernel) -> Frame {
     let (width, height) = (scene.output.width, scene.output.height);
     let mut fb = Framebuffer::new(width, height);
     render_into_with(scene, &mut fb, kernel);
-    let mut pixels = Vec::with_capacity(fb.color().len());
-    if width > 0 {
-        for row in fb.color().chunks_exact(width as usize).rev() {
-            pixels.extend_from_slice(row);
-        }
-    }
+    let mut pixels = Vec::new();
+    fb.read_top_down(&mut pixels);
     Frame {
         width,
         height,
@@ -339,30 +333,10 @@ fn draw_shadow(
         };
         illume_shade::draw(fb, &state, &surface, &Coloring::Unlit(shadow.color));
     }
-    // Clear the SHADOWED bit everywhere: a full-screen quad, colour writes off.
-    let clear = DrawState {
-        cull: CullFace::None,
-        depth_test: false,
-        depth_write: false,
-        color_write: false,
-        blend: false,
-        stencil: Some(StencilState {
-            func: StencilFunc::Always,
-            reference: 0,
-            value_mask: 0xFF,
-            fail: StencilOp::Keep,
-            depth_fail: StencilOp::Keep,
-            depth_pass: StencilOp::Zero,
-            write_mask: SHADOWED,
-        }),
-        scissor: None,
-    };
-    let v = |x: f32, y: f32| Vertex {
-        clip: Vec4::new(x, y, 0.0, 1.0),
-        varying: (),
-    };
-    let quad = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
-    illume_raster::draw_tiled(fb, &clear, &quad, &[[0, 1, 2], [0, 2, 3]], &|_| Vec4::ZERO);
+    // Clear the SHADOWED bit everywhere, as `glStencilMask(SHADOWED); glClear(GL_STENCIL_BUFFER_BIT)`
+    // (clear value 0) does: the same stencil as a full-screen quad with `GL_ZERO` through
+    // that write mask, without rasterizing every pixel.
+    fb.clear_stencil_masked(0, SHADOWED);
 }
 
 #[cfg(test)]

@@ -58,7 +58,12 @@ use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::{DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex};
 use rayon::prelude::*;
-use wide::{f32x8, u32x8};
+use wide::{f32x16, u32x16};
+
+/// [`LANES`] f32 lanes (one AVX-512 register).
+type F32s = f32x16;
+/// [`LANES`] u32 lanes.
+type U32s = u32x16;
 
 /// Vertices per parallel task of the vertex stage.
 const VERTEX_CHUNK: usize = 2048;
@@ -206,14 +211,14 @@ const LANES: usize = illume_raster::LANES;
 
 /// `(w0 v0 + w1 v1) + w2 v2` of one component in lanes: [`illume_raster::Varying::combine`]'s order.
 #[inline(always)]
-fn combine_lanes(v: [f32; 3], w: &[f32x8; 3]) -> [f32; LANES] {
-    (f32x8::splat(v[0]) * w[0] + f32x8::splat(v[1]) * w[1] + f32x8::splat(v[2]) * w[2]).to_array()
+fn combine_lanes(v: [f32; 3], w: &[F32s; 3]) -> [f32; LANES] {
+    (F32s::splat(v[0]) * w[0] + F32s::splat(v[1]) * w[1] + F32s::splat(v[2]) * w[2]).to_array()
 }
 
 /// The span's weights in SIMD registers.
 #[inline(always)]
-fn weights(w: &[[f32; LANES]; 3]) -> [f32x8; 3] {
-    [f32x8::new(w[0]), f32x8::new(w[1]), f32x8::new(w[2])]
+fn weights(w: &[[f32; LANES]; 3]) -> [F32s; 3] {
+    [F32s::new(w[0]), F32s::new(w[1]), F32s::new(w[2])]
 }
 
 /// `sum_i w_i[k] c_i` per channel and lane: [`illume_raster::Varying::combine`] of a `Vec4`, in lanes.
@@ -226,8 +231,8 @@ fn combine4(v: [&Vec4; 3], w: &[[f32; LANES]; 3]) -> [[f32; LANES]; 4] {
 
 /// `sum_i w_i[k] v_i` per component and lane: `Vec3` [`illume_raster::Varying::combine`], in lanes.
 #[inline(always)]
-fn combine3(v: [&Vec3; 3], w: &[f32x8; 3]) -> [f32x8; 3] {
-    let c = |i: usize| f32x8::new(combine_lanes([v[0][i], v[1][i], v[2][i]], w));
+fn combine3(v: [&Vec3; 3], w: &[F32s; 3]) -> [F32s; 3] {
+    let c = |i: usize| F32s::new(combine_lanes([v[0][i], v[1][i], v[2][i]], w));
     [c(0), c(1), c(2)]
 }
 
@@ -301,18 +306,26 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes {
         if let Some(live) = s.mask.iter().position(|&m| m)
             && !s.mask.iter().all(|&m| m)
         {
-            let keep = u32x8::new(s.mask.map(|m| if m { !0 } else { 0 }));
+            let mut keep = [0u32; LANES];
+            for (k, m) in keep.iter_mut().zip(s.mask) {
+                *k = if m { !0 } else { 0 };
+            }
+            let keep = U32s::new(keep);
             for v in p.iter_mut().chain(n.iter_mut()) {
-                *v = keep.select(*v, f32x8::splat(v.to_array()[live]));
+                *v = keep.select(*v, F32s::splat(v.to_array()[live]));
             }
         }
         // `renormalize` in lanes: n (1 / sqrt(n.n)), or `normalize_or_zero` where n.n is not
         // positive and finite.
         let len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-        let ok = len2.simd_gt(f32x8::ZERO) & len2.simd_lt(f32x8::splat(f32::INFINITY));
-        let inv = ok.select(f32x8::ONE / len2.sqrt(), f32x8::ZERO);
-        let raw = n.map(f32x8::to_array);
-        let mut n = n.map(|c| (c * inv).to_array());
+        let ok = len2.simd_gt(F32s::ZERO) & len2.simd_lt(F32s::splat(f32::INFINITY));
+        let inv = ok.select(F32s::ONE / len2.sqrt(), F32s::ZERO);
+        let raw = [n[0].to_array(), n[1].to_array(), n[2].to_array()];
+        let mut n = [
+            (n[0] * inv).to_array(),
+            (n[1] * inv).to_array(),
+            (n[2] * inv).to_array(),
+        ];
         if !ok.all() {
             let ok = ok.to_bitmask();
             for k in 0..LANES {
@@ -325,7 +338,7 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes {
                 }
             }
         }
-        let p = p.map(f32x8::to_array);
+        let p = [p[0].to_array(), p[1].to_array(), p[2].to_array()];
         self.0.eval_lanes(&p, &n, face_of(s.front_facing))
     }
 }

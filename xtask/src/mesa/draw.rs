@@ -440,23 +440,10 @@ fn draw_shadow(
     }
     gl.glDisable(c::BLEND);
 
-    // Clear the done bits: a full-screen quad, colour writes off.
-    gl.glColorMask(0, 0, 0, 0);
-    gl.glStencilFunc(c::EQUAL, DONE_BIT as i32, DONE_BIT);
-    gl.glMatrixMode(c::PROJECTION);
-    gl.glPushMatrix();
-    gl.glLoadIdentity();
-    gl.glMatrixMode(c::MODELVIEW);
-    gl.glLoadIdentity();
-    gl.glBegin(c::QUADS);
-    for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
-        gl.glVertex3f(x, y, 0.0);
-    }
-    gl.glEnd();
-    gl.glMatrixMode(c::PROJECTION);
-    gl.glPopMatrix();
-    gl.glMatrixMode(c::MODELVIEW);
-    gl.glColorMask(1, 1, 1, 1);
+    // Clear the done bits: glClear through the stencil write mask DONE_BIT (what illume's
+    // renderer does too; the same stencil as a full-screen quad inverting the set bits).
+    gl.glClearStencil(0);
+    gl.glClear(c::STENCIL_BUFFER_BIT);
     gl.glStencilMask(0xFF);
     gl.glDisable(c::STENCIL_TEST);
     gl.glDepthMask(1);

@@ -16,7 +16,7 @@
 //!    ([`phong`]). Shadows: receiver `k` (in object order) tags its pixels
 //!    with stencil value `k + 1`; a shadow draws where the stencil equals its
 //!    receiver's tag and sets bit 7, so each pixel darkens at most once; a
-//!    full-screen quad with colour writes off clears bit 7 again.
+//!    `glClear` of the stencil through the write mask 0x80 clears bit 7 again.
 //! 4. [`write_lit_table`] writes Mesa's per-vertex lit colours ([`lit`]).
 
 mod draw;

@@ -1,15 +1,19 @@
 //! [`Specialised`] over [`LANES`] points at once, in structure-of-arrays form.
 //!
-//! The lane kernel runs the specialised plan on [`wide::f32x8`] vectors, one
-//! vector per vector component of the eight points: the arrays are loaded
-//! once at entry, every operation works across the eight lanes, and the
+//! The lane kernel runs the specialised plan on [`wide::f32x16`] vectors, one
+//! vector per vector component of the sixteen points: the arrays are loaded
+//! once at entry, every operation works across the sixteen lanes, and the
 //! colours are stored once at exit. `wide` lowers each operation to SIMD
-//! instructions (two SSE2 registers per vector on the x86-64 baseline, one
-//! AVX register where enabled) without `unsafe` in this crate. Plain loops
-//! over `[f32; 8]` arrays, what this kernel used to be, left the choice to
-//! LLVM's SLP vectoriser, which often vectorised across the 3 or 4
-//! components of a vector instead of across the lanes (transposes, stack
-//! spills, store-forwarding stalls); explicit vectors fix the axis. Per
+//! instructions (one AVX-512 register per vector where enabled, two AVX
+//! registers with AVX2, four SSE2 ones on the x86-64 baseline) without
+//! `unsafe` in this crate. The width is stated once, in the type aliases
+//! behind [`LANES`]. The kernel is latency-bound (a long dependent chain per
+//! group), so sixteen lanes in one AVX-512 register cost about what eight
+//! did, and on narrower machines the two halves fill each other's latency.
+//! Plain loops over `[f32; LANES]` arrays, what this kernel used to be, left
+//! the choice to LLVM's SLP vectoriser, which often vectorised across the 3
+//! or 4 components of a vector instead of across the lanes (transposes,
+//! stack spills, store-forwarding stalls); explicit vectors fix the axis. Per
 //! light, the light's kind is branched on once per group, not per lane.
 //!
 //! It is not bit-identical to [`crate::Lighting::eval`]: `powf` is replaced by
@@ -25,27 +29,33 @@
 
 use illume_light::EyeLight;
 use illume_math::Vec3;
-use wide::{f32x8, u32x8};
+use wide::{f32x16, u32x16};
 
 use super::{FacePlan, Kind, Specialised};
 use crate::Face;
 
 /// Points evaluated together.
-pub const LANES: usize = 8;
+pub const LANES: usize = 16;
+
+/// The SIMD vector of [`LANES`] `f32`s the kernel computes on.
+type F = f32x16;
+
+/// Its bits, as unsigned integers.
+type U = u32x16;
 
 /// One component of [`LANES`] points.
-type F8 = [f32; LANES];
+type FL = [f32; LANES];
 
 /// A vector of [`LANES`] points, one SIMD vector per component.
-type V3 = [f32x8; 3];
+type V3 = [F; 3];
 
-const ZERO: f32x8 = f32x8::ZERO;
-const ONE: f32x8 = f32x8::ONE;
-const MAX: f32x8 = f32x8::MAX;
+const ZERO: F = F::ZERO;
+const ONE: F = F::ONE;
+const MAX: F = F::MAX;
 
 #[inline(always)]
-fn splat(v: f32) -> f32x8 {
-    f32x8::splat(v)
+fn splat(v: f32) -> F {
+    F::splat(v)
 }
 
 #[inline(always)]
@@ -54,36 +64,36 @@ fn splat3(v: Vec3) -> V3 {
 }
 
 #[inline(always)]
-fn load(a: &[F8; 3]) -> V3 {
-    [f32x8::new(a[0]), f32x8::new(a[1]), f32x8::new(a[2])]
+fn load(a: &[FL; 3]) -> V3 {
+    [F::new(a[0]), F::new(a[1]), F::new(a[2])]
 }
 
 /// `a.b`, summed left to right as `glam`'s `dot`.
 #[inline(always)]
-fn dot(a: &V3, b: &V3) -> f32x8 {
+fn dot(a: &V3, b: &V3) -> F {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// `log2(x)` for positive normal `x`: the exponent plus `(2 / ln 2) atanh((m - 1) / (m + 1))`
 /// to the `t^9` term, with the mantissa `m` in `[sqrt(1/2), sqrt(2))` (absolute error below 1e-8 + rounding).
 #[inline(always)]
-fn log2_x8(x: f32x8) -> f32x8 {
+fn log2_v(x: F) -> F {
     // 2 / ln 2 times 1, 1/3, 1/5, 1/7, 1/9.
-    const C1: f32x8 = f32x8::splat(2.885_39);
-    const C3: f32x8 = f32x8::splat(0.961_796_7);
-    const C5: f32x8 = f32x8::splat(0.577_078);
-    const C7: f32x8 = f32x8::splat(0.412_198_6);
-    const C9: f32x8 = f32x8::splat(0.320_598_9);
+    const C1: F = F::splat(2.885_39);
+    const C3: F = F::splat(0.961_796_7);
+    const C5: F = F::splat(0.577_078);
+    const C7: F = F::splat(0.412_198_6);
+    const C9: F = F::splat(0.320_598_9);
     // 2^23 + 127: the biased exponent placed in a mantissa, minus this, is the exponent.
-    const EXP_BIAS: f32x8 = f32x8::splat(8_388_608.0 + 127.0);
+    const EXP_BIAS: F = F::splat(8_388_608.0 + 127.0);
     let bits = x.to_bits();
     // The exponent as a float, exactly (an integer in -127..=128), without an
     // int-to-float conversion (lane by lane in `wide` without AVX2).
-    let biased = ((bits >> 23) & u32x8::splat(0xff)) | u32x8::splat(0x4b00_0000);
-    let e = f32x8::from_bits(biased) - EXP_BIAS;
-    let m = f32x8::from_bits((bits & u32x8::splat(0x007f_ffff)) | u32x8::splat(0x3f80_0000));
-    let big = m.simd_gt(f32x8::SQRT_2);
-    let m = big.select(m * f32x8::HALF, m);
+    let biased = ((bits >> 23) & U::splat(0xff)) | U::splat(0x4b00_0000);
+    let e = F::from_bits(biased) - EXP_BIAS;
+    let m = F::from_bits((bits & U::splat(0x007f_ffff)) | U::splat(0x3f80_0000));
+    let big = m.simd_gt(F::SQRT_2);
+    let m = big.select(m * F::HALF, m);
     let e = e + big.select(ONE, ZERO);
     let t = (m - ONE) / (m + ONE);
     let t2 = t * t;
@@ -93,18 +103,18 @@ fn log2_x8(x: f32x8) -> f32x8 {
 /// `2^y` for `y <= 127`: `2^round(y)` built in the exponent bits times the degree-6 Taylor
 /// polynomial of `2^f = e^(f ln 2)`, `|f| <= 1/2` (relative error below 2e-7); `y < -127` gives 0.
 #[inline(always)]
-fn exp2_x8(y: f32x8) -> f32x8 {
-    const ROUND: f32x8 = f32x8::splat(12_582_912.0); // 1.5 * 2^23: adding and subtracting rounds to an integer
-    const LO: f32x8 = f32x8::splat(-127.0);
-    const HI: f32x8 = f32x8::splat(127.0);
+fn exp2_v(y: F) -> F {
+    const ROUND: F = F::splat(12_582_912.0); // 1.5 * 2^23: adding and subtracting rounds to an integer
+    const LO: F = F::splat(-127.0);
+    const HI: F = F::splat(127.0);
     // (ln 2)^k / k!
-    const A1: f32x8 = f32x8::LN_2;
-    const A2: f32x8 = f32x8::splat(0.240_226_5);
-    const A3: f32x8 = f32x8::splat(0.055_504_11);
-    const A4: f32x8 = f32x8::splat(0.009_618_129);
-    const A5: f32x8 = f32x8::splat(0.001_333_356);
-    const A6: f32x8 = f32x8::splat(0.000_154_035_3);
-    const MAGIC: f32x8 = f32x8::splat(127.0 + 8_388_608.0);
+    const A1: F = F::LN_2;
+    const A2: F = F::splat(0.240_226_5);
+    const A3: F = F::splat(0.055_504_11);
+    const A4: F = F::splat(0.009_618_129);
+    const A5: F = F::splat(0.001_333_356);
+    const A6: F = F::splat(0.000_154_035_3);
+    const MAGIC: F = F::splat(127.0 + 8_388_608.0);
     let y = y.simd_lt(LO).select(LO, y);
     let y = y.simd_gt(HI).select(HI, y);
     let r = (y + ROUND) - ROUND;
@@ -113,14 +123,14 @@ fn exp2_x8(y: f32x8) -> f32x8 {
     // 2^r: the biased exponent r + 127 (0..=254) read from the low bits of a magic-biased
     // float and shifted into the exponent field (no float-to-int conversion).
     let biased = (r + MAGIC).to_bits();
-    let scale = f32x8::from_bits(biased << 23);
+    let scale = F::from_bits(biased << 23);
     p * scale
 }
 
 /// [`pow_lanes`] on a vector: `2^(s log2 x)`, 0 where `x <= 0` (or NaN), at most `f32::MAX`.
 #[inline(always)]
-fn pow_x8(x: f32x8, s: f32) -> f32x8 {
-    let v = exp2_x8(splat(s) * log2_x8(x));
+fn pow_v(x: F, s: f32) -> F {
+    let v = exp2_v(splat(s) * log2_v(x));
     let v = v.simd_lt(MAX).select(v, MAX);
     x.simd_gt(ZERO).select(v, ZERO)
 }
@@ -131,22 +141,22 @@ fn pow_x8(x: f32x8, s: f32) -> f32x8 {
 /// against `powf`); results below `2^-126` may flush to zero.
 #[inline(always)]
 #[must_use]
-pub fn pow_lanes(x: &F8, s: f32) -> F8 {
-    pow_x8(f32x8::new(*x), s).to_array()
+pub fn pow_lanes(x: &FL, s: f32) -> FL {
+    pow_v(F::new(*x), s).to_array()
 }
 
 /// `v * (1 / sqrt(v.v))` per lane, zero where `v.v` is not positive and finite.
 #[inline(always)]
-fn normalize_x8(v: &V3) -> V3 {
+fn normalize_v(v: &V3) -> V3 {
     let len2 = dot(v, v);
-    let ok = len2.simd_gt(ZERO) & len2.simd_lt(f32x8::INFINITY);
+    let ok = len2.simd_gt(ZERO) & len2.simd_lt(F::INFINITY);
     let inv = ok.select(ONE / len2.sqrt(), ZERO);
     [v[0] * inv, v[1] * inv, v[2] * inv]
 }
 
 /// `clamp(x, 0, 1)` per lane as the scalar kernel writes it: NaN gives 0.
 #[inline(always)]
-fn clamp01(x: f32x8) -> f32x8 {
+fn clamp01(x: F) -> F {
     x.simd_gt(ZERO).select(x.simd_lt(ONE).select(x, ONE), ZERO)
 }
 
@@ -160,20 +170,20 @@ impl Specialised {
     ///
     /// ```
     /// use illume_light::Light;
-    /// use illume_material::{Face, LightModel, Lighting, Material, Specialised};
+    /// use illume_material::{Face, LANES, LightModel, Lighting, Material, Specialised};
     /// use illume_math::{Mat4, Vec3};
     ///
     /// let mut lighting = Lighting::new(LightModel::default(), Material::default(), Material::default());
     /// lighting.add_light(&Light::gl_default(0), Mat4::IDENTITY);
     /// let fast = Specialised::new(&lighting);
-    /// let p = [[0.1; 8], [0.2; 8], [-3.0; 8]];
-    /// let n = [[0.0; 8], [0.6; 8], [0.8; 8]];
+    /// let p = [[0.1; LANES], [0.2; LANES], [-3.0; LANES]];
+    /// let n = [[0.0; LANES], [0.6; LANES], [0.8; LANES]];
     /// let c = fast.eval_lanes(&p, &n, Face::Front);
     /// let one = lighting.eval(Vec3::new(0.1, 0.2, -3.0), Vec3::new(0.0, 0.6, 0.8), Face::Front).color();
-    /// assert!((c[0][3] - one.x).abs() < 1e-3 && c[3][5] == one.w);
+    /// assert!((c[0][3] - one.x).abs() < 1e-3 && c[3][LANES - 1] == one.w);
     /// ```
     #[must_use]
-    pub fn eval_lanes(&self, position: &[F8; 3], normal: &[F8; 3], face: Face) -> [F8; 4] {
+    pub fn eval_lanes(&self, position: &[FL; 3], normal: &[FL; 3], face: Face) -> [FL; 4] {
         let plan = match (face, &self.back) {
             (Face::Back, Some(b)) => b,
             _ => &self.front,
@@ -209,16 +219,15 @@ impl Specialised {
 
     /// The lane kernel proper; `None` when a lane is degenerate (the caller then goes scalar).
     #[inline(always)]
-    fn plan_lanes(&self, plan: &FacePlan, p: &V3, n: &V3) -> Option<[F8; 4]> {
+    fn plan_lanes(&self, plan: &FacePlan, p: &V3, n: &V3) -> Option<[FL; 4]> {
         // `l` in [MIN_POSITIVE, inf) on every lane.
-        let normal_len2 =
-            |l: f32x8| (l.simd_ge(f32x8::MIN_POSITIVE) & l.simd_lt(f32x8::INFINITY)).all();
+        let normal_len2 = |l: F| (l.simd_ge(F::MIN_POSITIVE) & l.simd_lt(F::INFINITY)).all();
         let ve: V3 = if self.local_viewer {
             let len2 = dot(p, p);
-            if !(len2.simd_gt(f32x8::MIN_POSITIVE) & len2.simd_lt(f32x8::INFINITY)).all() {
+            if !(len2.simd_gt(F::MIN_POSITIVE) & len2.simd_lt(F::INFINITY)).all() {
                 return None;
             }
-            let v = normalize_x8(p);
+            let v = normalize_v(p);
             [-v[0], -v[1], -v[2]]
         } else {
             [ZERO, ZERO, ONE]
@@ -232,7 +241,7 @@ impl Specialised {
                 Kind::Directional(spot, spec, h) => (false, spot, false, spec, h),
                 Kind::Positional(spot, att, spec) => (true, spot, att, spec, false),
             };
-            let (vp, scale): (V3, f32x8) = if pos {
+            let (vp, scale): (V3, F) = if pos {
                 let lp = splat3(light.position().truncate());
                 let d: V3 = [lp[0] - p[0], lp[1] - p[1], lp[2] - p[2]];
                 let len2 = dot(&d, &d);
@@ -243,11 +252,11 @@ impl Specialised {
                 let inv = ONE / len;
                 let vp: V3 = [d[0] * inv, d[1] * inv, d[2] * inv];
                 let a = if att {
-                    attenuation_x8(light, len)
+                    attenuation_v(light, len)
                 } else {
                     splat(l.att)
                 };
-                let scale = if spot { a * spot_x8(light, &vp) } else { a };
+                let scale = if spot { a * spot_v(light, &vp) } else { a };
                 (vp, scale)
             } else {
                 let vp = splat3(l.vp);
@@ -274,10 +283,10 @@ impl Specialised {
                     dot(n, &splat3(l.h))
                 } else {
                     let hv: V3 = [vp[0] + ve[0], vp[1] + ve[1], vp[2] + ve[2]];
-                    dot(n, &normalize_x8(&hv))
+                    dot(n, &normalize_v(&hv))
                 };
                 let base = base.simd_gt(ZERO).select(base, ZERO);
-                let f = if s == 0.0 { ONE } else { pow_x8(base, s) };
+                let f = if s == 0.0 { ONE } else { pow_v(base, s) };
                 for i in 0..3 {
                     let v = lit.select(splat(l.specular[i]) * f, ZERO);
                     if self.separate {
@@ -302,7 +311,7 @@ impl Specialised {
 /// [`EyeLight::attenuation`] per lane of `distance`: `1 / (kc + kl d + kq d^2)` with the
 /// rules of its `saturating_recip` (`+-0 -> MAX`, NaN -> 0, clamped to `[-MAX, MAX]`).
 #[inline(always)]
-fn attenuation_x8(light: &EyeLight, distance: f32x8) -> f32x8 {
+fn attenuation_v(light: &EyeLight, distance: F) -> F {
     if !(light.is_positional() && light.is_attenuated()) {
         // 1 or the constant `1/kc`, whatever the distance.
         return splat(light.attenuation(0.0));
@@ -320,7 +329,7 @@ fn attenuation_x8(light: &EyeLight, distance: f32x8) -> f32x8 {
 /// The spot factor per lane: `max(-VP.s, 0)^e` inside the cone (`-VP.s >= cos cutoff`), else 0;
 /// 0 for a zero axis, 1 for exponent 0 (the rules of `EyeLight::spot_factor`).
 #[inline(always)]
-fn spot_x8(light: &EyeLight, vp: &V3) -> f32x8 {
+fn spot_v(light: &EyeLight, vp: &V3) -> F {
     let axis = light.spot_axis();
     if axis == Vec3::ZERO {
         return ZERO;
@@ -331,7 +340,7 @@ fn spot_x8(light: &EyeLight, vp: &V3) -> f32x8 {
     let f = if e == 0.0 {
         ONE
     } else {
-        pow_x8(t.simd_gt(ZERO).select(t, ZERO), e)
+        pow_v(t.simd_gt(ZERO).select(t, ZERO), e)
     };
     t.simd_ge(cos).select(f, ZERO)
 }
@@ -366,7 +375,7 @@ mod tests {
         let mut worst = 0.0f64;
         for _ in 0..20_000 {
             let s = rng.range(0.05, 128.0);
-            let x: F8 = core::array::from_fn(|_| rng.next().powf(rng.range(0.0, 4.0)));
+            let x: FL = core::array::from_fn(|_| rng.next().powf(rng.range(0.0, 4.0)));
             let got = pow_lanes(&x, s);
             for k in 0..LANES {
                 let want = f64::from(x[k]).powf(f64::from(s));
@@ -433,8 +442,8 @@ mod tests {
             for positional in [true, false] {
                 let light = eye_light((0.0, 180.0, Vec3::NEG_Z), att, positional);
                 for chunk in d.chunks_exact(LANES) {
-                    let x: F8 = chunk.try_into().unwrap();
-                    let got = attenuation_x8(&light, f32x8::new(x)).to_array();
+                    let x: FL = chunk.try_into().unwrap();
+                    let got = attenuation_v(&light, F::new(x)).to_array();
                     for k in 0..LANES {
                         assert_eq!(
                             got[k].to_bits(),
@@ -467,8 +476,8 @@ mod tests {
                             )
                             .normalize_or_zero(),
                         });
-                        let vp: V3 = [0, 1, 2].map(|i| f32x8::new(v.map(|v| v[i])));
-                        let got = spot_x8(&light, &vp).to_array();
+                        let vp: V3 = [0, 1, 2].map(|i| F::new(v.map(|v| v[i])));
+                        let got = spot_v(&light, &vp).to_array();
                         for k in 0..LANES {
                             let want = light.spot_factor(v[k]);
                             // Bit for bit without `pow` (exponent 0, outside the cone, no
@@ -611,6 +620,56 @@ mod tests {
                 want.to_array(),
                 "lane {k}"
             );
+        }
+    }
+
+    #[test]
+    fn one_degenerate_lane_anywhere_sends_the_whole_group_scalar() {
+        let shiny = Material {
+            specular: Vec4::ONE,
+            shininess: 37.0,
+            ..Material::default()
+        };
+        let mut lighting = Lighting::new(LightModel::default(), shiny, shiny);
+        lighting.add_light(
+            &Light {
+                position: Vec4::new(1.0, 2.0, 1.0, 1.0),
+                specular: Vec4::ONE,
+                ..Light::gl_default(0)
+            },
+            Mat4::IDENTITY,
+        );
+        let fast = Specialised::new(&lighting);
+        let mut rng = Rng(0x3c6e_f372);
+        let mut p = [[0.0; LANES]; 3];
+        let mut n = [[0.0; LANES]; 3];
+        for k in 0..LANES {
+            let nk = Vec3::new(rng.range(-0.3, 0.3), rng.range(-0.3, 0.3), 1.0).normalize();
+            for i in 0..3 {
+                p[i][k] = [rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), -3.0][i];
+                n[i][k] = nk[i];
+            }
+        }
+        let scalar = |p: &[FL; 3], n: &[FL; 3], k: usize| {
+            let pk = Vec3::new(p[0][k], p[1][k], p[2][k]);
+            let nk = Vec3::new(n[0][k], n[1][k], n[2][k]);
+            fast.eval(pk, nk, Face::Front).color().to_array()
+        };
+        let lane = |c: &[FL; 4], k: usize| [c[0][k], c[1][k], c[2][k], c[3][k]];
+        // The lane kernel's `pow` shows: some lane of the clean group is not the scalar result.
+        let clean = fast.eval_lanes(&p, &n, Face::Front);
+        assert!((0..LANES).any(|k| lane(&clean, k) != scalar(&p, &n, k)));
+        for bad in 0..LANES {
+            let mut n = n;
+            n[2][bad] = f32::NAN;
+            let got = fast.eval_lanes(&p, &n, Face::Front);
+            for k in 0..LANES {
+                assert_eq!(
+                    lane(&got, k),
+                    scalar(&p, &n, k),
+                    "NaN in lane {bad}, lane {k}"
+                );
+            }
         }
     }
 }
