@@ -14,7 +14,10 @@ type I32s = i32x16;
 type U32s = u32x16;
 
 use crate::framebuffer::{Rect, Target, depth24, rgba8};
-use crate::{CullFace, DrawState, Framebuffer, Varying, blend_src_alpha};
+use crate::{
+    CullFace, DrawState, Framebuffer, StencilFunc, StencilOp, StencilState, Varying,
+    blend_src_alpha,
+};
 
 /// Number of fractional bits of snapped window coordinates (1/256 pixel), llvmpipe's `FIXED_ORDER`.
 pub const SUBPIXEL_BITS: u32 = 8;
@@ -1418,6 +1421,118 @@ fn rgba8_lanes(c: &[[f32; LANES]; 4]) -> U32s {
     byte(0) | (byte(1) << 8) | (byte(2) << 16) | (byte(3) << 24)
 }
 
+/// [`tests`] for the covered lanes of a group (`covered`: all-ones lanes), in lanes: lane
+/// `k` is pixel `start + (k / COLS) * width + k % COLS`, only the first `rows` rows exist.
+/// The same stencil and depth updates as [`tests`] pixel by pixel (lanes not covered are
+/// left alone); returns the all-ones mask of the lanes that passed.
+#[inline(always)]
+fn tests_lanes<const FAST: bool, const COLS: usize>(
+    target: &mut Target<'_>,
+    start: usize,
+    rows: usize,
+    covered: I32s,
+    depth: U32s,
+    state: &DrawState,
+) -> I32s {
+    let width = target.width as usize;
+    // Depths are below 2^24, so signed comparisons are the unsigned ones.
+    let new = depth.cast_signed();
+    let depth_test = FAST || state.depth_test;
+    let depth_write = FAST || (state.depth_test && state.depth_write);
+    let old = if depth_test {
+        let mut old = [0u32; LANES];
+        for (r, o) in old.chunks_exact_mut(COLS).enumerate().take(rows) {
+            o.copy_from_slice(&target.depth[start + r * width..][..COLS]);
+        }
+        U32s::new(old).cast_signed()
+    } else {
+        I32s::ZERO
+    };
+    let depth_pass = if depth_test {
+        new.simd_lt(old)
+    } else {
+        I32s::splat(-1)
+    };
+    let pass = match (FAST, &state.stencil) {
+        (false, Some(st)) => {
+            let mut s = [0i32; LANES];
+            for (r, o) in s.chunks_exact_mut(COLS).enumerate().take(rows) {
+                for (o, v) in o
+                    .iter_mut()
+                    .zip(&target.stencil[start + r * width..][..COLS])
+                {
+                    *o = i32::from(*v);
+                }
+            }
+            let s = I32s::new(s);
+            let stencil_pass = stencil_passes_lanes(st.func, st.reference, st.value_mask, s);
+            let updated = stencil_pass.select(
+                depth_pass.select(
+                    stencil_update_lanes(st, st.depth_pass, s),
+                    stencil_update_lanes(st, st.depth_fail, s),
+                ),
+                stencil_update_lanes(st, st.fail, s),
+            );
+            let out = covered.select(updated, s).to_array();
+            for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
+                for (v, o) in target.stencil[start + r * width..][..COLS]
+                    .iter_mut()
+                    .zip(o)
+                {
+                    // 0..=255 by construction.
+                    *v = *o as u8;
+                }
+            }
+            covered & stencil_pass & depth_pass
+        }
+        _ => covered & depth_pass,
+    };
+    if depth_write {
+        let out = pass.select(new, old).cast_unsigned().to_array();
+        for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
+            target.depth[start + r * width..][..COLS].copy_from_slice(o);
+        }
+    }
+    pass
+}
+
+/// [`StencilFunc::passes`] in lanes (stencil values `0..=255`): all-ones where it passes.
+#[inline(always)]
+fn stencil_passes_lanes(func: StencilFunc, reference: u8, mask: u8, s: I32s) -> I32s {
+    let r = I32s::splat(i32::from(reference & mask));
+    let s = s & I32s::splat(i32::from(mask));
+    let not = |m: I32s| m ^ I32s::splat(-1);
+    match func {
+        StencilFunc::Never => I32s::ZERO,
+        StencilFunc::Less => r.simd_lt(s),
+        StencilFunc::Lequal => not(r.simd_gt(s)),
+        StencilFunc::Greater => r.simd_gt(s),
+        StencilFunc::Gequal => not(r.simd_lt(s)),
+        StencilFunc::Equal => r.simd_eq(s),
+        StencilFunc::Notequal => not(r.simd_eq(s)),
+        StencilFunc::Always => I32s::splat(-1),
+    }
+}
+
+/// [`StencilState::update`] in lanes (stencil values `0..=255`).
+#[inline(always)]
+fn stencil_update_lanes(st: &StencilState, op: StencilOp, s: I32s) -> I32s {
+    let byte = I32s::splat(0xff);
+    let one = I32s::splat(1);
+    let v = match op {
+        StencilOp::Keep => s,
+        StencilOp::Zero => I32s::ZERO,
+        StencilOp::Replace => I32s::splat(i32::from(st.reference)),
+        StencilOp::Incr => (s + one).min(byte),
+        StencilOp::IncrWrap => (s + one) & byte,
+        StencilOp::Decr => (s - one).max(I32s::ZERO),
+        StencilOp::DecrWrap => (s - one) & byte,
+        StencilOp::Invert => s ^ byte,
+    };
+    let wm = i32::from(st.write_mask);
+    (s & I32s::splat(!wm & 0xff)) | (v & I32s::splat(wm))
+}
+
 /// One group of pixels: lane `k` (`k < n <= LANES`, bit `k` of `cover` set) is pixel
 /// `(x + k % COLS, y + k / COLS)` (`COLS` is [`LANES`] for a run along row `y`, [`BLOCK`]
 /// for a block, of which only the first `rows` rows are in `target` and may be covered):
@@ -1448,25 +1563,16 @@ fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Shade<V>>(
     let mut mask = [false; LANES];
     // Bit k: lane k passed its tests.
     let mut live = 0u32;
-    // In the common state, when each row of the group has COLS pixels from x on: the depth
-    // test and write branch-free in lanes. `pass` is the all-ones mask of the lanes that passed.
-    let simd = FAST && x as usize + COLS <= width;
+    // When each row of the group has COLS pixels from x on, the tests run in lanes
+    // (`pass`: the all-ones mask of the lanes that passed), and so does the colour write
+    // unless blending.
+    let simd = x as usize + COLS <= width;
+    let simd_store = simd && state.color_write && !state.blend;
     let mut pass = I32s::ZERO;
     if simd {
-        let mut old = [0u32; LANES];
-        for (r, o) in old.chunks_exact_mut(COLS).enumerate().take(rows) {
-            o.copy_from_slice(&target.depth[start + r * width..][..COLS]);
-        }
-        // Depths are below 2^24, so the signed comparison is the unsigned one.
-        let new = lanes.depth.cast_signed();
-        let old = U32s::new(old).cast_signed();
         let bit = LANE_BIT;
         let covered = (I32s::splat(cover as i32) & bit).simd_eq(bit);
-        pass = new.simd_lt(old) & covered;
-        let out = pass.select(new, old).cast_unsigned().to_array();
-        for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
-            target.depth[start + r * width..][..COLS].copy_from_slice(o);
-        }
+        pass = tests_lanes::<FAST, COLS>(target, start, rows, covered, lanes.depth, state);
         live = pass.to_bitmask();
         mask = bool_lanes(live);
     } else {
@@ -1515,7 +1621,7 @@ fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Shade<V>>(
     };
     let c = shader.span(&span);
     let px = rgba8_lanes(&c);
-    if simd {
+    if simd_store {
         let mut old = [0u32; LANES];
         for (r, o) in old.chunks_exact_mut(COLS).enumerate().take(rows) {
             for (o, c) in o.iter_mut().zip(&target.color[start + r * width..][..COLS]) {

@@ -190,6 +190,103 @@ mod tests {
         (*state >> 8) as f32 / (1u32 << 24) as f32
     }
 
+    /// Every stencil function and operation, with varied reference, masks and stored values,
+    /// with and without the depth test: the lane tests give the per-pixel bytes.
+    #[test]
+    fn lane_tests_give_the_per_fragment_stencil_and_depth() {
+        let funcs = [
+            StencilFunc::Never,
+            StencilFunc::Less,
+            StencilFunc::Lequal,
+            StencilFunc::Greater,
+            StencilFunc::Gequal,
+            StencilFunc::Equal,
+            StencilFunc::Notequal,
+            StencilFunc::Always,
+        ];
+        let ops = [
+            StencilOp::Keep,
+            StencilOp::Zero,
+            StencilOp::Replace,
+            StencilOp::Incr,
+            StencilOp::Decr,
+            StencilOp::IncrWrap,
+            StencilOp::DecrWrap,
+            StencilOp::Invert,
+        ];
+        let mut seed = 0x0bad_cafeu32;
+        let verts = |n: usize, seed: &mut u32| -> Vec<Vertex<Vec4>> {
+            (0..n)
+                .map(|_| {
+                    let w = 0.5 + rng(seed);
+                    Vertex {
+                        clip: Vec4::new(
+                            (rng(seed) * 2.4 - 1.2) * w,
+                            (rng(seed) * 2.4 - 1.2) * w,
+                            (rng(seed) * 1.8 - 0.9) * w,
+                            w,
+                        ),
+                        varying: Vec4::new(rng(seed), rng(seed), rng(seed), 1.0),
+                    }
+                })
+                .collect()
+        };
+        for (fi, &func) in funcs.iter().enumerate() {
+            for round in 0..8 {
+                let v = verts(24, &mut seed);
+                let tris: Vec<[u32; 3]> = (0..16)
+                    .map(|_| core::array::from_fn(|_| (rng(&mut seed) * 24.0) as u32 % 24))
+                    .collect();
+                let byte = |seed: &mut u32| (rng(seed) * 256.0) as u8;
+                let stencil = StencilState {
+                    func,
+                    reference: byte(&mut seed),
+                    value_mask: if round % 2 == 0 {
+                        0xFF
+                    } else {
+                        byte(&mut seed)
+                    },
+                    fail: ops[(fi + round) % 8],
+                    depth_fail: ops[(fi + 3 * round + 1) % 8],
+                    depth_pass: ops[(2 * fi + round + 2) % 8],
+                    write_mask: if round % 3 == 0 {
+                        0xFF
+                    } else {
+                        byte(&mut seed)
+                    },
+                };
+                let state = DrawState {
+                    depth_test: round % 4 != 3,
+                    depth_write: round % 5 != 4,
+                    stencil: Some(stencil),
+                    ..DrawState::default()
+                };
+                // Varied stored stencil values and depths first.
+                let mut want = Framebuffer::new(131, 77);
+                let pre = DrawState {
+                    stencil: Some(StencilState {
+                        func: StencilFunc::Always,
+                        depth_pass: StencilOp::IncrWrap,
+                        depth_fail: StencilOp::DecrWrap,
+                        ..StencilState::default()
+                    }),
+                    ..DrawState::default()
+                };
+                draw_tiled(&mut want, &pre, &v, &tris[..8], &|f: &Fragment<Vec4>| {
+                    f.varying
+                });
+                let (mut got, mut lanes) = (want.clone(), want.clone());
+                draw_tiled(&mut want, &state, &v, &tris, &|f: &Fragment<Vec4>| {
+                    f.varying
+                });
+                draw_tiled_spans(&mut got, &state, &v, &tris, &Colour { lanes: false });
+                draw_tiled_spans(&mut lanes, &state, &v, &tris, &Colour { lanes: true });
+                assert!(got == want, "{state:?}: per-fragment spans differ");
+                assert!(lanes == want, "{state:?}: lane spans differ");
+            }
+        }
+    }
+
     /// Small triangles (a few pixels, so most go through the BLOCK x BLOCK lane groups),
     /// including ones cut by the band boundaries and the framebuffer's edges.
     #[test]

@@ -195,8 +195,10 @@ pub fn draw(
 /// by its `pow` (within a quarter of an 8-bit level per channel before rounding, tested).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Kernel {
-    /// [`Kernel::Specialised`] with phong pixels lit [`illume_material::LANES`] at a time
-    /// ([`Specialised::eval_lanes`]: structure of arrays, polynomial `pow`). The default.
+    /// [`Kernel::Specialised`] with phong pixels, and the vertices of Gouraud and flat draws
+    /// without separate specular (where the vertex colour is the clamped primary colour),
+    /// lit [`illume_material::LANES`] at a time ([`Specialised::eval_lanes`]: structure of
+    /// arrays, polynomial `pow`). The default.
     #[default]
     Lanes,
     /// The lighting analysed once per draw ([`illume_material::Specialised`]):
