@@ -832,7 +832,7 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
                 let (c, rr) = (i64::from(bx - r.x0), i64::from(by - r.y0));
                 let e: [i64; 3] = core::array::from_fn(|i| row[i] + c * step_x[i] + rr * step_y[i]);
                 let (cols, rows) = ((r.x1 - bx).min(block), (r.y1 - by).min(block));
-                let cover = cover_block(&e, &step_x, &step_y, cols, rows);
+                let cover = cover_group::<BLOCK>(&e, &step_x, &step_y, cols, rows);
                 if cover != 0 {
                     let lanes = block_lanes(tri, bx, by);
                     let base = (by - target.y0) as usize * width;
@@ -858,53 +858,24 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
         let base = (y - target.y0) as usize * width;
         let rp = RowPlanes::new(tri, y);
         if S::SPANS && cols <= LANES as i64 {
-            // Narrow boxes with a span shader: the row's coverage as one lane mask (the
-            // edge values stepped in i32 lanes when they fit, else pixel by pixel), then
-            // one lane group, like a span's.
-            if let Some(cover) = cover_lanes(&row, &step_x, cols) {
-                if cover != 0 {
-                    let lanes = rp.lanes(tri, r.x0);
-                    span_group::<FAST, LANES, V, S>(
-                        target,
-                        base,
-                        r.x0,
-                        y,
-                        cols as usize,
-                        1,
-                        cover,
-                        &lanes,
-                        tri,
-                        state,
-                        shader,
-                    );
-                }
-            } else {
-                let mut e = row;
-                let mut cover = 0u32;
-                for k in 0..cols {
-                    if (e[0] | e[1] | e[2]) >= 0 {
-                        cover |= 1 << k;
-                    }
-                    for i in 0..3 {
-                        e[i] += step_x[i];
-                    }
-                }
-                if cover != 0 {
-                    let lanes = rp.lanes(tri, r.x0);
-                    span_group::<FAST, LANES, V, S>(
-                        target,
-                        base,
-                        r.x0,
-                        y,
-                        cols as usize,
-                        1,
-                        cover,
-                        &lanes,
-                        tri,
-                        state,
-                        shader,
-                    );
-                }
+            // Narrow boxes with a span shader: the row's coverage as one lane mask, then one
+            // lane group, like a span's.
+            let cover = cover_group::<LANES>(&row, &step_x, &step_y, cols as u32, 1);
+            if cover != 0 {
+                let lanes = rp.lanes(tri, r.x0);
+                span_group::<FAST, LANES, V, S>(
+                    target,
+                    base,
+                    r.x0,
+                    y,
+                    cols as usize,
+                    1,
+                    cover,
+                    &lanes,
+                    tri,
+                    state,
+                    shader,
+                );
             }
         } else if cols <= SPAN_MIN_WIDTH {
             // Narrow boxes: testing each pixel is cheaper than three divisions.
@@ -1045,26 +1016,6 @@ impl RowPlanes {
     }
 }
 
-/// Bit `k` (`k < cols <= LANES`) set where all three edge values `e_i + k step_i` are `>= 0`,
-/// computed in i32 lanes; `None` when some value might not fit in an i32 (the caller then
-/// tests pixel by pixel, in i64).
-#[inline(always)]
-fn cover_lanes(e: &[i64; 3], step: &[i64; 3], cols: i64) -> Option<u32> {
-    const LIMIT: i64 = 1 << 30;
-    let mut acc = I32s::ZERO;
-    let k = LANE_INDEX;
-    for i in 0..3 {
-        // |e| < 2^30 and |LANES step| < 2^30: every e + k step (k < LANES) is below 2^31.
-        if e[i].abs() >= LIMIT || step[i].abs() >= LIMIT / LANES as i64 {
-            return None;
-        }
-        acc |= I32s::splat(e[i] as i32) + k * I32s::splat(step[i] as i32);
-    }
-    // A lane is inside when the OR of its values is non-negative (no sign bit).
-    let inside = acc.simd_gt(I32s::splat(-1)).to_bitmask();
-    Some(inside & ((1u32 << cols) - 1))
-}
-
 /// Bit `k` of `bits` as lane `k` (bits at and above [`LANES`] are ignored).
 ///
 /// Eight bits at a time spread in one `u64` (bit `k` moved to bit `8 k` by the multiply,
@@ -1124,38 +1075,53 @@ fn block_lanes<V>(tri: &SetupTriangle<V>, x: u32, y: u32) -> Lanes {
     }
 }
 
-/// The coverage of a block at most `cols` x `rows` (`<= BLOCK`) from the pixel where the
-/// edge values are `e`: bit `k` set where all three `e_i + col step_x_i + row step_y_i`
-/// are `>= 0` (`col = k % BLOCK < cols`, `row = k / BLOCK < rows`). In i32 lanes when the
-/// values fit, else in i64 lane by lane.
+/// The coverage of a lane group whose lane `k` is the pixel `k % COLS` columns right and
+/// `k / COLS` rows up of the pixel where the edge values are `e` (`COLS` is [`LANES`] for
+/// a run along a row, [`BLOCK`] for a block): bit `k` set where all three
+/// `e_i + col sx_i + row sy_i` are `>= 0`, for `col < cols` and `row < rows` only. In i32
+/// lanes when every value fits, else in i64 lane by lane (the same bits).
 #[inline(always)]
-fn cover_block(e: &[i64; 3], sx: &[i64; 3], sy: &[i64; 3], cols: u32, rows: u32) -> u32 {
+fn cover_group<const COLS: usize>(
+    e: &[i64; 3],
+    sx: &[i64; 3],
+    sy: &[i64; 3],
+    cols: u32,
+    rows: u32,
+) -> u32 {
+    // |e| < 2^29 and |sx|, |sy| < 2^25: e + 15 sx + 3 sy stays below 2^31.
     const LIMIT: i64 = 1 << 29;
+    const STEP_LIMIT: i64 = 1 << 25;
+    let (col, row) = if COLS == BLOCK {
+        (BLOCK_COL, BLOCK_ROW)
+    } else {
+        (LANE_INDEX, I32s::ZERO)
+    };
     let fits =
-        (0..3).all(|i| e[i].abs() < LIMIT && sx[i].abs() < LIMIT / 4 && sy[i].abs() < LIMIT / 4);
+        (0..3).all(|i| e[i].abs() < LIMIT && sx[i].abs() < STEP_LIMIT && sy[i].abs() < STEP_LIMIT);
     let inside = if fits {
         let mut acc = I32s::ZERO;
         for i in 0..3 {
             acc |= I32s::splat(e[i] as i32)
-                + BLOCK_COL * I32s::splat(sx[i] as i32)
-                + BLOCK_ROW * I32s::splat(sy[i] as i32);
+                + col * I32s::splat(sx[i] as i32)
+                + row * I32s::splat(sy[i] as i32);
         }
+        // A lane is inside when the OR of its values is non-negative (no sign bit).
         acc.simd_gt(I32s::splat(-1)).to_bitmask()
     } else {
         let mut bits = 0u32;
         for k in 0..LANES {
-            let (c, r) = ((k % BLOCK) as i64, (k / BLOCK) as i64);
+            let (c, r) = ((k % COLS) as i64, (k / COLS) as i64);
             if (0..3).all(|i| e[i] + c * sx[i] + r * sy[i] >= 0) {
                 bits |= 1 << k;
             }
         }
         bits
     };
-    // The lanes inside the cols x rows corner of the block.
+    // The lanes inside the cols x rows corner of the group.
     let col_mask = (1u32 << cols) - 1;
     let mut in_rect = 0u32;
     for r in 0..rows {
-        in_rect |= col_mask << (BLOCK as u32 * r);
+        in_rect |= col_mask << (COLS as u32 * r);
     }
     inside & in_rect
 }

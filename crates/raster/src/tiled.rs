@@ -182,6 +182,28 @@ mod tests {
         }
     }
 
+    /// Draws `tris` over `start` three ways (per fragment, spans shaded per fragment,
+    /// spans shaded in lanes) and asserts that the three framebuffers are equal.
+    fn assert_spans_match(
+        start: &Framebuffer,
+        state: &DrawState,
+        verts: &[Vertex<Vec4>],
+        tris: &[[u32; 3]],
+        context: &str,
+    ) {
+        let (mut want, mut got, mut lanes) = (start.clone(), start.clone(), start.clone());
+        draw_tiled(&mut want, state, verts, tris, &|f: &Fragment<Vec4>| {
+            f.varying
+        });
+        draw_tiled_spans(&mut got, state, verts, tris, &Colour { lanes: false });
+        draw_tiled_spans(&mut lanes, state, verts, tris, &Colour { lanes: true });
+        assert!(
+            got == want,
+            "{context}, {state:?}: per-fragment spans differ"
+        );
+        assert!(lanes == want, "{context}, {state:?}: lane spans differ");
+    }
+
     /// xorshift32 in [0, 1).
     fn rng(state: &mut u32) -> f32 {
         *state ^= *state << 13;
@@ -275,14 +297,7 @@ mod tests {
                 draw_tiled(&mut want, &pre, &v, &tris[..8], &|f: &Fragment<Vec4>| {
                     f.varying
                 });
-                let (mut got, mut lanes) = (want.clone(), want.clone());
-                draw_tiled(&mut want, &state, &v, &tris, &|f: &Fragment<Vec4>| {
-                    f.varying
-                });
-                draw_tiled_spans(&mut got, &state, &v, &tris, &Colour { lanes: false });
-                draw_tiled_spans(&mut lanes, &state, &v, &tris, &Colour { lanes: true });
-                assert!(got == want, "{state:?}: per-fragment spans differ");
-                assert!(lanes == want, "{state:?}: lane spans differ");
+                assert_spans_match(&want, &state, &v, &tris, &format!("{func:?}"));
             }
         }
     }
@@ -337,18 +352,8 @@ mod tests {
                 },
             ];
             for state in &states {
-                let mut want = Framebuffer::new(w, h);
-                let (mut got, mut lanes) = (want.clone(), want.clone());
-                draw_tiled(&mut want, state, &verts, &tris, &|f: &Fragment<Vec4>| {
-                    f.varying
-                });
-                draw_tiled_spans(&mut got, state, &verts, &tris, &Colour { lanes: false });
-                draw_tiled_spans(&mut lanes, state, &verts, &tris, &Colour { lanes: true });
-                assert!(
-                    got == want,
-                    "round {round}, {state:?}: per-fragment spans differ"
-                );
-                assert!(lanes == want, "round {round}, {state:?}: lane spans differ");
+                let start = Framebuffer::new(w, h);
+                assert_spans_match(&start, state, &verts, &tris, &format!("round {round}"));
             }
         }
     }
@@ -425,18 +430,7 @@ mod tests {
                     &tris[..5],
                     &|f: &Fragment<Vec4>| f.varying,
                 );
-                let mut got = want.clone();
-                let mut lanes = want.clone();
-                draw_tiled(&mut want, state, &verts, &tris, &|f: &Fragment<Vec4>| {
-                    f.varying
-                });
-                draw_tiled_spans(&mut got, state, &verts, &tris, &Colour { lanes: false });
-                draw_tiled_spans(&mut lanes, state, &verts, &tris, &Colour { lanes: true });
-                assert!(
-                    got == want,
-                    "round {round}, {state:?}: per-fragment spans differ"
-                );
-                assert!(lanes == want, "round {round}, {state:?}: lane spans differ");
+                assert_spans_match(&want, state, &verts, &tris, &format!("round {round}"));
             }
         }
     }

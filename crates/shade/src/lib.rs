@@ -289,9 +289,9 @@ impl<V: Varying, F: Fn(&V, bool) -> Vec4 + Sync> SpanShader<V> for Constant<F> {
 
 /// Phong with the lane kernel: position and normal combined in lanes, the normal
 /// renormalised as [`renormalize`] does, then [`Specialised::eval_lanes`].
-struct PhongLanes(Specialised);
+struct PhongLanes<'a>(&'a Specialised);
 
-impl SpanShader<(Vec3, Vec3)> for PhongLanes {
+impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
     fn fragment(&self, f: &Fragment<(Vec3, Vec3)>) -> Vec4 {
         let (p, n) = f.varying;
         self.0
@@ -451,9 +451,8 @@ pub fn draw_with(
                     varying: eye(i),
                 })
                 .collect();
-            if kernel == Kernel::Lanes {
-                let shader = PhongLanes(Specialised::new(general));
-                illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
+            if let (Kernel::Lanes, Eval::Specialised(fast)) = (kernel, &lighting) {
+                illume_raster::draw_tiled_spans(fb, state, &verts, tris, &PhongLanes(fast));
             } else {
                 illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
                     let (p, n) = f.varying;
@@ -465,65 +464,39 @@ pub fn draw_with(
         }
         ShadeModel::Smooth | ShadeModel::Flat => {
             let flat = surface.shading == ShadeModel::Flat;
-            let lit = |p: Vec3, n: Vec3, face: Face| {
-                let c = lighting.eval(p, n, face);
-                c.primary + c.secondary
-            };
-            if kernel == Kernel::Lanes && !general.model.separate_specular {
-                // Vertices lit LANES at a time. Without separate specular the secondary
-                // colour is 0, so `clamp(primary) + clamp(secondary)` is the lane kernel's
-                // clamped colour.
-                let fast = Specialised::new(general);
-                let eyes: Vec<(Vec3, Vec3)> = (0..n)
-                    .into_par_iter()
-                    .with_min_len(VERTEX_CHUNK)
-                    .map(eye)
-                    .collect();
-                let front = lit_lanes(&fast, &eyes, Face::Front);
-                if two_side {
-                    let back = lit_lanes(&fast, &eyes, Face::Back);
-                    let verts: Vec<Vertex<(Vec4, Vec4)>> = (0..n)
-                        .map(|i| Vertex {
-                            clip: clip[i],
-                            varying: (front[i], back[i]),
-                        })
-                        .collect();
-                    if flat {
-                        let shader = Constant(
-                            |v: &(Vec4, Vec4), front: bool| {
-                                if front { v.0 } else { v.1 }
-                            },
-                        );
-                        illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
-                    } else {
-                        illume_raster::draw_tiled_spans(fb, state, &verts, tris, &SmoothTwoSided);
+            let eyes: Vec<(Vec3, Vec3)> = (0..n)
+                .into_par_iter()
+                .with_min_len(VERTEX_CHUNK)
+                .map(eye)
+                .collect();
+            // The vertex colours `clamp(primary) + clamp(secondary)` for one face: LANES at a
+            // time with the lane kernel when there is no separate specular (the secondary
+            // colour is then 0, so the sum is the lane kernel's clamped colour), else point
+            // by point.
+            let colours = |face: Face| -> Vec<Vec4> {
+                match (&lighting, kernel) {
+                    (Eval::Specialised(fast), Kernel::Lanes)
+                        if !general.model.separate_specular =>
+                    {
+                        lit_lanes(fast, &eyes, face)
                     }
-                } else {
-                    let verts: Vec<Vertex<Vec4>> = (0..n)
-                        .map(|i| Vertex {
-                            clip: clip[i],
-                            varying: front[i],
+                    _ => eyes
+                        .par_iter()
+                        .with_min_len(VERTEX_CHUNK)
+                        .map(|&(p, nrm)| {
+                            let c = lighting.eval(p, nrm, face);
+                            c.primary + c.secondary
                         })
-                        .collect();
-                    if flat {
-                        let shader = Constant(|v: &Vec4, _| *v);
-                        illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
-                    } else {
-                        illume_raster::draw_tiled_spans(fb, state, &verts, tris, &Smooth);
-                    }
+                        .collect(),
                 }
-                return;
-            }
+            };
+            let front = colours(Face::Front);
             if two_side {
+                let back = colours(Face::Back);
                 let verts: Vec<Vertex<(Vec4, Vec4)>> = (0..n)
-                    .into_par_iter()
-                    .with_min_len(VERTEX_CHUNK)
-                    .map(|i| {
-                        let (p, nrm) = eye(i);
-                        Vertex {
-                            clip: clip[i],
-                            varying: (lit(p, nrm, Face::Front), lit(p, nrm, Face::Back)),
-                        }
+                    .map(|i| Vertex {
+                        clip: clip[i],
+                        varying: (front[i], back[i]),
                     })
                     .collect();
                 if flat {
@@ -538,14 +511,9 @@ pub fn draw_with(
                 }
             } else {
                 let verts: Vec<Vertex<Vec4>> = (0..n)
-                    .into_par_iter()
-                    .with_min_len(VERTEX_CHUNK)
-                    .map(|i| {
-                        let (p, nrm) = eye(i);
-                        Vertex {
-                            clip: clip[i],
-                            varying: lit(p, nrm, Face::Front),
-                        }
+                    .map(|i| Vertex {
+                        clip: clip[i],
+                        varying: front[i],
                     })
                     .collect();
                 if flat {
