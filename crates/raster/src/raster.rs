@@ -658,7 +658,7 @@ pub fn rasterize<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
 
 /// Up to [`LANES`] consecutive pixels of one row of a triangle, handed to a [`SpanShader`] at once.
 ///
-/// Lane `k` is the pixel `(x + k, y)`; only the lanes with `mask[k]` set are
+/// Lane `k` is the pixel `(x + k, y)`; only the lanes with bit `k` of `live` set are
 /// covered and passed the stencil and depth tests (their depth and stencil are
 /// already written), and only their returned colours are stored. The weights are
 /// the perspective-correct barycentrics of [`Fragment::varying`]:
@@ -674,8 +674,8 @@ pub struct Span<'a, V> {
     /// Lanes per row: lane `k` is pixel `(x + k % width, y + k / width)`. [`LANES`] for a
     /// run along one row; [`BLOCK`] for a `BLOCK` x `BLOCK` block (a small triangle).
     pub width: u32,
-    /// The lanes to shade.
-    pub mask: [bool; LANES],
+    /// The lanes to shade: bit `k` set for lane `k` ([`Self::is_live`]); higher bits are 0.
+    pub live: u32,
     /// Window depth per lane, as [`Fragment::z`].
     pub z: [f32; LANES],
     /// Perspective-correct weights of the three vertices, per lane.
@@ -689,6 +689,24 @@ pub struct Span<'a, V> {
 }
 
 impl<V: Varying> Span<'_, V> {
+    /// Whether lane `k` is to be shaded: bit `k` of [`Self::live`] (false for `k >= LANES`).
+    ///
+    /// ```
+    /// use illume_math::Vec4;
+    /// use illume_raster::{Span, LANES};
+    /// let v = Vec4::ZERO;
+    /// let span = Span {
+    ///     x: 0, y: 0, width: LANES as u32, live: 0b101, z: [0.0; LANES],
+    ///     weights: [[0.0; LANES]; 3], varying: [&v, &v, &v], provoking: &v, front_facing: true,
+    /// };
+    /// assert_eq!((0..LANES + 1).filter(|&k| span.is_live(k)).collect::<Vec<_>>(), [0, 2]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn is_live(&self, k: usize) -> bool {
+        k < LANES && self.live >> k & 1 == 1
+    }
+
     /// The fragment of lane `k`: what the per-fragment path would pass for its pixel
     /// `(x + k % width, y + k / width)`.
     #[inline]
@@ -712,7 +730,7 @@ impl<V: Varying> Span<'_, V> {
     pub fn per_fragment(&self, mut shader: impl FnMut(&Fragment<V>) -> Vec4) -> [[f32; LANES]; 4] {
         let mut out = [[0.0; LANES]; 4];
         for k in 0..LANES {
-            if self.mask[k] {
+            if self.is_live(k) {
                 let c = shader(&self.fragment(k));
                 out[0][k] = c.x;
                 out[1][k] = c.y;
@@ -1014,26 +1032,6 @@ impl RowPlanes {
             inv,
         }
     }
-}
-
-/// Bit `k` of `bits` as lane `k` (bits at and above [`LANES`] are ignored).
-///
-/// Eight bits at a time spread in one `u64` (bit `k` moved to bit `8 k` by the multiply,
-/// then masked), so eight bytes are written at once rather than bool by bool.
-#[inline(always)]
-fn bool_lanes(bits: u32) -> [bool; LANES] {
-    const SPREAD: u64 = 0x0002_0408_1020_4081;
-    let spread = |b: u32| {
-        ((u64::from(b & 0x7f) * SPREAD) & 0x0101_0101_0101_0101) | (u64::from(b & 0x80) << 49)
-    };
-    let mut out = [false; LANES];
-    for (h, chunk) in out.chunks_exact_mut(8).enumerate() {
-        let bytes = spread(bits >> (8 * h)).to_le_bytes();
-        for (o, b) in chunk.iter_mut().zip(bytes) {
-            *o = b != 0;
-        }
-    }
-    out
 }
 
 /// The side of the square blocks small triangles are shaded in: `BLOCK * BLOCK == LANES`.
@@ -1526,7 +1524,6 @@ fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Shade<V>>(
     let width = target.width as usize;
     // The framebuffer index of lane k.
     let index = |k: usize| start + (k / COLS) * width + k % COLS;
-    let mut mask = [false; LANES];
     // Bit k: lane k passed its tests.
     let mut live = 0u32;
     // When each row of the group has COLS pixels from x on, the tests run in lanes
@@ -1540,13 +1537,11 @@ fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Shade<V>>(
         let covered = (I32s::splat(cover as i32) & bit).simd_eq(bit);
         pass = tests_lanes::<FAST, COLS>(target, start, rows, covered, lanes.depth, state);
         live = pass.to_bitmask();
-        mask = bool_lanes(live);
     } else {
         let depth = lanes.depth.to_array();
-        for (k, m) in mask.iter_mut().enumerate().take(n) {
-            if cover & (1 << k) != 0 {
-                *m = tests::<FAST>(target, index(k), depth[k], state);
-                live |= u32::from(*m) << k;
+        for (k, &d) in depth.iter().enumerate().take(n) {
+            if cover & (1 << k) != 0 && tests::<FAST>(target, index(k), d, state) {
+                live |= 1 << k;
             }
         }
     }
@@ -1578,7 +1573,7 @@ fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Shade<V>>(
         x,
         y,
         width: COLS as u32,
-        mask,
+        live,
         z: lanes.z.to_array(),
         weights: w,
         varying: [&tri.varying[0], &tri.varying[1], &tri.varying[2]],
@@ -1603,7 +1598,7 @@ fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Shade<V>>(
     } else {
         let px = px.to_array();
         for k in 0..n {
-            if mask[k] {
+            if live >> k & 1 == 1 {
                 store::<FAST>(target, index(k), px[k].to_le_bytes(), state);
             }
         }
@@ -1655,14 +1650,6 @@ pub fn draw<V: Varying>(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn bool_lanes_is_bit_k_of_every_byte() {
-        for bits in 0..=u32::from(u16::MAX) {
-            let want: [bool; LANES] = core::array::from_fn(|k| bits & (1 << k) != 0);
-            assert_eq!(bool_lanes(bits), want, "{bits:#010b}");
-        }
-    }
 
     #[test]
     fn depth24_lanes_is_depth24() {

@@ -305,12 +305,12 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
         let mut n = combine3([&a.1, &b.1, &c.1], &w);
         // Masked-out lanes repeat a live one, so that they cannot send the group to the
         // scalar fallback.
-        if let Some(live) = s.mask.iter().position(|&m| m)
-            && !s.mask.iter().all(|&m| m)
-        {
+        let all = (1u32 << LANES) - 1;
+        if s.live != 0 && s.live & all != all {
+            let live = s.live.trailing_zeros() as usize;
             let mut keep = [0u32; LANES];
-            for (k, m) in keep.iter_mut().zip(s.mask) {
-                *k = if m { !0 } else { 0 };
+            for (k, m) in keep.iter_mut().enumerate() {
+                *m = if s.is_live(k) { !0 } else { 0 };
             }
             let keep = U32s::new(keep);
             for v in p.iter_mut().chain(n.iter_mut()) {
