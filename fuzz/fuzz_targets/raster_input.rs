@@ -75,6 +75,7 @@ pub(crate) fn check(data: &[u8]) {
             write_mask: 0xFF,
         }),
         scissor: (flags & 64 != 0).then_some(scissor),
+        clear_first: None,
     };
     let triangle_count = usize::from(byte(9) % 32);
     let vertex_bytes = data.get(10 + 3 * triangle_count..).unwrap_or(&[]);

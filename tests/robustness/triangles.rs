@@ -104,6 +104,7 @@ fn draw_state() -> impl Strategy<Value = DrawState> {
                         write_mask: 0xFF,
                     }),
                     scissor: scissor.map(|[x0, y0, x1, y1]| Rect::new(x0, y0, x1, y1)),
+                    clear_first: None,
                 }
             },
         )

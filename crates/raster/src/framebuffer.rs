@@ -226,10 +226,14 @@ impl Framebuffer {
     /// `glClear` of all three buffers: colour to [`rgba8`]`(color)`, depth to 1.0, stencil to 0.
     #[doc(alias = "glClear")]
     pub fn clear(&mut self, color: Vec4) {
+        self.clear_rgba8(rgba8(color));
+    }
+
+    /// [`Self::clear`] to the RGBA8 colour `c`, in chunks over rayon's threads (a 1080p
+    /// clear writes 18 MB). See [`crate::DrawState::clear_first`] for a clear fused into a draw.
+    pub fn clear_rgba8(&mut self, c: [u8; 4]) {
         use rayon::prelude::*;
-        // In bands over rayon's threads: a 1080p clear writes 18 MB.
         const CHUNK: usize = 1 << 16;
-        let c = rgba8(color);
         self.color
             .par_chunks_mut(CHUNK)
             .zip(self.depth.par_chunks_mut(CHUNK))
@@ -424,5 +428,12 @@ impl Target<'_> {
     #[must_use]
     pub fn rect(&self) -> Rect {
         Rect::new(0, self.y0, self.width, self.y0 + self.rows)
+    }
+
+    /// [`Framebuffer::clear_rgba8`] of this target's rows only.
+    pub(crate) fn clear_rgba8(&mut self, c: [u8; 4]) {
+        self.color.fill(c);
+        self.depth.fill(DEPTH_MAX);
+        self.stencil.fill(0);
     }
 }

@@ -77,7 +77,7 @@ pub use raster::{
     draw, rasterize, rasterize_reference, rasterize_spans, setup, setup_each,
 };
 pub use state::{DrawState, StencilFunc, StencilOp, StencilState, blend_src_alpha};
-pub use tiled::{BATCH, TILE_ROWS, draw_tiled, draw_tiled_spans};
+pub use tiled::{BATCH, SETUP_CHUNK, TILE_ROWS, draw_tiled, draw_tiled_spans};
 pub use varying::Varying;
 
 /// Which faces `glCullFace` discards (front faces wind counter-clockwise in window coordinates).

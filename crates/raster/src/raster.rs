@@ -279,36 +279,20 @@ fn ceil_div(a: i64, b: i64) -> i64 {
     -(-a).div_euclid(b)
 }
 
-/// Sets up one post-clip triangle; `None` when it is dropped (non-finite, zero snapped area, culled, off-screen).
+/// Sets up one post-clip triangle from its snapped vertices ([`Snapped::new`] has dropped
+/// non-finite ones); `None` when it is dropped (zero snapped area, culled, off-screen,
+/// planes not finite).
 fn setup_one<V: Varying>(
     vp: &Viewport,
     width: u32,
     cull: CullFace,
-    w: [Window; 3],
-    var: [V; 3],
+    v: [Snapped; 3],
+    mut varying: [V; 3],
     provoking: V,
 ) -> Option<SetupTriangle<V>> {
-    if w.iter().any(|v| {
-        v.oow <= 0.0
-            || !(v.x.is_finite() && v.y_down.is_finite() && v.z.is_finite() && v.oow.is_finite())
-    }) {
-        return None;
-    }
-    let hmax = (i64::from(vp.height) - 1) * FIXED_ONE;
-    let mut fx = [0i64; 3];
-    let mut fy = [0i64; 3];
-    for i in 0..3 {
-        let (sx, sy) = (snap(w[i].x), snap(w[i].y_down));
-        // Clipping keeps vertices on the viewport, but from inputs of huge magnitude its
-        // rounding can leave one far outside; beyond 2^21 pixels the i64 edge functions
-        // would overflow.
-        if sx.unsigned_abs() > MAX_SNAPPED || sy.unsigned_abs() > MAX_SNAPPED {
-            return None;
-        }
-        fx[i] = sx;
-        // Snap in llvmpipe's y-down space, then mirror exactly onto GL rows.
-        fy[i] = hmax - sy;
-    }
+    let mut w = [v[0].window, v[1].window, v[2].window];
+    let mut fx = [v[0].x, v[1].x, v[2].x];
+    let mut fy = [v[0].y, v[1].y, v[2].y];
     let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
     if area == 0 {
         return None;
@@ -318,11 +302,13 @@ fn setup_one<V: Varying>(
         return None;
     }
     // Make the order counter-clockwise; for a clockwise triangle swap v0 and v1 (llvmpipe's rotate_fixed_position_01).
-    let order = if front_facing { [0, 1, 2] } else { [1, 0, 2] };
-    let fx = order.map(|i| fx[i]);
-    let fy = order.map(|i| fy[i]);
-    let w = order.map(|i| w[i]);
-    let varying = order.map(|i| var[i]);
+    // (Swaps, not `[T; 3]::map`, which is not inlined here.)
+    if !front_facing {
+        fx.swap(0, 1);
+        fy.swap(0, 1);
+        w.swap(0, 1);
+        varying.swap(0, 1);
+    }
 
     let mut bias = [0i64; 3];
     for i in 0..3 {
@@ -348,13 +334,21 @@ fn setup_one<V: Varying>(
     );
 
     let h = f64::from(vp.height);
-    let px = w.map(|v| f64::from(v.x));
-    let py = w.map(|v| h - f64::from(v.y_down));
+    let px = [f64::from(w[0].x), f64::from(w[1].x), f64::from(w[2].x)];
+    let py = [
+        h - f64::from(w[0].y_down),
+        h - f64::from(w[1].y_down),
+        h - f64::from(w[2].y_down),
+    ];
     let (ex1, ey1) = (px[1] - px[0], py[1] - py[0]);
     let (ex2, ey2) = (px[2] - px[0], py[2] - py[0]);
     let farea = ex1 * ey2 - ex2 * ey1;
-    let z = w.map(|v| f64::from(v.z));
-    let oow = w.map(|v| f64::from(v.oow));
+    let z = [f64::from(w[0].z), f64::from(w[1].z), f64::from(w[2].z)];
+    let oow = [
+        f64::from(w[0].oow),
+        f64::from(w[1].oow),
+        f64::from(w[2].oow),
+    ];
     let planes = if farea != 0.0 && farea.is_finite() {
         let inv = 1.0 / farea;
         // l1 = (dx ey2 - dy ex2) / area, l2 = (ex1 dy - ey1 dx) / area, l0 = 1 - l1 - l2.
@@ -377,7 +371,11 @@ fn setup_one<V: Varying>(
         let third = 1.0 / 3.0;
         Planes {
             z: [((z[0] + z[1] + z[2]) * third) as f32, 0.0, 0.0],
-            q: oow.map(|o| [(o * third) as f32, 0.0, 0.0]),
+            q: [
+                [(oow[0] * third) as f32, 0.0, 0.0],
+                [(oow[1] * third) as f32, 0.0, 0.0],
+                [(oow[2] * third) as f32, 0.0, 0.0],
+            ],
         }
     };
     let (ox, oy) = (px[0] as f32, py[0] as f32);
@@ -423,7 +421,7 @@ fn setup_one<V: Varying>(
         ox,
         oy,
         planes,
-        oow: w.map(|v| v.oow),
+        oow: [w[0].oow, w[1].oow, w[2].oow],
         varying,
         provoking,
         front_facing,
@@ -446,12 +444,51 @@ struct Planes {
     q: [[f32; 3]; 3],
 }
 
-/// Per-vertex work shared by all triangles of a draw: clip mask and window coordinates.
+/// Per-vertex work shared by all triangles of a draw: clip mask, window coordinates, snapped.
 #[derive(Clone, Copy, Debug)]
 struct VertexInfo {
     finite: bool,
     mask: u8,
+    /// `None` when the vertex would drop any unclipped triangle using it ([`Snapped::new`]).
+    snapped: Option<Snapped>,
+}
+
+/// A vertex's window coordinates and its snapped position (rules 3-5 of [`setup_each`]).
+#[derive(Clone, Copy, Debug)]
+struct Snapped {
     window: Window,
+    /// `X = round_half_even((x_w - 0.5) 256)`.
+    x: i64,
+    /// `Y = 256 (H - 1) - round_half_even((y_down - 0.5) 256)`.
+    y: i64,
+}
+
+impl Snapped {
+    /// `None` when a triangle with this vertex is dropped whatever the others: `1/w` not
+    /// positive and finite, a coordinate not finite, or a snapped coordinate beyond 2^21
+    /// pixels.
+    #[inline]
+    fn new(vp: &Viewport, w: Window) -> Option<Snapped> {
+        if w.oow <= 0.0
+            || !(w.x.is_finite() && w.y_down.is_finite() && w.z.is_finite() && w.oow.is_finite())
+        {
+            return None;
+        }
+        let (sx, sy) = (snap(w.x), snap(w.y_down));
+        // Clipping keeps vertices on the viewport, but from inputs of huge magnitude its
+        // rounding can leave one far outside; beyond 2^21 pixels the i64 edge functions
+        // would overflow.
+        if sx.unsigned_abs() > MAX_SNAPPED || sy.unsigned_abs() > MAX_SNAPPED {
+            return None;
+        }
+        // Snap in llvmpipe's y-down space, then mirror exactly onto GL rows.
+        let hmax = (i64::from(vp.height) - 1) * FIXED_ONE;
+        Some(Snapped {
+            window: w,
+            x: sx,
+            y: hmax - sy,
+        })
+    }
 }
 
 /// Clips, snaps and culls an indexed triangle list for a `width` x `height` viewport (`glViewport(0, 0, width, height)`).
@@ -545,7 +582,8 @@ impl VertexTable {
             },
         }; MAX_POLY];
         for t in triangles {
-            let [i0, i1, i2] = t.map(|i| usize::try_from(i).unwrap_or(usize::MAX));
+            let index = |i: u32| usize::try_from(i).unwrap_or(usize::MAX);
+            let (i0, i1, i2) = (index(t[0]), index(t[1]), index(t[2]));
             if i0.max(i1).max(i2) >= n {
                 continue;
             }
@@ -561,14 +599,9 @@ impl VertexTable {
                     vertices[i1].varying,
                     vertices[i2].varying,
                 ];
-                if let Some(s) = setup_one(
-                    vp,
-                    width,
-                    cull,
-                    [a.window, b.window, c.window],
-                    var,
-                    provoking,
-                ) {
+                if let (Some(a), Some(b), Some(c)) = (a.snapped, b.snapped, c.snapped)
+                    && let Some(s) = setup_one(vp, width, cull, [a, b, c], var, provoking)
+                {
                     emit(s);
                 }
                 continue;
@@ -583,8 +616,15 @@ impl VertexTable {
             let n = clip_polygon(tri, or, &mut poly);
             for i in 2..n {
                 let p = [poly[i - 1], poly[i], poly[0]];
-                let win = p.map(|v| vp.window(v.clip));
-                if let Some(s) = setup_one(vp, width, cull, win, p.map(|v| v.varying), provoking) {
+                let snapped = (
+                    Snapped::new(vp, vp.window(p[0].clip)),
+                    Snapped::new(vp, vp.window(p[1].clip)),
+                    Snapped::new(vp, vp.window(p[2].clip)),
+                );
+                if let (Some(a), Some(b), Some(c)) = snapped
+                    && let Some(s) =
+                        setup_one(vp, width, cull, [a, b, c], p.map(|v| v.varying), provoking)
+                {
                     emit(s);
                 }
             }
@@ -598,7 +638,7 @@ fn vertex_info(vp: &Viewport, clip: Vec4) -> VertexInfo {
     VertexInfo {
         finite,
         mask: if finite { clip_mask(clip) } else { 0x3F },
-        window: vp.window(clip),
+        snapped: Snapped::new(vp, vp.window(clip)),
     }
 }
 
@@ -1633,6 +1673,9 @@ pub fn draw<V: Varying>(
     triangles: &[[u32; 3]],
     mut shader: impl FnMut(&Fragment<V>) -> Vec4,
 ) {
+    if let Some(c) = state.clear_first {
+        fb.clear_rgba8(c);
+    }
     let (w, h) = (fb.width(), fb.height());
     let rect = match state.scissor {
         Some(s) => s.intersect(&fb.rect()),

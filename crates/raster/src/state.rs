@@ -175,10 +175,21 @@ pub struct DrawState {
     pub stencil: Option<StencilState>,
     /// `GL_SCISSOR_TEST` rectangle; `None`: the whole framebuffer.
     pub scissor: Option<Rect>,
+    /// Not GL state but a `glClear` issued just before this draw: colour to this RGBA8
+    /// value, depth to 1.0, stencil to 0, over the whole framebuffer (no scissor, no masks).
+    ///
+    /// The result is exactly [`crate::Framebuffer::clear_rgba8`] followed by the draw
+    /// without it. The tiled draws ([`crate::draw_tiled`], [`crate::draw_tiled_spans`])
+    /// clear each band in the thread that draws it, just before its triangles, so a band
+    /// is drawn while its cleared bytes are still in cache, and the frame takes one pass
+    /// over memory less (llvmpipe bins its clears into tiles the same way).
+    /// [`crate::draw`] clears first; the per-triangle calls ([`crate::rasterize`],
+    /// [`crate::rasterize_spans`]) ignore it.
+    pub clear_first: Option<[u8; 4]>,
 }
 
 impl Default for DrawState {
-    /// The scene defaults: no culling, depth test `GL_LESS` with writes, colour writes, no blending, no stencil, no scissor.
+    /// The scene defaults: no culling, depth test `GL_LESS` with writes, colour writes, no blending, no stencil, no scissor, no clear.
     fn default() -> Self {
         DrawState {
             cull: CullFace::None,
@@ -188,6 +199,7 @@ impl Default for DrawState {
             blend: false,
             stencil: None,
             scissor: None,
+            clear_first: None,
         }
     }
 }

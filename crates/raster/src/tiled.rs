@@ -1,15 +1,19 @@
 //! Binning and tile-parallel rasterization: one draw call over all cores, the same bytes as one thread.
 //!
-//! 1. **Batches.** Triangles are set up [`BATCH`] at a time (in parallel,
-//!    in chunks whose results are concatenated in draw order), so memory stays
-//!    bounded for meshes of millions of triangles.
-//! 2. **Bins.** Each set-up triangle is appended, in draw order, to the bin of
-//!    every band of [`TILE_ROWS`] framebuffer rows its bounding box touches.
+//! 1. **Batches.** Triangles are set up [`BATCH`] at a time, so memory stays
+//!    bounded for meshes of millions of triangles; batch `k + 1` is set up while
+//!    batch `k` is drawn.
+//! 2. **Chunks and bins.** A batch is split into chunks of [`SETUP_CHUNK`] triangles,
+//!    set up and binned on all threads: each chunk lists, for every band of
+//!    [`TILE_ROWS`] framebuffer rows, its triangles whose bounding box touches the band,
+//!    in draw order.
 //! 3. **Tiles in parallel.** The bands are disjoint mutable views
 //!    ([`Framebuffer::bands`]); rayon renders them concurrently, each band
-//!    running its bin in order. Every pixel therefore sees exactly the
+//!    running the chunks' bins in chunk order. Every pixel therefore sees exactly the
 //!    fragments of a serial draw, in the same order, whatever the thread
 //!    count or scheduling: the output is identical.
+//!
+//! A [`DrawState::clear_first`] is done in step 3, by each band before the first batch.
 //!
 //! The thread count is the rayon pool's the call runs in (`ThreadPool::install`).
 
@@ -25,8 +29,8 @@ use crate::{
 pub const TILE_ROWS: u32 = 64;
 /// Triangles set up and binned per batch.
 pub const BATCH: usize = 1 << 14;
-/// Triangles per parallel setup task.
-const SETUP_CHUNK: usize = 1024;
+/// Triangles per parallel setup-and-binning task.
+pub const SETUP_CHUNK: usize = 1024;
 
 /// [`crate::draw`] split over rayon's threads: set up in parallel, binned into bands of [`TILE_ROWS`] rows, bands rasterized in parallel.
 ///
@@ -113,45 +117,105 @@ fn draw_bins<V, R>(
         Some(s) => s.intersect(&fb.rect()),
         None => fb.rect(),
     };
-    if rect.is_empty() || vertices.is_empty() {
+    if rect.is_empty() || vertices.is_empty() || triangles.is_empty() {
+        if let Some(c) = state.clear_first {
+            fb.clear_rgba8(c);
+        }
         return;
     }
     let table = VertexTable::new_par(w, h, vertices);
     let nbands = h.div_ceil(TILE_ROWS) as usize;
-    let mut bins: Vec<Vec<u32>> = vec![Vec::new(); nbands];
-    for batch in triangles.chunks(BATCH) {
-        // Set up chunk by chunk, then listed in draw order by reference (a set-up
-        // triangle is a few hundred bytes: it is written once, never copied).
-        let chunks: Vec<Vec<SetupTriangle<V>>> = batch
+    // Set up and binned chunk by chunk on all threads; the bands then walk the chunks in
+    // order, so every band sees its triangles in draw order. A set-up triangle is a few
+    // hundred bytes: it is written once, in the thread that binned it, never copied.
+    let setup = |batch: &[[u32; 3]]| -> Vec<Binned<V>> {
+        batch
             .par_chunks(SETUP_CHUNK)
             .map(|chunk| {
-                let mut out = Vec::with_capacity(chunk.len());
-                table.setup_triangles(state.cull, vertices, chunk, |t| out.push(t));
-                out
+                let mut setups = Vec::with_capacity(chunk.len());
+                table.setup_triangles(state.cull, vertices, chunk, |t| setups.push(t));
+                Binned::new(setups, rect, nbands)
             })
-            .collect();
-        let setups: Vec<&SetupTriangle<V>> = chunks.iter().flatten().collect();
-        for bin in &mut bins {
-            bin.clear();
-        }
-        for (i, t) in setups.iter().enumerate() {
-            let b = t.bounds().intersect(&rect);
-            if b.is_empty() {
-                continue;
-            }
-            for bin in &mut bins[(b.y0 / TILE_ROWS) as usize..=((b.y1 - 1) / TILE_ROWS) as usize] {
-                bin.push(i as u32);
-            }
-        }
+            .collect()
+    };
+    let draw = |fb: &mut Framebuffer, chunks: &[Binned<V>], clear: Option<[u8; 4]>| {
         fb.bands(TILE_ROWS)
             .into_par_iter()
-            .zip(bins.par_iter())
+            .enumerate()
             .with_max_len(1)
-            .for_each(|(mut band, bin)| {
-                for &i in bin {
-                    raster(&mut band, rect, setups[i as usize]);
+            .for_each(|(b, mut band)| {
+                if let Some(c) = clear {
+                    band.clear_rgba8(c);
+                }
+                for chunk in chunks {
+                    for &i in chunk.bin(b) {
+                        raster(&mut band, rect, &chunk.setups[i as usize]);
+                    }
                 }
             });
+    };
+    // `state.clear_first`: each band is cleared just before the first batch's triangles.
+    // While the bands draw one batch, the next is set up (`rayon::join`): a batch often
+    // falls on a few bands only (a mesh's triangles are near their neighbours in draw
+    // order), and the threads those leave idle set up the next one instead of waiting.
+    let mut batches = triangles.chunks(BATCH);
+    let mut current = setup(batches.next().unwrap_or(&[]));
+    let mut clear = state.clear_first;
+    for batch in batches {
+        let (next, ()) = rayon::join(|| setup(batch), || draw(fb, &current, clear));
+        current = next;
+        clear = None;
+    }
+    draw(fb, &current, clear);
+}
+
+/// The set-up triangles of one chunk, with the index lists of the bands each touches.
+struct Binned<V> {
+    setups: Vec<SetupTriangle<V>>,
+    /// Band `b`'s indices into `setups` are `items[starts[b]..starts[b + 1]]`, ascending.
+    starts: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl<V> Binned<V> {
+    /// Bins `setups` into `nbands` bands of [`TILE_ROWS`] rows, by bounding box within `rect`
+    /// (a counting sort: each band's list in the order of `setups`).
+    fn new(setups: Vec<SetupTriangle<V>>, rect: Rect, nbands: usize) -> Self {
+        let bands = |t: &SetupTriangle<V>| {
+            let b = t.bounds().intersect(&rect);
+            if b.is_empty() {
+                0..0
+            } else {
+                (b.y0 / TILE_ROWS) as usize..((b.y1 - 1) / TILE_ROWS) as usize + 1
+            }
+        };
+        let mut starts = vec![0u32; nbands + 1];
+        for t in &setups {
+            for b in bands(t) {
+                starts[b + 1] += 1;
+            }
+        }
+        for b in 0..nbands {
+            starts[b + 1] += starts[b];
+        }
+        let mut next = starts.clone();
+        let mut items = vec![0u32; starts[nbands] as usize];
+        for (i, t) in setups.iter().enumerate() {
+            for b in bands(t) {
+                items[next[b] as usize] = i as u32;
+                next[b] += 1;
+            }
+        }
+        Binned {
+            setups,
+            starts,
+            items,
+        }
+    }
+
+    /// Band `b`'s triangles, as indices into `setups`.
+    fn bin(&self, b: usize) -> &[u32] {
+        &self.items[self.starts[b] as usize..self.starts[b + 1] as usize]
     }
 }
 
@@ -431,6 +495,92 @@ mod tests {
                     &|f: &Fragment<Vec4>| f.varying,
                 );
                 assert_spans_match(&want, state, &verts, &tris, &format!("round {round}"));
+            }
+        }
+    }
+
+    /// `clear_first` is `clear_rgba8` then the draw: over a dirty framebuffer, for the
+    /// serial, tiled and span draws, on 1 and 3 threads, with more than one batch, with no
+    /// triangles, with a scissor that leaves nothing to draw, and with a stencil draw.
+    #[test]
+    fn clear_first_is_a_clear_then_the_draw() {
+        let mut seed = 0x1234_5678u32;
+        let (w, h) = (173u32, 301u32);
+        // Many small triangles (more than one batch), over the whole frame.
+        let n = BATCH + 777;
+        let mut verts = Vec::with_capacity(3 * n);
+        for _ in 0..n {
+            let (cx, cy) = (rng(&mut seed) * 2.2 - 1.1, rng(&mut seed) * 2.2 - 1.1);
+            for _ in 0..3 {
+                verts.push(Vertex {
+                    clip: Vec4::new(
+                        cx + (rng(&mut seed) - 0.5) * 0.1,
+                        cy + (rng(&mut seed) - 0.5) * 0.1,
+                        rng(&mut seed) * 1.8 - 0.9,
+                        1.0,
+                    ),
+                    varying: Vec4::new(rng(&mut seed), rng(&mut seed), rng(&mut seed), 1.0),
+                });
+            }
+        }
+        let tris: Vec<[u32; 3]> = (0..n as u32)
+            .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
+            .collect();
+        // A dirty start: colours, depths and stencil values left by an earlier frame.
+        let mut dirty = Framebuffer::new(w, h);
+        let marks = DrawState {
+            stencil: Some(StencilState {
+                depth_pass: StencilOp::IncrWrap,
+                ..StencilState::default()
+            }),
+            ..DrawState::default()
+        };
+        draw_tiled(&mut dirty, &marks, &verts, &tris[..500], &|f: &Fragment<
+            Vec4,
+        >| {
+            Vec4::new(f.varying.z, f.varying.y, f.varying.x, 0.5)
+        });
+        let c = [9, 80, 200, 255];
+        let states = [
+            DrawState::default(),
+            DrawState {
+                scissor: Some(Rect::new(w, 0, w + 5, h)),
+                ..DrawState::default()
+            },
+            marks,
+        ];
+        for state in states {
+            for tris in [&tris[..], &tris[..0], &tris[..3]] {
+                let mut want = dirty.clone();
+                want.clear_rgba8(c);
+                crate::draw(&mut want, &state, &verts, tris, |f| f.varying);
+                let fused = DrawState {
+                    clear_first: Some(c),
+                    ..state
+                };
+                let mut serial = dirty.clone();
+                crate::draw(&mut serial, &fused, &verts, tris, |f| f.varying);
+                assert!(
+                    serial == want,
+                    "serial, {} triangles, {state:?}",
+                    tris.len()
+                );
+                for threads in [1, 3] {
+                    let pool = rayon::ThreadPoolBuilder::new()
+                        .num_threads(threads)
+                        .build()
+                        .expect("a pool");
+                    let (mut tiled, mut spans) = (dirty.clone(), dirty.clone());
+                    pool.install(|| {
+                        draw_tiled(&mut tiled, &fused, &verts, tris, &|f: &Fragment<Vec4>| {
+                            f.varying
+                        });
+                        draw_tiled_spans(&mut spans, &fused, &verts, tris, &Colour { lanes: true });
+                    });
+                    let what = format!("{threads} threads, {} triangles, {state:?}", tris.len());
+                    assert!(tiled == want, "tiled, {what}");
+                    assert!(spans == want, "spans, {what}");
+                }
             }
         }
     }

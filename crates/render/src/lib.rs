@@ -166,7 +166,9 @@ pub fn render_into(scene: &Scene, fb: &mut Framebuffer) {
 
 /// [`render_into`] with the shading kernel `kernel`, in the current rayon pool.
 pub fn render_into_with(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
-    fb.clear(scene.output.background);
+    // The frame's `glClear` goes with its first draw (`DrawState::clear_first`: each band
+    // cleared just before it is drawn); with nothing to draw it is done here.
+    let mut clear = Some(illume_raster::rgba8(scene.output.background));
     let c = &scene.camera;
     let cam = Camera {
         projection: transform::projection(&c.projection, fb.width(), fb.height()),
@@ -199,15 +201,32 @@ pub fn render_into_with(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
             depth_pass: StencilOp::Replace,
             write_mask: 0xFF,
         };
-        draw_object(fb, &cam, &lighting, scene, r, Some(stencil), kernel);
+        let state = DrawState {
+            stencil: Some(stencil),
+            clear_first: clear.take(),
+            ..DrawState::default()
+        };
+        draw_object(fb, &cam, &lighting, scene, r, state, kernel);
     }
 
+    if !scene.shadows.is_empty()
+        && let Some(c) = clear.take()
+    {
+        fb.clear_rgba8(c);
+    }
     for shadow in &scene.shadows {
         draw_shadow(fb, &cam, scene, shadow, tags[shadow.receiver]);
     }
 
     for (i, _) in receiver.iter().enumerate().filter(|(_, r)| !**r) {
-        draw_object(fb, &cam, &lighting, scene, i, None, kernel);
+        let state = DrawState {
+            clear_first: clear.take(),
+            ..DrawState::default()
+        };
+        draw_object(fb, &cam, &lighting, scene, i, state, kernel);
+    }
+    if let Some(c) = clear {
+        fb.clear_rgba8(c);
     }
 }
 
@@ -239,7 +258,7 @@ fn draw_object(
     base: &Lighting,
     scene: &Scene,
     index: usize,
-    stencil: Option<StencilState>,
+    state: DrawState,
     kernel: Kernel,
 ) {
     let o = &scene.objects[index];
@@ -251,10 +270,10 @@ fn draw_object(
         modelview: cam.view * cam.objects[index],
         projection: cam.projection,
     };
+    // The pass's state (stencil, clear) with the object's culling.
     let state = DrawState {
         cull: o.cull,
-        stencil,
-        ..DrawState::default()
+        ..state
     };
     if !o.lighting {
         illume_shade::draw(fb, &state, &surface, &Coloring::Unlit(unlit_color(o)));
@@ -320,6 +339,7 @@ fn draw_shadow(
         blend: shadow.color.w < 1.0,
         stencil: Some(stencil),
         scissor: None,
+        clear_first: None,
     };
     for &c in &shadow.casters {
         let o = &scene.objects[c];
@@ -342,6 +362,35 @@ fn draw_shadow(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A framebuffer as a previous frame may leave it: every pixel coloured, at depth 0
+    /// (nothing passes `GL_LESS`), with stencil 0x5A.
+    fn dirty(width: u32, height: u32) -> Framebuffer {
+        use illume_raster::Vertex;
+        let mut fb = Framebuffer::new(width, height);
+        let v = |x: f32, y: f32| Vertex {
+            clip: Vec4::new(x, y, -1.0, 1.0),
+            varying: (),
+        };
+        let quad = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
+        let state = DrawState {
+            depth_test: true,
+            stencil: Some(StencilState {
+                func: StencilFunc::Always,
+                reference: 0x5A,
+                value_mask: 0xFF,
+                fail: StencilOp::Keep,
+                depth_fail: StencilOp::Keep,
+                depth_pass: StencilOp::Replace,
+                write_mask: 0xFF,
+            }),
+            ..DrawState::default()
+        };
+        illume_raster::draw(&mut fb, &state, &quad, &[[0, 1, 2], [0, 2, 3]], |_| {
+            Vec4::new(0.2, 0.9, 0.4, 0.6)
+        });
+        fb
+    }
 
     /// The lane kernel on every catalogue scene: the same bytes on 1, 2 and 3 threads, and
     /// every channel within one 8-bit level of the general (scalar reference) kernel.
@@ -370,6 +419,24 @@ mod tests {
                     threads: Some(1),
                     kernel: Kernel::Lanes,
                 },
+            );
+            // Into a framebuffer left dirty by an earlier frame (colour, depth 0, stencil
+            // set everywhere): the frame's clear must reach every pixel.
+            let mut fb = dirty(scene.output.width, scene.output.height);
+            render_into_options(
+                &scene,
+                &mut fb,
+                &RenderOptions {
+                    threads: Some(2),
+                    kernel: Kernel::Lanes,
+                },
+            );
+            let mut again = Vec::new();
+            fb.read_top_down(&mut again);
+            assert!(
+                again == one.pixels,
+                "{}: rendering into a dirty framebuffer differs",
+                path.display()
             );
             for threads in [2, 3] {
                 let frame = render_with(

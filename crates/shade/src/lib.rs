@@ -494,6 +494,8 @@ pub fn draw_with(
             if two_side {
                 let back = colours(Face::Back);
                 let verts: Vec<Vertex<(Vec4, Vec4)>> = (0..n)
+                    .into_par_iter()
+                    .with_min_len(VERTEX_CHUNK)
                     .map(|i| Vertex {
                         clip: clip[i],
                         varying: (front[i], back[i]),
@@ -511,6 +513,8 @@ pub fn draw_with(
                 }
             } else {
                 let verts: Vec<Vertex<Vec4>> = (0..n)
+                    .into_par_iter()
+                    .with_min_len(VERTEX_CHUNK)
                     .map(|i| Vertex {
                         clip: clip[i],
                         varying: front[i],
