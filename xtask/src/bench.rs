@@ -1,10 +1,14 @@
 //! `cargo xtask bench`: illume against Mesa's llvmpipe, side by side, on the scenes of `benches/scenes/`.
 //!
 //! 1. **Side by side.** Each scene is rendered at its size (1920x1080) by
-//!    illume ([`illume::render::render_with`], all cores, the default lane kernel)
-//!    and by Mesa through the project's GL backend ([`crate::mesa::time_scene`]:
-//!    one context, warm-up frame, `glFinish` per frame) in the same run;
-//!    every figure is the median of `--frames` frames after one warm-up.
+//!    illume ([`render_into_options`] into one framebuffer, all cores, the default lane
+//!    kernel, then copied out) and by Mesa through the project's GL backend
+//!    ([`MesaTimer`]: one context, warm-up frame, `glFinish` per frame)
+//!    in the same run. Each times `--frames` frames in a row after one warm-up (the
+//!    steady state of a program drawing frame after frame), and the speed-up is the
+//!    ratio of the medians. A second speed-up alternates the two frame by frame and
+//!    takes the median of the per-pair ratios: both then see the same load on a shared
+//!    machine, but also each other's evictions from the caches.
 //! 2. **Scaling** (`--scaling`): illume's time against resolution, triangle
 //!    count, number of lights and threads, each table varying one thing.
 //! 3. **Memory** (`--memory`): renders the dense scene once at 3840x2160 and
@@ -18,32 +22,79 @@ use illume::raster::Framebuffer;
 use illume::render::{Kernel, RenderOptions, render_into_options, render_with};
 use illume::scene::Scene;
 
-/// The median ms/frame of `frames` renders of `scene` with `options`, after one warm-up.
+use crate::mesa::MesaTimer;
+
+/// Frames of one scene drawn by illume the way [`MesaTimer`] draws them with Mesa.
 ///
 /// Like Mesa's timing (one context, its buffers allocated once), every frame is
 /// drawn into one framebuffer allocated before the clock starts
 /// ([`render_into_options`]: clear, all passes) and then copied out top-down into
 /// one reused RGBA buffer ([`Framebuffer::read_top_down`], rows on all cores), as OSMesa copies
 /// its frame into the caller's buffer.
+struct IllumeTimer<'a> {
+    scene: &'a Scene,
+    options: RenderOptions,
+    fb: Framebuffer,
+    out: Vec<[u8; 4]>,
+}
+
+impl<'a> IllumeTimer<'a> {
+    /// Buffers for `scene`, after one untimed warm-up frame.
+    fn new(scene: &'a Scene, options: RenderOptions) -> Self {
+        let (w, h) = (scene.output.width, scene.output.height);
+        let mut timer = IllumeTimer {
+            scene,
+            options,
+            fb: Framebuffer::new(w, h),
+            out: vec![[0; 4]; w as usize * h as usize],
+        };
+        timer.frame();
+        timer
+    }
+
+    /// The ms one frame takes, copy-out included.
+    fn frame(&mut self) -> f64 {
+        let start = Instant::now();
+        render_into_options(
+            std::hint::black_box(self.scene),
+            &mut self.fb,
+            &self.options,
+        );
+        self.fb.read_top_down(&mut self.out);
+        std::hint::black_box(&self.out);
+        start.elapsed().as_secs_f64() * 1e3
+    }
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// The median ms/frame of `frames` renders of `scene` with `options`, after one warm-up ([`IllumeTimer`]).
 pub fn time_illume(scene: &Scene, options: &RenderOptions, frames: u32) -> f64 {
-    let (w, h) = (scene.output.width, scene.output.height);
-    let mut fb = Framebuffer::new(w, h);
-    let mut out: Vec<[u8; 4]> = vec![[0; 4]; w as usize * h as usize];
-    let frame = |fb: &mut Framebuffer, out: &mut Vec<[u8; 4]>| {
-        render_into_options(std::hint::black_box(scene), fb, options);
-        fb.read_top_down(out);
-        std::hint::black_box(&out);
-    };
-    frame(&mut fb, &mut out);
-    let mut times: Vec<f64> = (0..frames.max(1))
-        .map(|_| {
-            let start = Instant::now();
-            frame(&mut fb, &mut out);
-            start.elapsed().as_secs_f64() * 1e3
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    times[times.len() / 2]
+    let mut timer = IllumeTimer::new(scene, *options);
+    median((0..frames.max(1)).map(|_| timer.frame()).collect())
+}
+
+/// illume (default kernel) and Mesa frame by frame, alternately, so that both see the same
+/// load on a shared machine: the median of the per-pair ratios `mesa / illume`.
+fn time_alternating(scene: &Scene, frames: u32) -> anyhow::Result<f64> {
+    let mut illume = IllumeTimer::new(scene, RenderOptions::default());
+    let mut mesa = MesaTimer::new(scene)?;
+    let mut ratios = Vec::new();
+    for i in 0..frames.max(1) {
+        // Alternate which goes first, so neither always follows the other.
+        let (a, b) = if i % 2 == 0 {
+            let a = illume.frame();
+            (a, mesa.frame(scene)?)
+        } else {
+            let b = mesa.frame(scene)?;
+            (illume.frame(), b)
+        };
+        ratios.push(b / a);
+    }
+    Ok(median(ratios))
 }
 
 fn triangles(scene: &Scene) -> usize {
@@ -109,20 +160,35 @@ pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
         .collect();
     paths.sort();
     println!(
-        "{} threads, median of {frames} frames after a warm-up; Mesa through OSMesa (llvmpipe), glFinish per frame.\n",
+        "{} threads, median of {frames} frames after a warm-up; Mesa through OSMesa (llvmpipe), glFinish per frame.\n\
+         Speed-up: llvmpipe's median over illume's, each timed {frames} frames in a row; alternating frames:\n\
+         the median ratio of {frames} illume/llvmpipe frame pairs timed back to back (the same machine load, caches shared).\n",
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
     println!(
-        "| scene | size | triangles | illume ms/frame | illume general | llvmpipe ms/frame | speed-up |"
+        "| scene | size | triangles | illume ms/frame | illume general | llvmpipe ms/frame | speed-up | speed-up, alternating frames |"
     );
-    println!("|---|---|---:|---:|---:|---:|---:|");
+    println!("|---|---|---:|---:|---:|---:|---:|---:|");
     for path in &paths {
         let scene = crate::render::load_scene(path, None, None)?;
         let name = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_default();
+        // Steady state: each renderer's frames in a row (its caches warm), illume first.
         let fast = time_illume(&scene, &RenderOptions::default(), frames);
+        let (mesa, alternating) = if opts.mesa {
+            let mut timer = MesaTimer::new(&scene)?;
+            let mesa = median(
+                (0..frames.max(1))
+                    .map(|_| timer.frame(&scene))
+                    .collect::<anyhow::Result<_>>()?,
+            );
+            drop(timer);
+            (mesa, time_alternating(&scene, frames)?)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
         let general = time_illume(
             &scene,
             &RenderOptions {
@@ -131,17 +197,12 @@ pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
             },
             frames,
         );
-        let mesa = if opts.mesa {
-            crate::mesa::time_scene(&scene, frames)?
-        } else {
-            f64::NAN
-        };
         println!(
-            "| {name} | {}x{} | {} | {fast:.1} | {general:.1} | {mesa:.1} | {:.1}x |",
+            "| {name} | {}x{} | {} | {fast:.1} | {general:.1} | {mesa:.1} | {:.1}x | {alternating:.1}x |",
             scene.output.width,
             scene.output.height,
             triangles(&scene),
-            mesa / fast
+            mesa / fast,
         );
     }
     if scaling {

@@ -26,7 +26,7 @@ mod phong;
 mod timing;
 
 pub use lit::write_lit_table;
-pub use timing::time_scene;
+pub use timing::MesaTimer;
 
 /// Renders `scene` with Mesa; row 0 of the image is the top row.
 ///

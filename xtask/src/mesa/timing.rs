@@ -4,28 +4,41 @@ use std::time::Instant;
 
 use super::{draw, ffi};
 
-/// Renders `scene` `frames` times in one OSMesa context and returns the median ms/frame.
+/// One OSMesa context kept for timing frames of one scene.
 ///
-/// One untimed warm-up frame first (it links the phong programs, which are then
-/// kept, and lets llvmpipe JIT its shaders); each timed frame is `draw_scene`
-/// (clear, state, immediate-mode geometry) followed by `glFinish`, so llvmpipe's
-/// deferred rasterization is included.
-pub fn time_scene(scene: &illume::scene::Scene, frames: u32) -> anyhow::Result<f64> {
-    let mesa = ffi::Mesa::new(scene.output.width, scene.output.height, false)?;
-    let gl = mesa.gl();
-    let mut programs = [None, None];
-    draw::draw_scene_keeping(&mesa, scene, &mut programs)?;
-    gl.glFinish();
-    let mut times = Vec::with_capacity(frames as usize);
-    for _ in 0..frames.max(1) {
-        let start = Instant::now();
+/// [`Self::new`] draws one untimed warm-up frame (it links the phong programs, which
+/// are then kept, and lets llvmpipe JIT its shaders); each [`Self::frame`] is
+/// `draw_scene` (clear, state, immediate-mode geometry) followed by `glFinish`, so
+/// llvmpipe's deferred rasterization is included.
+pub struct MesaTimer {
+    mesa: ffi::Mesa,
+    programs: [Option<ffi::GLuint>; 2],
+}
+
+impl MesaTimer {
+    /// A context of the scene's size, after the warm-up frame.
+    pub fn new(scene: &illume::scene::Scene) -> anyhow::Result<Self> {
+        let mesa = ffi::Mesa::new(scene.output.width, scene.output.height, false)?;
+        let mut programs = [None, None];
         draw::draw_scene_keeping(&mesa, scene, &mut programs)?;
-        gl.glFinish();
-        times.push(start.elapsed().as_secs_f64() * 1e3);
+        mesa.gl().glFinish();
+        Ok(MesaTimer { mesa, programs })
     }
-    for p in programs.into_iter().flatten() {
-        gl.glDeleteProgram(p);
+
+    /// The ms one frame of `scene` takes, up to `glFinish`.
+    pub fn frame(&mut self, scene: &illume::scene::Scene) -> anyhow::Result<f64> {
+        let start = Instant::now();
+        draw::draw_scene_keeping(&self.mesa, scene, &mut self.programs)?;
+        self.mesa.gl().glFinish();
+        Ok(start.elapsed().as_secs_f64() * 1e3)
     }
-    times.sort_by(f64::total_cmp);
-    Ok(times[times.len() / 2])
+}
+
+impl Drop for MesaTimer {
+    fn drop(&mut self) {
+        let gl = self.mesa.gl();
+        for p in self.programs.iter_mut().filter_map(Option::take) {
+            gl.glDeleteProgram(p);
+        }
+    }
 }
