@@ -1229,7 +1229,9 @@ const SPAN_MIN_WIDTH: i64 = 8;
 ///
 /// For `step > 0` the edge holds from `ceil(-e / step)` on, for `step < 0` up to
 /// `floor(e / -step)`, for `step = 0` everywhere or nowhere. This is the same set
-/// of pixels as testing `e_i + k step_i >= 0` at every `k`.
+/// of pixels as testing `e_i + k step_i >= 0` at every `k` (tested against that).
+/// (An f64 estimate with integer checks was measured 25% slower on the Gouraud bench
+/// scenes than these i64 divisions.)
 #[inline]
 fn span(e: &[i64; 3], step: &[i64; 3], cols: i64) -> Option<(i64, i64)> {
     let (mut k0, mut k1) = (0i64, cols);
@@ -1693,6 +1695,45 @@ pub fn draw<V: Varying>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `span` is the set of `k` in `0..cols` where every `e_i + k step_i >= 0`, from small
+    /// edge values to ones near the i64 range the edge functions reach.
+    #[test]
+    fn span_is_the_per_pixel_edge_test() {
+        let mut seed = 0x8badf00d_u64;
+        let mut next = |bits: u32| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let v = (seed >> (64 - bits)) as i64;
+            if seed & 1 == 0 { v } else { -v }
+        };
+        for round in 0..200_000 {
+            let cols = 1 + (next(8).unsigned_abs() as i64) % 200;
+            let (eb, sb) = [(12, 10), (20, 16), (40, 30), (61, 38), (61, 38)][round % 5];
+            let step: [i64; 3] = core::array::from_fn(|_| next(sb));
+            // Edges crossing the span most of the time: e = -k_cross step + noise, the noise
+            // often within 2 of a multiple of the step (edges through or next to a pixel
+            // centre, where the division's rounding decides).
+            let e: [i64; 3] = core::array::from_fn(|i| {
+                let cross = next(9) % (cols + 20);
+                let noise = if round % 3 == 0 {
+                    next(3) % 3
+                } else {
+                    next(eb) % (step[i].abs() + 1)
+                };
+                (-cross * step[i] + noise).clamp(-(1 << 61), 1 << 61)
+            });
+            let want: Vec<i64> = (0..cols)
+                .filter(|&k| (0..3).all(|i| e[i] + k * step[i] >= 0))
+                .collect();
+            let got: Vec<i64> = match span(&e, &step, cols) {
+                Some((k0, k1)) => (k0..k1).collect(),
+                None => Vec::new(),
+            };
+            assert_eq!(got, want, "e {e:?}, step {step:?}, cols {cols}");
+        }
+    }
 
     #[test]
     fn depth24_lanes_is_depth24() {
