@@ -143,7 +143,34 @@ enum Task {
     },
 }
 
+/// Keeps freed memory in the process (glibc's `mallopt`): a frame allocates a few MB of
+/// per-draw buffers (vertices, set-up triangles, bins) and frees them, and by default
+/// glibc hands blocks that large back to the kernel at each free (mmap, heap trimming),
+/// so every frame paid page faults and page zeroing again: 13% of the dense bench
+/// scene's samples were in the kernel, 3% with this (mimalloc was tried and made it
+/// worse: 24%).
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+fn keep_freed_memory() {
+    use std::ffi::c_int;
+    unsafe extern "C" {
+        fn mallopt(param: c_int, value: c_int) -> c_int;
+    }
+    const M_TRIM_THRESHOLD: c_int = -1;
+    const M_MMAP_THRESHOLD: c_int = -3;
+    // SAFETY: mallopt only sets allocator parameters; it is called before any thread
+    // starts. Blocks up to 32 MiB (glibc's maximum) come from the heap, which is trimmed
+    // only when 1 GiB is free at its top. A rejected value leaves glibc's default.
+    unsafe {
+        mallopt(M_MMAP_THRESHOLD, 32 << 20);
+        mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    }
+}
+
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+fn keep_freed_memory() {}
+
 fn main() -> std::process::ExitCode {
+    keep_freed_memory();
     match run(Cli::parse()) {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {

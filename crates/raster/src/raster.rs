@@ -132,10 +132,11 @@ fn finite4(c: Vec4) -> bool {
 pub struct SetupTriangle<V> {
     /// Snapped vertices `(X, Y)` in 1/256 pixel units relative to pixel centres
     /// (pixel `(px, py)` has its centre at `(256 px, 256 py)`), counter-clockwise.
-    fx: [i64; 3],
-    fy: [i64; 3],
+    /// (i32 keeps the struct small: `|X| <= 2^29`, and `|Y|` is checked to fit by [`Snapped::new`].)
+    fx: [i32; 3],
+    fy: [i32; 3],
     /// `1` for edges that own the pixel centres on them (left or horizontal bottom), else `0`.
-    bias: [i64; 3],
+    bias: [u8; 3],
     /// Inclusive pixel bounds of the snapped triangle, clamped to the framebuffer.
     bounds: Rect,
     /// The origin of the planes: vertex 0's unsnapped window position (GL orientation).
@@ -310,13 +311,13 @@ fn setup_one<V: Varying>(
         varying.swap(0, 1);
     }
 
-    let mut bias = [0i64; 3];
+    let mut bias = [0u8; 3];
     for i in 0..3 {
         let j = (i + 1) % 3;
         let dx = fx[j] - fx[i];
         let dy = fy[j] - fy[i];
         // Counter-clockwise with y up: left edges run downwards, bottom edges run right.
-        bias[i] = i64::from(dy < 0 || (dy == 0 && dx > 0));
+        bias[i] = u8::from(dy < 0 || (dy == 0 && dx > 0));
     }
 
     let min_x = ceil_div(*fx.iter().min()?, FIXED_ONE).max(0);
@@ -413,9 +414,10 @@ fn setup_one<V: Varying>(
     {
         return None;
     }
+    // In i32 range: |X| <= MAX_SNAPPED = 2^29 and Y was checked by `Snapped::new`.
     Some(SetupTriangle {
-        fx,
-        fy,
+        fx: [fx[0] as i32, fx[1] as i32, fx[2] as i32],
+        fy: [fy[0] as i32, fy[1] as i32, fy[2] as i32],
         bias,
         bounds,
         ox,
@@ -481,12 +483,15 @@ impl Snapped {
         if sx.unsigned_abs() > MAX_SNAPPED || sy.unsigned_abs() > MAX_SNAPPED {
             return None;
         }
-        // Snap in llvmpipe's y-down space, then mirror exactly onto GL rows.
+        // Snap in llvmpipe's y-down space, then mirror exactly onto GL rows. The mirrored
+        // row fits i32 (as set-up triangles store it) for any viewport up to 2^22 rows.
         let hmax = (i64::from(vp.height) - 1) * FIXED_ONE;
+        let y = hmax - sy;
+        i32::try_from(y).ok()?;
         Some(Snapped {
             window: w,
             x: sx,
-            y: hmax - sy,
+            y,
         })
     }
 }
@@ -515,7 +520,9 @@ impl Snapped {
 ///    exact half-subpixel ties round.
 /// 5. Zero snapped area: dropped. Facing: positive snapped area (counter-clockwise) is front; `cull` applies to it.
 ///    A piece with a snapped coordinate beyond 2^21 pixels (only clipping's rounding on
-///    inputs of huge magnitude makes one) is dropped: its edge functions would overflow.
+///    inputs of huge magnitude makes one) is dropped: its edge functions would overflow
+///    (so is one whose mirrored row `Y` is outside i32, which needs a viewport over 2^22
+///    rows, far beyond [`crate::MAX_DIMENSION`]).
 /// 6. A piece whose attribute planes (window z, `q_i = l_i / w_i`) are not finite at every
 ///    corner of its bounding box (again only inputs near `f32::MAX`) is dropped, so no
 ///    fragment ever gets a NaN depth or weight.
@@ -1308,10 +1315,11 @@ fn edge_start<V>(tri: &SetupTriangle<V>, r: Rect) -> ([i64; 3], [i64; 3], [i64; 
     let (px0, py0) = (i64::from(r.x0) * FIXED_ONE, i64::from(r.y0) * FIXED_ONE);
     for i in 0..3 {
         let j = (i + 1) % 3;
-        let dx = tri.fx[j] - tri.fx[i];
-        let dy = tri.fy[j] - tri.fy[i];
+        let (fxi, fyi) = (i64::from(tri.fx[i]), i64::from(tri.fy[i]));
+        let dx = i64::from(tri.fx[j]) - fxi;
+        let dy = i64::from(tri.fy[j]) - fyi;
         // E + bias > 0  <=>  E + bias - 1 >= 0.
-        row[i] = dx * (py0 - tri.fy[i]) - dy * (px0 - tri.fx[i]) + tri.bias[i] - 1;
+        row[i] = dx * (py0 - fyi) - dy * (px0 - fxi) + i64::from(tri.bias[i]) - 1;
         step_x[i] = -dy * FIXED_ONE;
         step_y[i] = dx * FIXED_ONE;
     }
