@@ -72,9 +72,29 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 /// The median ms/frame of `frames` renders of `scene` with `options`, after one warm-up ([`IllumeTimer`]).
+///
+/// With `options.threads` set, the frames run in one rayon pool of that many threads, built
+/// before the clock starts (`render_into_options` would build one per frame).
 pub fn time_illume(scene: &Scene, options: &RenderOptions, frames: u32) -> f64 {
-    let mut timer = IllumeTimer::new(scene, *options);
-    median((0..frames.max(1)).map(|_| timer.frame()).collect())
+    let run = |options: RenderOptions| {
+        let mut timer = IllumeTimer::new(scene, options);
+        median((0..frames.max(1)).map(|_| timer.frame()).collect())
+    };
+    match options.threads {
+        Some(n) => match rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build()
+        {
+            Ok(pool) => pool.install(|| {
+                run(RenderOptions {
+                    threads: None,
+                    ..*options
+                })
+            }),
+            Err(_) => run(*options),
+        },
+        None => run(*options),
+    }
 }
 
 /// illume (default kernel) and Mesa frame by frame, alternately, so that both see the same
