@@ -175,14 +175,30 @@ impl Rect {
 ///
 /// Pixel `(x, y)` is GL's window pixel: row 0 is the bottom row, and rows are
 /// stored bottom-up (index `y * width + x`), as GL does.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug)]
 pub struct Framebuffer {
     width: u32,
     height: u32,
     color: Vec<[u8; 4]>,
     depth: Vec<u32>,
     stencil: Vec<u8>,
+    /// Every stencil value is known to be 0 (nothing wrote it since it was cleared), so a
+    /// clear need not write it again: 2 of the 18 MB of a 1080p clear. Not part of the
+    /// value (`==` ignores it).
+    stencil_zero: bool,
 }
+
+impl PartialEq for Framebuffer {
+    fn eq(&self, other: &Self) -> bool {
+        self.width == other.width
+            && self.height == other.height
+            && self.color == other.color
+            && self.depth == other.depth
+            && self.stencil == other.stencil
+    }
+}
+
+impl Eq for Framebuffer {}
 
 impl Framebuffer {
     /// A `width` x `height` framebuffer cleared to black (0,0,0,0), depth 1.0 ([`DEPTH_MAX`]), stencil 0.
@@ -202,6 +218,7 @@ impl Framebuffer {
             color: vec![[0; 4]; n],
             depth: vec![DEPTH_MAX; n],
             stencil: vec![0; n],
+            stencil_zero: true,
         }
     }
 
@@ -234,6 +251,7 @@ impl Framebuffer {
     pub fn clear_rgba8(&mut self, c: [u8; 4]) {
         use rayon::prelude::*;
         const CHUNK: usize = 1 << 16;
+        let stencil = !self.stencil_zero;
         self.color
             .par_chunks_mut(CHUNK)
             .zip(self.depth.par_chunks_mut(CHUNK))
@@ -241,8 +259,11 @@ impl Framebuffer {
             .for_each(|((c8, d), s)| {
                 c8.fill(c);
                 d.fill(DEPTH_MAX);
-                s.fill(0);
+                if stencil {
+                    s.fill(0);
+                }
             });
+        self.stencil_zero = true;
     }
 
     /// Clears the colour buffer to [`rgba8`]`(color)`.
@@ -257,7 +278,10 @@ impl Framebuffer {
 
     /// Clears the stencil buffer to 0.
     pub fn clear_stencil(&mut self) {
-        self.stencil.fill(0);
+        if !self.stencil_zero {
+            self.stencil.fill(0);
+        }
+        self.stencil_zero = true;
     }
 
     /// `glClearStencil(value); glStencilMask(write_mask); glClear(GL_STENCIL_BUFFER_BIT)`:
@@ -274,6 +298,11 @@ impl Framebuffer {
     pub fn clear_stencil_masked(&mut self, value: u8, write_mask: u8) {
         use rayon::prelude::*;
         let set = value & write_mask;
+        if self.stencil_zero && set == 0 {
+            // (0 & !mask) | 0 = 0 everywhere.
+            return;
+        }
+        self.stencil_zero = false;
         self.stencil
             .par_chunks_mut(1 << 16)
             .for_each(|c| c.iter_mut().for_each(|s| *s = (*s & !write_mask) | set));
@@ -367,6 +396,12 @@ impl Framebuffer {
 
     /// A mutable view of the whole framebuffer to rasterize into.
     pub fn target(&mut self) -> Target<'_> {
+        self.target_writing(true)
+    }
+
+    /// [`Self::target`] for a draw that writes the stencil buffer only if `stencil`.
+    pub(crate) fn target_writing(&mut self, stencil: bool) -> Target<'_> {
+        self.stencil_zero &= !stencil;
         Target {
             width: self.width,
             y0: 0,
@@ -383,6 +418,23 @@ impl Framebuffer {
     /// independently with [`crate::rasterize`]. The last band may be shorter;
     /// a `rows` of 0 is taken as 1.
     pub fn bands(&mut self, rows: u32) -> Vec<Target<'_>> {
+        self.bands_writing(rows, true)
+    }
+
+    /// Whether every stencil value is known to be 0, so that a clear may skip it.
+    pub(crate) fn stencil_zero(&self) -> bool {
+        self.stencil_zero
+    }
+
+    /// Records that every stencil value is 0 (a draw cleared every band, stencil included,
+    /// and wrote no stencil).
+    pub(crate) fn mark_stencil_zero(&mut self) {
+        self.stencil_zero = true;
+    }
+
+    /// [`Self::bands`] for a draw that writes the stencil buffer only if `stencil`.
+    pub(crate) fn bands_writing(&mut self, rows: u32, stencil: bool) -> Vec<Target<'_>> {
+        self.stencil_zero &= !stencil;
         let rows = rows.max(1);
         let w = self.width as usize;
         let chunk = (w * rows as usize).max(1);
@@ -430,10 +482,13 @@ impl Target<'_> {
         Rect::new(0, self.y0, self.width, self.y0 + self.rows)
     }
 
-    /// [`Framebuffer::clear_rgba8`] of this target's rows only.
-    pub(crate) fn clear_rgba8(&mut self, c: [u8; 4]) {
+    /// [`Framebuffer::clear_rgba8`] of this target's rows only; the stencil rows only if
+    /// `stencil` (they are known to be 0 otherwise).
+    pub(crate) fn clear_rgba8(&mut self, c: [u8; 4], stencil: bool) {
         self.color.fill(c);
         self.depth.fill(DEPTH_MAX);
-        self.stencil.fill(0);
+        if stencil {
+            self.stencil.fill(0);
+        }
     }
 }

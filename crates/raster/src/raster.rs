@@ -1694,7 +1694,7 @@ pub fn draw<V: Varying>(
     if rect.is_empty() {
         return;
     }
-    let mut target = fb.target();
+    let mut target = fb.target_writing(state.stencil.is_some());
     setup_each(w, h, state.cull, vertices, triangles, |t| {
         rasterize(&mut target, rect, &t, state, &mut shader);
     });

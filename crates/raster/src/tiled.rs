@@ -138,14 +138,18 @@ fn draw_bins<V, R>(
             })
             .collect()
     };
+    // Stencil rows are cleared only if something may have written them since the last
+    // clear; a draw without a stencil test never writes them.
+    let writes_stencil = state.stencil.is_some();
+    let stencil_dirty = !fb.stencil_zero();
     let draw = |fb: &mut Framebuffer, chunks: &[Binned<V>], clear: Option<[u8; 4]>| {
-        fb.bands(TILE_ROWS)
+        fb.bands_writing(TILE_ROWS, writes_stencil)
             .into_par_iter()
             .enumerate()
             .with_max_len(1)
             .for_each(|(b, mut band)| {
                 if let Some(c) = clear {
-                    band.clear_rgba8(c);
+                    band.clear_rgba8(c, stencil_dirty);
                 }
                 for chunk in chunks {
                     for &i in chunk.bin(b) {
@@ -167,6 +171,9 @@ fn draw_bins<V, R>(
         clear = None;
     }
     draw(fb, &current, clear);
+    if state.clear_first.is_some() && !writes_stencil {
+        fb.mark_stencil_zero();
+    }
 }
 
 /// The set-up triangles of one chunk, with the index lists of the bands each touches.
@@ -581,6 +588,86 @@ mod tests {
                     assert!(tiled == want, "tiled, {what}");
                     assert!(spans == want, "spans, {what}");
                 }
+            }
+        }
+    }
+
+    /// Every way of writing the stencil buffer, then every way of clearing it: the stencil
+    /// is 0 after each clear (clears skip the stencil only when nothing wrote it).
+    #[test]
+    fn clears_zero_the_stencil_whatever_wrote_it() {
+        let (w, h) = (70u32, 150u32);
+        let v = |x: f32, y: f32| Vertex {
+            clip: Vec4::new(x, y, 0.0, 1.0),
+            varying: Vec4::ONE,
+        };
+        let quad = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
+        let tris = [[0, 1, 2], [0, 2, 3]];
+        let marks = DrawState {
+            stencil: Some(StencilState {
+                depth_pass: StencilOp::IncrWrap,
+                ..StencilState::default()
+            }),
+            depth_test: false,
+            ..DrawState::default()
+        };
+        let shader = |f: &Fragment<Vec4>| f.varying;
+        type Write = fn(&mut Framebuffer, &DrawState, &[Vertex<Vec4>], &[[u32; 3]]);
+        let writes: [(&str, Write); 4] = [
+            ("tiled", |fb, st, v, t| {
+                draw_tiled(fb, st, v, t, &|f: &Fragment<Vec4>| f.varying)
+            }),
+            ("spans", |fb, st, v, t| {
+                draw_tiled_spans(fb, st, v, t, &Colour { lanes: true })
+            }),
+            ("serial", |fb, st, v, t| {
+                crate::draw(fb, st, v, t, |f| f.varying)
+            }),
+            ("masked clear", |fb, _, _, _| {
+                fb.clear_stencil_masked(0xFF, 0x81)
+            }),
+        ];
+        type Clear = fn(&mut Framebuffer, &[Vertex<Vec4>], &[[u32; 3]]);
+        let clears: [(&str, Clear); 4] = [
+            ("clear", |fb, _, _| fb.clear(Vec4::ZERO)),
+            ("clear_stencil", |fb, _, _| fb.clear_stencil()),
+            ("tiled clear_first", |fb, v, t| {
+                let st = DrawState {
+                    clear_first: Some([0; 4]),
+                    ..DrawState::default()
+                };
+                draw_tiled(fb, &st, v, &t[..1], &|f: &Fragment<Vec4>| f.varying);
+            }),
+            ("serial clear_first", |fb, v, t| {
+                let st = DrawState {
+                    clear_first: Some([0; 4]),
+                    ..DrawState::default()
+                };
+                crate::draw(fb, &st, v, &t[..1], |f| f.varying);
+            }),
+        ];
+        for (wname, write) in writes {
+            for (cname, clear) in clears {
+                let mut fb = Framebuffer::new(w, h);
+                // A clear with nothing to clear, a draw without stencil, then the write.
+                fb.clear(Vec4::ONE);
+                draw_tiled(&mut fb, &DrawState::default(), &quad, &tris, &shader);
+                write(&mut fb, &marks, &quad, &tris);
+                assert!(
+                    fb.stencil().iter().any(|&s| s != 0),
+                    "{wname} wrote no stencil"
+                );
+                clear(&mut fb, &quad, &tris);
+                assert!(fb.stencil().iter().all(|&s| s == 0), "{wname} then {cname}");
+                // And again: a clear after a clear, then a write through `target`.
+                clear(&mut fb, &quad, &tris);
+                assert!(
+                    fb.stencil().iter().all(|&s| s == 0),
+                    "{wname}, {cname} twice"
+                );
+                fb.target().stencil[7] = 3;
+                clear(&mut fb, &quad, &tris);
+                assert!(fb.stencil().iter().all(|&s| s == 0), "target, then {cname}");
             }
         }
     }
