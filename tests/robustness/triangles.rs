@@ -68,26 +68,7 @@ fn draw_state() -> impl Strategy<Value = DrawState> {
     )
         .prop_map(
             |(cull, [depth_test, depth_write, blend, color_write], stencil, scissor)| {
-                let funcs = [
-                    StencilFunc::Never,
-                    StencilFunc::Less,
-                    StencilFunc::Lequal,
-                    StencilFunc::Greater,
-                    StencilFunc::Gequal,
-                    StencilFunc::Equal,
-                    StencilFunc::Notequal,
-                    StencilFunc::Always,
-                ];
-                let ops = [
-                    StencilOp::Keep,
-                    StencilOp::Zero,
-                    StencilOp::Replace,
-                    StencilOp::Incr,
-                    StencilOp::IncrWrap,
-                    StencilOp::Decr,
-                    StencilOp::DecrWrap,
-                    StencilOp::Invert,
-                ];
+                let (funcs, ops) = (StencilFunc::ALL, StencilOp::ALL);
                 DrawState {
                     cull: [CullFace::None, CullFace::Back, CullFace::Front][cull],
                     depth_test,

@@ -25,6 +25,18 @@ pub enum StencilFunc {
 }
 
 impl StencilFunc {
+    /// Every function, in declaration order.
+    pub const ALL: [StencilFunc; 8] = [
+        StencilFunc::Never,
+        StencilFunc::Less,
+        StencilFunc::Lequal,
+        StencilFunc::Greater,
+        StencilFunc::Gequal,
+        StencilFunc::Equal,
+        StencilFunc::Notequal,
+        StencilFunc::Always,
+    ];
+
     /// Whether the stencil test passes: `(reference & mask) OP (stencil & mask)`.
     #[inline]
     #[must_use]
@@ -67,6 +79,18 @@ pub enum StencilOp {
 }
 
 impl StencilOp {
+    /// Every operation, in declaration order.
+    pub const ALL: [StencilOp; 8] = [
+        StencilOp::Keep,
+        StencilOp::Zero,
+        StencilOp::Replace,
+        StencilOp::Incr,
+        StencilOp::IncrWrap,
+        StencilOp::Decr,
+        StencilOp::DecrWrap,
+        StencilOp::Invert,
+    ];
+
     /// The new value before the write mask: see each variant.
     #[inline]
     #[must_use]

@@ -287,26 +287,7 @@ mod tests {
     /// with and without the depth test: the lane tests give the per-pixel bytes.
     #[test]
     fn lane_tests_give_the_per_fragment_stencil_and_depth() {
-        let funcs = [
-            StencilFunc::Never,
-            StencilFunc::Less,
-            StencilFunc::Lequal,
-            StencilFunc::Greater,
-            StencilFunc::Gequal,
-            StencilFunc::Equal,
-            StencilFunc::Notequal,
-            StencilFunc::Always,
-        ];
-        let ops = [
-            StencilOp::Keep,
-            StencilOp::Zero,
-            StencilOp::Replace,
-            StencilOp::Incr,
-            StencilOp::Decr,
-            StencilOp::IncrWrap,
-            StencilOp::DecrWrap,
-            StencilOp::Invert,
-        ];
+        let (funcs, ops) = (StencilFunc::ALL, StencilOp::ALL);
         let mut seed = 0x0bad_cafeu32;
         let verts = |n: usize, seed: &mut u32| -> Vec<Vertex<Vec4>> {
             (0..n)

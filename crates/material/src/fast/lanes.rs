@@ -74,6 +74,10 @@ fn dot(a: &V3, b: &V3) -> F {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
+/// `2^23 + 127`: an integer `e` in `-127..=128` plus this, as f32, has the biased exponent
+/// `e + 127` in its low mantissa bits (and back: those bits as a float, minus this, are `e`).
+const EXP_BIAS: F = F::splat(8_388_608.0 + 127.0);
+
 /// `log2(x)` for positive normal `x`: the exponent plus `(2 / ln 2) atanh((m - 1) / (m + 1))`
 /// to the `t^9` term, with the mantissa `m` in `[sqrt(1/2), sqrt(2))` (absolute error below 1e-8 + rounding).
 #[inline(always)]
@@ -84,8 +88,6 @@ fn log2_v(x: F) -> F {
     const C5: F = F::splat(0.577_078);
     const C7: F = F::splat(0.412_198_6);
     const C9: F = F::splat(0.320_598_9);
-    // 2^23 + 127: the biased exponent placed in a mantissa, minus this, is the exponent.
-    const EXP_BIAS: F = F::splat(8_388_608.0 + 127.0);
     let bits = x.to_bits();
     // The exponent as a float, exactly (an integer in -127..=128), without an
     // int-to-float conversion (lane by lane in `wide` without AVX2).
@@ -114,7 +116,6 @@ fn exp2_v(y: F) -> F {
     const A4: F = F::splat(0.009_618_129);
     const A5: F = F::splat(0.001_333_356);
     const A6: F = F::splat(0.000_154_035_3);
-    const MAGIC: F = F::splat(127.0 + 8_388_608.0);
     let y = y.simd_lt(LO).select(LO, y);
     let y = y.simd_gt(HI).select(HI, y);
     let r = (y + ROUND) - ROUND;
@@ -122,7 +123,7 @@ fn exp2_v(y: F) -> F {
     let p = ONE + f * (A1 + f * (A2 + f * (A3 + f * (A4 + f * (A5 + f * A6)))));
     // 2^r: the biased exponent r + 127 (0..=254) read from the low bits of a magic-biased
     // float and shifted into the exponent field (no float-to-int conversion).
-    let biased = (r + MAGIC).to_bits();
+    let biased = (r + EXP_BIAS).to_bits();
     let scale = F::from_bits(biased << 23);
     p * scale
 }
