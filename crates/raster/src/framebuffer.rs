@@ -257,8 +257,8 @@ impl Framebuffer {
             .zip(self.depth.par_chunks_mut(CHUNK))
             .zip(self.stencil.par_chunks_mut(CHUNK))
             .for_each(|((c8, d), s)| {
-                c8.fill(c);
-                d.fill(DEPTH_MAX);
+                fill_fast(c8, c);
+                fill_fast(d, DEPTH_MAX);
                 if stencil {
                     s.fill(0);
                 }
@@ -268,12 +268,12 @@ impl Framebuffer {
 
     /// Clears the colour buffer to [`rgba8`]`(color)`.
     pub fn clear_color(&mut self, color: Vec4) {
-        self.color.fill(rgba8(color));
+        fill_fast(&mut self.color, rgba8(color));
     }
 
     /// Clears the depth buffer to 1.0 ([`DEPTH_MAX`]).
     pub fn clear_depth(&mut self) {
-        self.depth.fill(DEPTH_MAX);
+        fill_fast(&mut self.depth, DEPTH_MAX);
     }
 
     /// Clears the stencil buffer to 0.
@@ -485,10 +485,49 @@ impl Target<'_> {
     /// [`Framebuffer::clear_rgba8`] of this target's rows only; the stencil rows only if
     /// `stencil` (they are known to be 0 otherwise).
     pub(crate) fn clear_rgba8(&mut self, c: [u8; 4], stencil: bool) {
-        self.color.fill(c);
-        self.depth.fill(DEPTH_MAX);
+        fill_fast(self.color, c);
+        fill_fast(self.depth, DEPTH_MAX);
         if stencil {
             self.stencil.fill(0);
+        }
+    }
+}
+
+/// `buf.fill(value)`, faster for large buffers not in the cache: the first
+/// [`FILL_RUN`] elements are filled, then copied over the rest run by run
+/// (`copy_from_slice`, a `memcpy`).
+///
+/// The same bytes as `fill`. It is about 1.5x faster on memory not in the cache (measured
+/// with a C loop on the 1080p band size): `fill` is a loop of vector stores, each of which first
+/// reads its cache line from memory, while a `memcpy` of a few KB (`rep movsb` in glibc)
+/// writes whole lines without reading them, and leaves them in the cache for the draw
+/// that follows a clear.
+fn fill_fast<T: Copy>(buf: &mut [T], value: T) {
+    let (first, rest) = buf.split_at_mut(FILL_RUN.min(buf.len()));
+    first.fill(value);
+    for run in rest.chunks_mut(FILL_RUN) {
+        run.copy_from_slice(&first[..run.len()]);
+    }
+}
+
+/// Elements [`fill_fast`] fills directly: 8 KB of `u32`, copied from L1.
+const FILL_RUN: usize = 2048;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fill_fast_is_fill() {
+        for len in [0, 1, FILL_RUN - 1, FILL_RUN, FILL_RUN + 1, 3 * FILL_RUN + 7] {
+            let mut a: Vec<u32> = (0..len as u32).collect();
+            let mut b = a.clone();
+            a.fill(0x00FF_FFFF);
+            fill_fast(&mut b, 0x00FF_FFFF);
+            assert_eq!(a, b, "length {len}");
+            let mut c = vec![[1u8, 2, 3, 4]; len];
+            fill_fast(&mut c, [9, 8, 7, 6]);
+            assert!(c.iter().all(|&p| p == [9, 8, 7, 6]), "length {len}");
         }
     }
 }
