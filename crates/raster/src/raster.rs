@@ -283,13 +283,17 @@ fn ceil_div(a: i64, b: i64) -> i64 {
 /// Sets up one post-clip triangle from its snapped vertices ([`Snapped::new`] has dropped
 /// non-finite ones); `None` when it is dropped (zero snapped area, culled, off-screen,
 /// planes not finite).
+///
+/// Inlined into the loop over unclipped triangles (its arguments, passed in memory,
+/// would stall on store forwarding); clipped pieces go through [`setup_piece`].
+#[inline(always)]
 fn setup_one<V: Varying>(
     vp: &Viewport,
     width: u32,
     cull: CullFace,
     v: [Snapped; 3],
-    mut varying: [V; 3],
-    provoking: V,
+    mut varying: [&V; 3],
+    provoking: &V,
 ) -> Option<SetupTriangle<V>> {
     let mut w = [v[0].window, v[1].window, v[2].window];
     let mut fx = [v[0].x, v[1].x, v[2].x];
@@ -424,10 +428,23 @@ fn setup_one<V: Varying>(
         oy,
         planes,
         oow: [w[0].oow, w[1].oow, w[2].oow],
-        varying,
-        provoking,
+        varying: [*varying[0], *varying[1], *varying[2]],
+        provoking: *provoking,
         front_facing,
     })
+}
+
+/// [`setup_one`] out of line, for the pieces of clipped triangles (rare: not worth the code).
+#[inline(never)]
+fn setup_piece<V: Varying>(
+    vp: &Viewport,
+    width: u32,
+    cull: CullFace,
+    v: [Snapped; 3],
+    varying: [&V; 3],
+    provoking: &V,
+) -> Option<SetupTriangle<V>> {
+    setup_one(vp, width, cull, v, varying, provoking)
 }
 
 /// The attribute planes of a set-up triangle, f32, relative to its vertex 0.
@@ -598,13 +615,15 @@ impl VertexTable {
             if !(a.finite && b.finite && c.finite) {
                 continue;
             }
-            let provoking = vertices[i2].varying;
+            // The varyings by reference: copies built on the stack here and read back
+            // wider in `setup_one` would stall on store forwarding.
+            let provoking = &vertices[i2].varying;
             let or = a.mask | b.mask | c.mask;
             if or == 0 {
                 let var = [
-                    vertices[i0].varying,
-                    vertices[i1].varying,
-                    vertices[i2].varying,
+                    &vertices[i0].varying,
+                    &vertices[i1].varying,
+                    &vertices[i2].varying,
                 ];
                 if let (Some(a), Some(b), Some(c)) = (a.snapped, b.snapped, c.snapped)
                     && let Some(s) = setup_one(vp, width, cull, [a, b, c], var, provoking)
@@ -629,8 +648,14 @@ impl VertexTable {
                     Snapped::new(vp, vp.window(p[2].clip)),
                 );
                 if let (Some(a), Some(b), Some(c)) = snapped
-                    && let Some(s) =
-                        setup_one(vp, width, cull, [a, b, c], p.map(|v| v.varying), provoking)
+                    && let Some(s) = setup_piece(
+                        vp,
+                        width,
+                        cull,
+                        [a, b, c],
+                        [&p[0].varying, &p[1].varying, &p[2].varying],
+                        provoking,
+                    )
                 {
                     emit(s);
                 }
