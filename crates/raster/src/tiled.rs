@@ -25,8 +25,13 @@ use crate::{
     DrawState, Fragment, Framebuffer, Rect, SetupTriangle, SpanShader, Target, Varying, Vertex,
 };
 
-/// Rows per band (tile height), llvmpipe's tile size.
-pub const TILE_ROWS: u32 = 64;
+/// Rows per band (tile height).
+///
+/// Half llvmpipe's 64: a 1080p band's colour and depth (480 KB) stay in a core's L2 cache
+/// between the clear and the draws, and twice as many bands balance the threads better.
+/// Measured side by side against 64 (`xtask bench --no-mesa`, 3 alternations): eight-lights
+/// and the phong scenes 5-10% faster, dense the same; 16 was no better.
+pub const TILE_ROWS: u32 = 32;
 /// Triangles set up and binned per batch.
 pub const BATCH: usize = 1 << 14;
 /// Triangles per parallel setup-and-binning task.
