@@ -5,6 +5,7 @@ use std::path::Path;
 
 use illume::material::approx::PowApprox;
 use illume::raster::Framebuffer;
+use illume::render::Kernel;
 
 use super::drive::{self, Capture, PreparedScene, Shading};
 use super::metrics;
@@ -152,6 +153,9 @@ fn metrics_of_a_2x2_image_computed_by_hand() {
     assert_eq!(e.max_rounded, 2);
 }
 
+/// The driver's exact phong (`Lighting::eval` per pixel) is the pipeline's with its exact
+/// kernel, byte for byte; the default lane kernel (polynomial or by-squaring `pow`) is
+/// within one level of it.
 #[test]
 fn our_phong_driver_draws_what_the_pipeline_draws() {
     for spec in SCENES {
@@ -159,12 +163,31 @@ fn our_phong_driver_draws_what_the_pipeline_draws() {
         scene.output.width = 96;
         scene.output.height = 96;
         let ours = drive::draw(&PreparedScene::new(&scene), &Shading::phong());
-        let frame = illume::render::render(&scene);
         let top_down = ours.fb.to_rgba8_top_down();
-        let theirs: Vec<u8> = frame.pixels.iter().flatten().copied().collect();
+        let exact = illume::render::render_with(
+            &scene,
+            &illume::render::RenderOptions {
+                threads: None,
+                kernel: Kernel::Specialised,
+            },
+        );
+        let theirs: Vec<u8> = exact.pixels.iter().flatten().copied().collect();
         assert!(
             top_down == theirs,
-            "{}: our driver differs from render()",
+            "{}: our driver differs from render_with(Specialised)",
+            spec.name
+        );
+        let lanes = illume::render::render(&scene);
+        let worst = lanes
+            .pixels
+            .iter()
+            .flatten()
+            .zip(&top_down)
+            .map(|(&a, &b)| a.abs_diff(b))
+            .max();
+        assert!(
+            worst <= Some(1),
+            "{}: the lane kernel is {worst:?} levels from the driver",
             spec.name
         );
     }

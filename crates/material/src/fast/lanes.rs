@@ -17,11 +17,11 @@
 //! light, the light's kind is branched on once per group, not per lane.
 //!
 //! It is not bit-identical to [`crate::Lighting::eval`]: `powf` is replaced by
-//! [`pow_lanes`] (`2^(s log2 x)` with polynomials, relative error below
-//! `1.5e-5`, the bound of llvmpipe's own `pow`), and the other operations are
-//! the scalar kernel's in the same order (no fused multiply-add, no
-//! approximate reciprocals, comparisons and selects written to keep the
-//! scalar code's NaN rules). The tests bound the difference of the final
+//! [`pow_lanes`] (`x^n` by squaring for a whole exponent up to 128, else `2^(s log2 x)`
+//! with polynomials; relative error below `1.5e-5`, the bound of llvmpipe's own `pow`),
+//! and the other operations are the scalar kernel's in the same order (no fused
+//! multiply-add, no approximate reciprocals, comparisons and selects written to keep
+//! the scalar code's NaN rules). The tests bound the difference of the final
 //! colour by a quarter of an 8-bit level on random inputs. A group with a
 //! non-finite input, a degenerate light distance or a degenerate
 //! local-viewer position is evaluated lane by lane with the scalar kernel
@@ -128,18 +128,60 @@ fn exp2_v(y: F) -> F {
     p * scale
 }
 
-/// [`pow_lanes`] on a vector: `2^(s log2 x)`, 0 where `x <= 0` (or NaN), at most `f32::MAX`.
+/// [`pow_lanes`] on a vector: `x^n` by squaring for a whole `s = n` in `1..=`[`MAX_POWI`],
+/// else `2^(s log2 x)`; 0 where `x <= 0` (or NaN), at most `f32::MAX`.
 #[inline(always)]
 fn pow_v(x: F, s: f32) -> F {
-    let v = exp2_v(splat(s) * log2_v(x));
+    let v = match whole(s) {
+        Some(n) => powi_v(x, n),
+        None => exp2_v(splat(s) * log2_v(x)),
+    };
     let v = v.simd_lt(MAX).select(v, MAX);
     x.simd_gt(ZERO).select(v, ZERO)
 }
 
-/// `x^s` per lane for `s > 0`: `2^(s log2 x)`, and 0 where `x <= 0`, at most `f32::MAX`.
+/// The largest exponent [`pow_v`] takes by squaring: GL's limit for shininess and the
+/// spot exponent.
+const MAX_POWI: u32 = 128;
+
+/// `s` as a whole number in `1..=MAX_POWI`, if it is one.
+#[inline(always)]
+fn whole(s: f32) -> Option<u32> {
+    (s >= 1.0 && s <= MAX_POWI as f32 && s.fract() == 0.0).then_some(s as u32)
+}
+
+/// `x^n` for `n >= 1` by binary exponentiation, from the low bit up: `base` runs through
+/// `x, x^2, x^4, ...` and the result is the product, in that order, of the powers whose
+/// bit of `n` is set. At most 7 squarings and 7 products for `n <= 128`, so a relative
+/// error of at most `(n - 1) 2^-24` (each squaring doubles its input's error and adds
+/// one rounding), far inside the polynomial's `1.5e-5`, and a dependent chain a fraction
+/// as long as `log2`'s division and two polynomials.
+#[inline(always)]
+fn powi_v(x: F, n: u32) -> F {
+    let (mut base, mut n) = (x, n);
+    while n & 1 == 0 {
+        base = base * base;
+        n >>= 1;
+    }
+    let mut out = base;
+    n >>= 1;
+    while n != 0 {
+        base = base * base;
+        if n & 1 == 1 {
+            out *= base;
+        }
+        n >>= 1;
+    }
+    out
+}
+
+/// `x^s` per lane for `s > 0`: by squaring when `s` is a whole number up to 128 (GL's
+/// shininess and spot exponents usually are), else `2^(s log2 x)`; 0 where `x <= 0`, at
+/// most `f32::MAX`.
 ///
 /// Relative error below `1.5e-5` wherever the result is at least `2^-100` (tested
-/// against `powf`); results below `2^-126` may flush to zero.
+/// against `powf`; below `(s - 1) 2^-24` for a whole `s`); results below `2^-126` may
+/// flush to zero.
 #[inline(always)]
 #[must_use]
 pub fn pow_lanes(x: &FL, s: f32) -> FL {
@@ -387,6 +429,27 @@ mod tests {
             }
         }
         assert!(worst < 1.5e-5, "worst relative error {worst}");
+        // Whole exponents (by squaring): within (n - 1) 2^-24, every n GL allows.
+        for n in 1..=MAX_POWI {
+            let x: FL = core::array::from_fn(|_| rng.next().powf(rng.range(0.0, 1.0)));
+            let got = pow_lanes(&x, n as f32);
+            for k in 0..LANES {
+                let want = f64::from(x[k]).powi(n as i32);
+                if want >= 2f64.powi(-100) {
+                    let rel = ((f64::from(got[k]) - want) / want).abs();
+                    let bound = f64::from(n.max(2) - 1) * 2f64.powi(-24) * 1.01;
+                    assert!(rel <= bound, "x {} ^ {n}: {rel} > {bound}", x[k]);
+                }
+            }
+        }
+        assert_eq!(pow_lanes(&[2.0; LANES], 7.0), [128.0; LANES]);
+        assert_eq!(pow_lanes(&[3.0; LANES], 1.0), [3.0; LANES]);
+        assert_eq!(pow_lanes(&[f32::MAX; LANES], 2.0), [f32::MAX; LANES]);
+        assert_eq!(pow_lanes(&[f32::NAN; LANES], 2.0), [0.0; LANES]);
+        assert_eq!(whole(2.5), None);
+        assert_eq!(whole(0.0), None);
+        assert_eq!(whole(129.0), None);
+        assert_eq!(whole(128.0), Some(128));
         assert_eq!(pow_lanes(&[0.0; LANES], 3.0), [0.0; LANES]);
         assert_eq!(pow_lanes(&[-0.5; LANES], 3.0), [0.0; LANES]);
         assert!((pow_lanes(&[1.0; LANES], 77.0)[0] - 1.0).abs() < 1e-6);
