@@ -1527,12 +1527,20 @@ fn tests_lanes<const FAST: bool, const COLS: usize>(
         _ => covered & depth_pass,
     };
     if depth_write {
-        let out = pass.select(new, old).cast_unsigned().to_array();
+        let out = bit_select(pass, new, old).cast_unsigned().to_array();
         for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
             target.depth[start + r * width..][..COLS].copy_from_slice(o);
         }
     }
     pass
+}
+
+/// `mask ? t : f` per lane for a mask of all-ones or all-zeros lanes, as bit operations:
+/// `(t & mask) | (f & !mask)`, one `vpternlogd` with AVX-512 (`select` on 32-bit integer
+/// lanes blends bytes there, and turns the mask into a byte mask first).
+#[inline(always)]
+fn bit_select(mask: I32s, t: I32s, f: I32s) -> I32s {
+    (t & mask) | (f & (mask ^ I32s::splat(-1)))
 }
 
 /// [`StencilFunc::passes`] in lanes (stencil values `0..=255`): all-ones where it passes.
@@ -1664,7 +1672,9 @@ fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Shade<V>>(
                 *o = u32::from_le_bytes(*c);
             }
         }
-        let out = pass.cast_unsigned().select(px, U32s::new(old)).to_array();
+        let out = bit_select(pass, px.cast_signed(), U32s::new(old).cast_signed())
+            .cast_unsigned()
+            .to_array();
         for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
             for (c, o) in target.color[start + r * width..][..COLS].iter_mut().zip(o) {
                 *c = o.to_le_bytes();
