@@ -107,24 +107,7 @@ pub fn draw_tiled_spans<V, S>(
 }
 
 /// Setup, binning and the parallel band loop; `raster` draws one set-up triangle into one band.
-///
-/// Runs on one of the pool's threads (`rayon::scope`), so that its parallel steps are not
-/// each handed over from, and waited for by, a caller outside the pool.
 fn draw_bins<V, R>(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    vertices: &[Vertex<V>],
-    triangles: &[[u32; 3]],
-    raster: &R,
-) where
-    V: Varying + Send + Sync,
-    R: Fn(&mut Target<'_>, Rect, &SetupTriangle<V>) + Sync,
-{
-    rayon::scope(|_| draw_bins_here(fb, state, vertices, triangles, raster));
-}
-
-/// [`draw_bins`] on the calling thread.
-fn draw_bins_here<V, R>(
     fb: &mut Framebuffer,
     state: &DrawState,
     vertices: &[Vertex<V>],

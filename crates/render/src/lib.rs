@@ -165,16 +165,7 @@ pub fn render_into(scene: &Scene, fb: &mut Framebuffer) {
 }
 
 /// [`render_into`] with the shading kernel `kernel`, in the current rayon pool.
-///
-/// The whole frame runs on one of the pool's threads (`rayon::scope`): each parallel
-/// step of a frame called from a thread outside the pool would otherwise be handed to a
-/// worker and waited for, two thread switches a step, a dozen steps a frame.
 pub fn render_into_with(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
-    rayon::scope(|_| draw_frame(scene, fb, kernel));
-}
-
-/// [`render_into_with`]'s frame, on whichever thread calls it.
-fn draw_frame(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
     // The frame's `glClear` goes with its first draw (`DrawState::clear_first`: each band
     // cleared just before it is drawn); with nothing to draw it is done here.
     let mut clear = Some(illume_raster::rgba8(scene.output.background));

@@ -391,21 +391,7 @@ impl Eval<'_> {
 }
 
 /// [`draw`] with the lighting kernel `kernel` (the two kernels give identical pixels).
-///
-/// Runs on one of the current rayon pool's threads (`rayon::scope`), so that its parallel
-/// steps are not each handed over from, and waited for by, a caller outside the pool.
 pub fn draw_with(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    surface: &Surface<'_>,
-    coloring: &Coloring<'_>,
-    kernel: Kernel,
-) {
-    rayon::scope(|_| draw_here(fb, state, surface, coloring, kernel));
-}
-
-/// [`draw_with`] on the calling thread.
-fn draw_here(
     fb: &mut Framebuffer,
     state: &DrawState,
     surface: &Surface<'_>,
