@@ -87,7 +87,7 @@ pub fn render(scene: &Scene) -> Frame {
 /// let one = render_with(&scene, &RenderOptions { threads: Some(1), kernel: Kernel::General });
 /// let all = render_with(&scene, &RenderOptions { threads: None, kernel: Kernel::Specialised });
 /// assert_eq!(one, all);
-/// // The default lane kernel differs from them only by its polynomial pow.
+/// // The default lane kernel differs from them only by its lane `pow`.
 /// let lanes = render_with(&scene, &RenderOptions::default());
 /// assert!(lanes.pixels.iter().zip(&one.pixels).all(|(a, b)| (0..4).all(|i| a[i].abs_diff(b[i]) <= 1)));
 /// ```
@@ -462,7 +462,7 @@ mod tests {
                 differing += usize::from(d > 0);
             }
         }
-        // Informative only: how many pixels the polynomial pow moved by one level.
+        // Informative only: how many pixels the lane kernel's pow moved by one level.
         eprintln!("{differing} pixels differ by one level from the general kernel");
     }
 }

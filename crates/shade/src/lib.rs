@@ -198,7 +198,7 @@ pub enum Kernel {
     /// [`Kernel::Specialised`] with phong pixels, and the vertices of Gouraud and flat draws
     /// without separate specular (where the vertex colour is the clamped primary colour),
     /// lit [`illume_material::LANES`] at a time ([`Specialised::eval_lanes`]: structure of
-    /// arrays, polynomial `pow`). The default.
+    /// arrays, `pow` by squaring or by polynomials). The default.
     #[default]
     Lanes,
     /// The lighting analysed once per draw ([`illume_material::Specialised`]):
