@@ -19,7 +19,7 @@ use std::time::Instant;
 
 use anyhow::Context as _;
 use illume::raster::Framebuffer;
-use illume::render::{Kernel, RenderOptions, render_into_options, render_with};
+use illume::render::{Kernel, RenderOptions, render_into_options, render_with, with_threads};
 use illume::scene::Scene;
 
 use crate::mesa::MesaTimer;
@@ -80,21 +80,12 @@ pub fn time_illume(scene: &Scene, options: &RenderOptions, frames: u32) -> f64 {
         let mut timer = IllumeTimer::new(scene, options);
         median((0..frames.max(1)).map(|_| timer.frame()).collect())
     };
-    match options.threads {
-        Some(n) => match rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
-            .build()
-        {
-            Ok(pool) => pool.install(|| {
-                run(RenderOptions {
-                    threads: None,
-                    ..*options
-                })
-            }),
-            Err(_) => run(*options),
-        },
-        None => run(*options),
-    }
+    with_threads(options.threads, || {
+        run(RenderOptions {
+            threads: None,
+            ..*options
+        })
+    })
 }
 
 /// illume (default kernel) and Mesa frame by frame, alternately, so that both see the same

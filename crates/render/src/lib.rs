@@ -92,15 +92,26 @@ pub fn render(scene: &Scene) -> Frame {
 /// assert!(lanes.pixels.iter().zip(&one.pixels).all(|(a, b)| (0..4).all(|i| a[i].abs_diff(b[i]) <= 1)));
 /// ```
 pub fn render_with(scene: &Scene, options: &RenderOptions) -> Frame {
-    match options.threads {
-        None => render_frame(scene, options.kernel),
+    with_threads(options.threads, || render_frame(scene, options.kernel))
+}
+
+/// Runs `f` in a new rayon pool of `threads` threads (at least 1), or in the current pool
+/// for `None`. When no thread can be started, `f` runs on this one: the pixels do not
+/// depend on the thread count.
+///
+/// ```
+/// let n = illume_render::with_threads(Some(3), rayon::current_num_threads);
+/// assert_eq!(n, 3);
+/// ```
+pub fn with_threads<R: Send>(threads: Option<usize>, f: impl FnOnce() -> R + Send) -> R {
+    match threads {
+        None => f(),
         Some(n) => match rayon::ThreadPoolBuilder::new()
             .num_threads(n.max(1))
             .build()
         {
-            Ok(pool) => pool.install(|| render_frame(scene, options.kernel)),
-            // No thread could be started: render on this one (the same pixels).
-            Err(_) => render_frame(scene, options.kernel),
+            Ok(pool) => pool.install(f),
+            Err(_) => f(),
         },
     }
 }
@@ -139,16 +150,9 @@ fn render_frame(scene: &Scene, kernel: Kernel) -> Frame {
 /// assert_eq!(fb.to_rgba8_top_down(), render_with(&scene, &RenderOptions::default()).pixels.concat());
 /// ```
 pub fn render_into_options(scene: &Scene, fb: &mut Framebuffer, options: &RenderOptions) {
-    match options.threads {
-        None => render_into_with(scene, fb, options.kernel),
-        Some(n) => match rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
-            .build()
-        {
-            Ok(pool) => pool.install(|| render_into_with(scene, fb, options.kernel)),
-            Err(_) => render_into_with(scene, fb, options.kernel),
-        },
-    }
+    with_threads(options.threads, || {
+        render_into_with(scene, fb, options.kernel)
+    });
 }
 
 /// The matrices every pass needs.
