@@ -34,7 +34,7 @@ pub mod obj;
 mod shapes;
 mod teapot;
 
-pub use shapes::{cube, plane, sphere, torus};
+pub use shapes::{cone, cube, plane, sphere, torus};
 pub use teapot::{TEAPOT_DATA, teapot, teapot_ccw};
 
 /// An indexed triangle mesh with one normal per vertex.

@@ -291,3 +291,79 @@ pub fn torus(inner: f32, outer: f32, sides: u32, rings: u32) -> Mesh {
         triangles,
     }
 }
+
+/// A cone with its base on the plane z = 0 and its apex at `(0, 0, height)`, exactly
+/// `glutSolidCone(base, height, slices, stacks)` of freeglut 3.x (`fghGenerateCone` and
+/// `fghCone`).
+///
+/// Layout: vertex 0 is the base's centre, normal `-z`; vertices `1..=slices` the base
+/// ring, normal `-z`; then `stacks + 1` rings of `slices` vertices from the base up
+/// (ring `i` at `z_i`, radius `r_i`, with `z += height / stacks` and
+/// `r -= base / stacks` stepped in `f32`), the side normal
+/// `(cos t_j cosn, sin t_j cosn, sinn)` with `cosn = height / sqrt(height^2 + base^2)`
+/// and `sinn = base / sqrt(height^2 + base^2)`; `t_j = -j 2PI / slices`. Triangles: the
+/// base as freeglut's strip `(0, 1, 0, 2, ..., 0, 1)`, then each stack as the strip
+/// `(ring_i[j], ring_i+1[j], ...)` closed on its first pair; `slices (stacks + 2) + 1`
+/// vertices.
+///
+/// `slices == 0` or `stacks == 0` gives an empty mesh (as in freeglut); so does a request
+/// for more than 2^31 vertices.
+///
+/// ```
+/// let c = illume_mesh::cone(1.0, 2.0, 8, 3);
+/// assert_eq!(c.positions.len(), 8 * (3 + 2) + 1);
+/// assert_eq!(c.positions[0], illume_math::Vec3::ZERO);
+/// ```
+#[doc(alias = "glutSolidCone")]
+pub fn cone(base: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
+    let n_vert = u64::from(slices) * (u64::from(stacks) + 2) + 1;
+    if slices == 0 || stacks == 0 || n_vert > MAX_VERTICES {
+        return Mesh::default();
+    }
+    let z_step = height / stacks as f32;
+    let r_step = base / stacks as f32;
+    // C: `(GLfloat)(height / sqrt(height * height + base * base))`, the sum in float.
+    let hyp = f64::from(height * height + base * base).sqrt();
+    let cosn = (f64::from(height) / hyp) as f32;
+    let sinn = (f64::from(base) / hyp) as f32;
+    let (sint, cost) = circle_table(-i64::from(slices), false);
+    let n = slices as usize;
+    let mut positions = Vec::with_capacity(n_vert as usize);
+    let mut normals = Vec::with_capacity(n_vert as usize);
+    positions.push(Vec3::ZERO);
+    normals.push(Vec3::NEG_Z);
+    let (mut z, mut r) = (0.0f32, base);
+    for j in 0..n {
+        positions.push(Vec3::new(cost[j] * r, sint[j] * r, z));
+        normals.push(Vec3::NEG_Z);
+    }
+    for _ in 0..=stacks {
+        for j in 0..n {
+            positions.push(Vec3::new(cost[j] * r, sint[j] * r, z));
+            normals.push(Vec3::new(cost[j] * cosn, sint[j] * cosn, sinn));
+        }
+        z += z_step;
+        r -= r_step;
+    }
+    let mut triangles = Vec::new();
+    let mut strip: Vec<u32> = Vec::with_capacity((n + 1) * 2);
+    for j in 0..slices {
+        strip.extend_from_slice(&[0, j + 1]);
+    }
+    strip.extend_from_slice(&[0, 1]);
+    push_strip(&strip, &mut triangles);
+    for i in 0..stacks {
+        strip.clear();
+        let offset = 1 + (i + 1) * slices;
+        for j in 0..slices {
+            strip.extend_from_slice(&[offset + j, offset + j + slices]);
+        }
+        strip.extend_from_slice(&[offset, offset + slices]);
+        push_strip(&strip, &mut triangles);
+    }
+    Mesh {
+        positions,
+        normals,
+        triangles,
+    }
+}
