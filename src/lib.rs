@@ -13,6 +13,7 @@
 //! | [`mesh`] | illume-mesh | glutSolidTeapot's exact teapot, sphere, plane, cube, torus, OBJ |
 //! | [`scene`] | illume-scene | scene files (TOML): parsing, validation, the catalogue; the only I/O |
 //! | [`render`] | illume-render | a scene in, an RGBA frame out |
+//! | [`gl`] | illume-gl | a GL 1.x fixed-function context: `glLightfv`, `glMaterialfv`, `glBegin`, GLU, GLUT solids |
 //!
 //! Conventions, shared by every crate:
 //! - **Eye space is GL's**: the eye at the origin looking down `-z`, `y` up; lights are
@@ -38,6 +39,7 @@
 //! assert_eq!((frame.width, frame.height), (600, 600));
 //! ```
 
+pub use illume_gl as gl;
 pub use illume_light as light;
 pub use illume_material as material;
 pub use illume_math as math;

@@ -6,8 +6,9 @@
 //! Input layout (short input is padded with zeros):
 //! - byte 0: width - 1 (mod 64), byte 1: height - 1 (mod 64);
 //! - byte 2: state flags (bits 0-1 cull, 2 depth test, 3 depth write, 4 blend,
-//!   5 stencil on, 6 scissor on); bytes 3-6: scissor x0, y0, x1, y1; bytes 7-8: stencil
-//!   function and operation;
+//!   5 stencil on, 6 scissor on, 7 a colour mask of red and alpha only); bytes 3-6: scissor
+//!   x0, y0, x1, y1; byte 7: stencil function; byte 8: stencil operation (bits 0-2) and
+//!   depth function (bits 3-5);
 //! - byte 9: triangle count (mod 32), then 3 index bytes per triangle (mod vertices + 2,
 //!   so some are out of range);
 //! - the rest: vertices of 20 bytes each, clip x, y, z, w and a scalar varying, as
@@ -17,6 +18,7 @@
 
 use illume_math::Vec4;
 use illume_raster::{
+    BlendFunc, DepthFunc,
     CullFace, DrawState, Framebuffer, Rect, StencilFunc, StencilOp, StencilState, Vertex, draw,
 };
 
@@ -63,8 +65,13 @@ pub(crate) fn check(data: &[u8]) {
         ][usize::from(flags & 3)],
         depth_test: flags & 4 != 0,
         depth_write: flags & 8 != 0,
-        color_write: true,
-        blend: flags & 16 != 0,
+        depth_func: DepthFunc::ALL[usize::from(byte(8) >> 3 & 7)],
+        color_mask: if flags & 128 != 0 {
+            [true, false, false, true]
+        } else {
+            [true; 4]
+        },
+        blend: (flags & 16 != 0).then_some(BlendFunc::SRC_ALPHA),
         stencil: (flags & 32 != 0).then(|| StencilState {
             func: funcs[usize::from(byte(7) % 8)],
             reference: byte(7),

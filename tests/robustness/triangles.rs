@@ -61,20 +61,40 @@ fn triangle_list() -> impl Strategy<Value = (Vec<Vec4>, Vec<[u32; 3]>)> {
 
 fn draw_state() -> impl Strategy<Value = DrawState> {
     (
-        0..3usize,
+        (0..3usize, 0..8usize),
+        any::<[bool; 3]>(),
         any::<[bool; 4]>(),
+        prop::option::of((0usize..11, 0usize..11)),
         prop::option::of((0u8..8, any::<u8>(), 0u8..8)),
         prop::option::of([0u32..40, 0u32..40, 0u32..40, 0u32..40]),
     )
         .prop_map(
-            |(cull, [depth_test, depth_write, blend, color_write], stencil, scissor)| {
+            |((cull, depth_func), [depth_test, depth_write, _], color_mask, blend, stencil, scissor)| {
                 let (funcs, ops) = (StencilFunc::ALL, StencilOp::ALL);
+                use illume::raster::{BlendFactor as F, BlendFunc, DepthFunc};
+                let factors = [
+                    F::Zero,
+                    F::One,
+                    F::SrcColor,
+                    F::OneMinusSrcColor,
+                    F::SrcAlpha,
+                    F::OneMinusSrcAlpha,
+                    F::DstAlpha,
+                    F::OneMinusDstAlpha,
+                    F::DstColor,
+                    F::OneMinusDstColor,
+                    F::SrcAlphaSaturate,
+                ];
                 DrawState {
                     cull: [CullFace::None, CullFace::Back, CullFace::Front][cull],
                     depth_test,
+                    depth_func: DepthFunc::ALL[depth_func],
                     depth_write,
-                    color_write,
-                    blend,
+                    color_mask,
+                    blend: blend.map(|(s, d)| BlendFunc {
+                        src: factors[s],
+                        dst: factors[d],
+                    }),
                     stencil: stencil.map(|(f, reference, op)| StencilState {
                         func: funcs[usize::from(f)],
                         reference,

@@ -28,7 +28,7 @@ use crate::glu;
 /// Rust borrow cannot outlive the call that passes it, so implementations copy the
 /// slice when the pointer is set; programs observe the same pictures.
 ///
-/// ```ignore
+/// ```
 /// use illume_gl::{Context, Gl, *};
 /// let mut gl = Context::new(64, 64);
 /// gl.clear_color(0.0, 0.0, 0.0, 1.0);

@@ -308,6 +308,58 @@ impl Framebuffer {
             .for_each(|c| c.iter_mut().for_each(|s| *s = (*s & !write_mask) | set));
     }
 
+    /// `glClear` under a scissor box and the write masks: within `rect` (clamped to the
+    /// framebuffer), colour channels `i` with `color.1[i]` become `color.0[i]`, depths
+    /// become `depth`, stencil values `s` become `(s & !m) | (v & m)` for `stencil = (v, m)`.
+    ///
+    /// ```
+    /// use illume_raster::{Framebuffer, Rect};
+    /// let mut fb = Framebuffer::new(2, 1);
+    /// fb.clear_region(Rect::new(1, 0, 2, 1), Some(([9, 9, 9, 9], [true, false, true, true])), Some(7), Some((0xFF, 0x0F)));
+    /// assert_eq!(fb.color(), &[[0, 0, 0, 0], [9, 0, 9, 9]]);
+    /// assert_eq!((fb.depth()[1], fb.stencil()[1]), (7, 0x0F));
+    /// ```
+    #[doc(alias = "glClear")]
+    pub fn clear_region(
+        &mut self,
+        rect: Rect,
+        color: Option<([u8; 4], [bool; 4])>,
+        depth: Option<u32>,
+        stencil: Option<(u8, u8)>,
+    ) {
+        let r = rect.intersect(&self.rect());
+        if r.is_empty() {
+            return;
+        }
+        let w = self.width as usize;
+        if let Some((v, m)) = stencil
+            && v & m != 0
+        {
+            self.stencil_zero = false;
+        }
+        for y in r.y0..r.y1 {
+            let row = y as usize * w;
+            let span = row + r.x0 as usize..row + r.x1 as usize;
+            if let Some((c, mask)) = color {
+                for px in &mut self.color[span.clone()] {
+                    for i in 0..4 {
+                        if mask[i] {
+                            px[i] = c[i];
+                        }
+                    }
+                }
+            }
+            if let Some(d) = depth {
+                self.depth[span.clone()].fill(d);
+            }
+            if let Some((v, m)) = stencil {
+                for s in &mut self.stencil[span] {
+                    *s = (*s & !m) | (v & m);
+                }
+            }
+        }
+    }
+
     fn index(&self, x: u32, y: u32) -> Option<usize> {
         (x < self.width && y < self.height).then(|| y as usize * self.width as usize + x as usize)
     }

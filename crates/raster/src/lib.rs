@@ -76,7 +76,10 @@ pub use raster::{
     BLOCK, Fragment, LANES, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex, VertexTable,
     draw, rasterize, rasterize_reference, rasterize_spans, setup, setup_each,
 };
-pub use state::{DrawState, StencilFunc, StencilOp, StencilState, blend_src_alpha};
+pub use state::{
+    BlendFactor, BlendFunc, DepthFunc, DrawState, StencilFunc, StencilOp, StencilState,
+    blend_src_alpha,
+};
 pub use tiled::{BATCH, SETUP_CHUNK, TILE_ROWS, draw_tiled, draw_tiled_spans};
 pub use varying::Varying;
 

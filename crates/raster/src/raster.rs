@@ -16,7 +16,7 @@ type U32s = u32x16;
 use crate::framebuffer::{Rect, Target, depth24, rgba8};
 use crate::{
     CullFace, DrawState, Framebuffer, StencilFunc, StencilOp, StencilState, Varying,
-    blend_src_alpha,
+    DepthFunc,
 };
 
 /// Number of fractional bits of snapped window coordinates (1/256 pixel), llvmpipe's `FIXED_ORDER`.
@@ -705,7 +705,7 @@ pub fn setup<V: Varying>(
 /// Per covered pixel: stencil test, depth test (`GL_LESS` on
 /// [`depth24`]`(z)`), stencil update, depth write; then, only for fragments
 /// that passed both tests, `shader` is called and its colour written
-/// (converted with [`rgba8`], blended when `state.blend`). Calling the shader
+/// (converted with [`rgba8`], blended when `state.blend` is set). Calling the shader
 /// after the tests is equivalent to GL's late tests because our shaders
 /// neither discard nor write depth. `state.scissor` is ignored here (pass it
 /// in `rect`); `state.cull` was applied by [`setup`].
@@ -896,9 +896,10 @@ pub fn rasterize_spans<V: Varying, S: SpanShader<V>>(
 fn is_fast(state: &DrawState) -> bool {
     state.stencil.is_none()
         && state.depth_test
+        && state.depth_func == DepthFunc::Less
         && state.depth_write
-        && state.color_write
-        && !state.blend
+        && state.color_mask == [true; 4]
+        && state.blend.is_none()
 }
 
 /// [`rasterize`] over the non-empty rectangle `r`; `FAST` when [`is_fast`]`(state)`.
@@ -1419,12 +1420,12 @@ fn tests<const FAST: bool>(
             target.stencil[idx] = st.update(st.fail, s);
             return false;
         }
-        if state.depth_test && depth >= target.depth[idx] {
+        if state.depth_test && !state.depth_func.passes(depth, target.depth[idx]) {
             target.stencil[idx] = st.update(st.depth_fail, s);
             return false;
         }
         target.stencil[idx] = st.update(st.depth_pass, s);
-    } else if state.depth_test && depth >= target.depth[idx] {
+    } else if state.depth_test && !state.depth_func.passes(depth, target.depth[idx]) {
         return false;
     }
     if state.depth_test && state.depth_write {
@@ -1433,16 +1434,27 @@ fn tests<const FAST: bool>(
     true
 }
 
-/// Writes the 8-bit colour `src` of one pixel that passed (blended when `state.blend`).
+/// Writes the 8-bit colour `src` of one pixel that passed (blended when `state.blend`
+/// is set), under the colour mask.
 #[inline(always)]
 fn store<const FAST: bool>(target: &mut Target<'_>, idx: usize, src: [u8; 4], state: &DrawState) {
-    if FAST || state.color_write {
-        let dst = &mut target.color[idx];
-        *dst = if !FAST && state.blend {
-            blend_src_alpha(src, *dst)
-        } else {
-            src
-        };
+    let dst = &mut target.color[idx];
+    if FAST {
+        *dst = src;
+        return;
+    }
+    let new = match state.blend {
+        Some(b) => b.apply(src, *dst),
+        None => src,
+    };
+    if state.color_mask == [true; 4] {
+        *dst = new;
+    } else {
+        for i in 0..4 {
+            if state.color_mask[i] {
+                dst[i] = new[i];
+            }
+        }
     }
 }
 
@@ -1488,7 +1500,17 @@ fn tests_lanes<const FAST: bool, const COLS: usize>(
         I32s::ZERO
     };
     let depth_pass = if depth_test {
-        new.simd_lt(old)
+        let not = |m: I32s| m ^ I32s::splat(-1);
+        match if FAST { DepthFunc::Less } else { state.depth_func } {
+            DepthFunc::Never => I32s::ZERO,
+            DepthFunc::Less => new.simd_lt(old),
+            DepthFunc::Equal => new.simd_eq(old),
+            DepthFunc::Lequal => not(new.simd_gt(old)),
+            DepthFunc::Greater => new.simd_gt(old),
+            DepthFunc::Notequal => not(new.simd_eq(old)),
+            DepthFunc::Gequal => not(new.simd_lt(old)),
+            DepthFunc::Always => I32s::splat(-1),
+        }
     } else {
         I32s::splat(-1)
     };
@@ -1613,7 +1635,7 @@ fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Shade<V>>(
     // (`pass`: the all-ones mask of the lanes that passed), and so does the colour write
     // unless blending.
     let simd = x as usize + COLS <= width;
-    let simd_store = simd && state.color_write && !state.blend;
+    let simd_store = simd && state.color_mask == [true; 4] && state.blend.is_none();
     let mut pass = I32s::ZERO;
     if simd {
         let bit = LANE_BIT;

@@ -167,34 +167,186 @@ impl StencilState {
 #[inline]
 #[must_use]
 pub fn blend_src_alpha(src: [u8; 4], dst: [u8; 4]) -> [u8; 4] {
-    #[inline]
-    fn mul(p: u8, q: u8) -> u32 {
-        let pq = u32::from(p) * u32::from(q);
-        (pq + (pq >> 8) + 128) >> 8
-    }
     let a = src[3];
     let inv = 255 - a;
-    core::array::from_fn(|i| (mul(src[i], a) + mul(dst[i], inv)).min(255) as u8)
+    core::array::from_fn(|i| (mul_norm(src[i], a) + mul_norm(dst[i], inv)).min(255) as u8)
+}
+
+/// `glDepthFunc`'s comparison of a fragment's 24-bit depth `z` with the stored `d`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum DepthFunc {
+    /// `GL_NEVER`: never passes.
+    Never,
+    /// `GL_LESS` (GL's default): `z < d`.
+    #[default]
+    Less,
+    /// `GL_EQUAL`: `z == d`.
+    Equal,
+    /// `GL_LEQUAL`: `z <= d`.
+    Lequal,
+    /// `GL_GREATER`: `z > d`.
+    Greater,
+    /// `GL_NOTEQUAL`: `z != d`.
+    Notequal,
+    /// `GL_GEQUAL`: `z >= d`.
+    Gequal,
+    /// `GL_ALWAYS`: always passes.
+    Always,
+}
+
+impl DepthFunc {
+    /// Every function, in declaration order.
+    pub const ALL: [DepthFunc; 8] = [
+        DepthFunc::Never,
+        DepthFunc::Less,
+        DepthFunc::Equal,
+        DepthFunc::Lequal,
+        DepthFunc::Greater,
+        DepthFunc::Notequal,
+        DepthFunc::Gequal,
+        DepthFunc::Always,
+    ];
+
+    /// Whether a fragment at depth `z` passes against the stored depth `d`: `z OP d`.
+    #[inline]
+    #[must_use]
+    pub fn passes(self, z: u32, d: u32) -> bool {
+        match self {
+            DepthFunc::Never => false,
+            DepthFunc::Less => z < d,
+            DepthFunc::Equal => z == d,
+            DepthFunc::Lequal => z <= d,
+            DepthFunc::Greater => z > d,
+            DepthFunc::Notequal => z != d,
+            DepthFunc::Gequal => z >= d,
+            DepthFunc::Always => true,
+        }
+    }
+}
+
+/// One factor of `glBlendFunc`, as a multiplier of an 8-bit channel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BlendFactor {
+    /// `GL_ZERO`: 0.
+    Zero,
+    /// `GL_ONE`: 255 (one).
+    One,
+    /// `GL_SRC_COLOR`: the source channel (its alpha for alpha).
+    SrcColor,
+    /// `GL_ONE_MINUS_SRC_COLOR`: `255 - src`.
+    OneMinusSrcColor,
+    /// `GL_SRC_ALPHA`: the source alpha.
+    SrcAlpha,
+    /// `GL_ONE_MINUS_SRC_ALPHA`: `255 - src_alpha`.
+    OneMinusSrcAlpha,
+    /// `GL_DST_ALPHA`: the stored alpha.
+    DstAlpha,
+    /// `GL_ONE_MINUS_DST_ALPHA`: `255 - dst_alpha`.
+    OneMinusDstAlpha,
+    /// `GL_DST_COLOR`: the stored channel.
+    DstColor,
+    /// `GL_ONE_MINUS_DST_COLOR`: `255 - dst`.
+    OneMinusDstColor,
+    /// `GL_SRC_ALPHA_SATURATE`: `min(src_alpha, 255 - dst_alpha)` for colour, 255 for alpha.
+    SrcAlphaSaturate,
+}
+
+impl BlendFactor {
+    /// The 8-bit factor for channel `i` (3 is alpha) of source `s` over destination `d`.
+    #[inline]
+    fn value(self, i: usize, s: [u8; 4], d: [u8; 4]) -> u8 {
+        match self {
+            BlendFactor::Zero => 0,
+            BlendFactor::One => 255,
+            BlendFactor::SrcColor => s[i],
+            BlendFactor::OneMinusSrcColor => 255 - s[i],
+            BlendFactor::SrcAlpha => s[3],
+            BlendFactor::OneMinusSrcAlpha => 255 - s[3],
+            BlendFactor::DstAlpha => d[3],
+            BlendFactor::OneMinusDstAlpha => 255 - d[3],
+            BlendFactor::DstColor => d[i],
+            BlendFactor::OneMinusDstColor => 255 - d[i],
+            BlendFactor::SrcAlphaSaturate => {
+                if i == 3 {
+                    255
+                } else {
+                    s[3].min(255 - d[3])
+                }
+            }
+        }
+    }
+}
+
+/// `glBlendFunc(src, dst)` with `GL_FUNC_ADD`, in llvmpipe's 8-bit arithmetic for an
+/// RGBA8 target: per channel `out = min(255, mul(s, f_s) + mul(d, f_d))` with
+/// `mul(p, q) = (pq + (pq >> 8) + 128) >> 8` (`lp_build_mul_norm`); `mul(p, 255) = p` and
+/// `mul(p, 0) = 0` exactly, so ONE and ZERO factors are exact.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BlendFunc {
+    /// The source factor.
+    pub src: BlendFactor,
+    /// The destination factor.
+    pub dst: BlendFactor,
+}
+
+impl BlendFunc {
+    /// `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)`: [`blend_src_alpha`].
+    pub const SRC_ALPHA: BlendFunc = BlendFunc {
+        src: BlendFactor::SrcAlpha,
+        dst: BlendFactor::OneMinusSrcAlpha,
+    };
+
+    /// Blends the 8-bit source `src` over the stored `dst`.
+    ///
+    /// ```
+    /// use illume_raster::{BlendFactor, BlendFunc, blend_src_alpha};
+    /// let add = BlendFunc { src: BlendFactor::One, dst: BlendFactor::One };
+    /// assert_eq!(add.apply([200, 10, 0, 255], [100, 10, 0, 0]), [255, 20, 0, 255]);
+    /// let (s, d) = ([255, 0, 0, 128], [0, 0, 255, 255]);
+    /// assert_eq!(BlendFunc::SRC_ALPHA.apply(s, d), blend_src_alpha(s, d));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn apply(self, src: [u8; 4], dst: [u8; 4]) -> [u8; 4] {
+        if self == BlendFunc::SRC_ALPHA {
+            return blend_src_alpha(src, dst);
+        }
+        core::array::from_fn(|i| {
+            let fs = self.src.value(i, src, dst);
+            let fd = self.dst.value(i, src, dst);
+            (mul_norm(src[i], fs) + mul_norm(dst[i], fd)).min(255) as u8
+        })
+    }
+}
+
+/// llvmpipe's `lp_build_mul_norm` of two unorm8 values: `(pq + (pq >> 8) + 128) >> 8`.
+#[inline]
+fn mul_norm(p: u8, q: u8) -> u32 {
+    let pq = u32::from(p) * u32::from(q);
+    (pq + (pq >> 8) + 128) >> 8
 }
 
 /// Everything a draw call needs besides geometry and shader.
 ///
 /// The per-fragment order is GL's: scissor, stencil test, depth test
-/// (`GL_LESS` on 24-bit integers), stencil update, depth write, shading,
-/// blending, colour write.
+/// ([`DepthFunc`] on 24-bit integers), stencil update, depth write, shading,
+/// blending, colour write (under the colour mask).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct DrawState {
     /// Which faces to discard (by the snapped area's sign, counter-clockwise = front).
     pub cull: CullFace,
-    /// `GL_DEPTH_TEST` with `GL_LESS`. When off, the depth test always passes and,
-    /// as in GL, the depth buffer is never written.
+    /// `GL_DEPTH_TEST` with [`Self::depth_func`]. When off, the depth test always passes
+    /// and, as in GL, the depth buffer is never written.
     pub depth_test: bool,
+    /// `glDepthFunc` (GL's default `GL_LESS`), used when `depth_test` is on.
+    pub depth_func: DepthFunc,
     /// `glDepthMask`: write depth of fragments that pass (only with `depth_test` on).
     pub depth_write: bool,
-    /// `glColorMask` for all four channels.
-    pub color_write: bool,
-    /// `GL_BLEND` with [`blend_src_alpha`]; off: the colour replaces the stored one.
-    pub blend: bool,
+    /// `glColorMask(r, g, b, a)`: which channels are written.
+    pub color_mask: [bool; 4],
+    /// `GL_BLEND` with its `glBlendFunc` ([`BlendFunc::SRC_ALPHA`] is [`blend_src_alpha`]);
+    /// `None`: the colour replaces the stored one.
+    pub blend: Option<BlendFunc>,
     /// `GL_STENCIL_TEST` and its state; `None`: disabled (the stencil buffer is untouched).
     pub stencil: Option<StencilState>,
     /// `GL_SCISSOR_TEST` rectangle; `None`: the whole framebuffer.
@@ -212,15 +364,25 @@ pub struct DrawState {
     pub clear_first: Option<[u8; 4]>,
 }
 
+impl DrawState {
+    /// Whether any colour channel is written (`glColorMask` not all false).
+    #[inline]
+    #[must_use]
+    pub fn writes_color(&self) -> bool {
+        self.color_mask.iter().any(|&m| m)
+    }
+}
+
 impl Default for DrawState {
     /// The scene defaults: no culling, depth test `GL_LESS` with writes, colour writes, no blending, no stencil, no scissor, no clear.
     fn default() -> Self {
         DrawState {
             cull: CullFace::None,
             depth_test: true,
+            depth_func: DepthFunc::Less,
             depth_write: true,
-            color_write: true,
-            blend: false,
+            color_mask: [true; 4],
+            blend: None,
             stencil: None,
             scissor: None,
             clear_first: None,

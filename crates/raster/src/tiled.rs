@@ -399,7 +399,7 @@ mod tests {
             let states = [
                 DrawState::default(),
                 DrawState {
-                    blend: true,
+                    blend: Some(crate::BlendFunc::SRC_ALPHA),
                     stencil: Some(StencilState {
                         func: StencilFunc::Always,
                         depth_pass: StencilOp::IncrWrap,
@@ -421,7 +421,7 @@ mod tests {
             DrawState::default(),
             DrawState {
                 cull: CullFace::Back,
-                blend: true,
+                blend: Some(crate::BlendFunc::SRC_ALPHA),
                 ..DrawState::default()
             },
             DrawState {
@@ -440,7 +440,7 @@ mod tests {
                     depth_pass: StencilOp::Invert,
                     ..StencilState::default()
                 }),
-                blend: true,
+                blend: Some(crate::BlendFunc::SRC_ALPHA),
                 ..DrawState::default()
             },
         ];

@@ -231,7 +231,7 @@ fn depth_test_and_depth_write_switches() {
     assert!(fb.depth().iter().all(|&x| x == d));
     // Colour writes off: depth still written.
     let no_colour = DrawState {
-        color_write: false,
+        color_mask: [false; 4],
         ..DrawState::default()
     };
     draw(&mut fb, &no_colour, &quad_at(-0.5), &tris, |_| Vec4::ONE);

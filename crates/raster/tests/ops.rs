@@ -95,7 +95,7 @@ fn stencil_confines_and_darkens_once() {
     );
     let shadow = DrawState {
         depth_test: false,
-        blend: true,
+        blend: Some(illume_raster::BlendFunc::SRC_ALPHA),
         stencil: Some(StencilState {
             func: StencilFunc::Equal,
             reference: 1,
@@ -290,7 +290,7 @@ fn blending_in_a_draw_uses_the_stored_colour() {
     let mut fb = Framebuffer::new(4, 4);
     fb.clear(Vec4::new(0.2, 0.4, 0.6, 1.0));
     let state = DrawState {
-        blend: true,
+        blend: Some(illume_raster::BlendFunc::SRC_ALPHA),
         ..DrawState::default()
     };
     let c = Vec4::new(1.0, 0.0, 0.5, 0.25);

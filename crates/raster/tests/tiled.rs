@@ -43,7 +43,7 @@ fn states() -> Vec<DrawState> {
         DrawState::default(),
         DrawState {
             cull: CullFace::Back,
-            blend: true,
+            blend: Some(illume_raster::BlendFunc::SRC_ALPHA),
             ..DrawState::default()
         },
         DrawState {

@@ -338,9 +338,10 @@ fn draw_shadow(
     let state = DrawState {
         cull: CullFace::None,
         depth_test: false,
+        depth_func: illume_raster::DepthFunc::Less,
         depth_write: false,
-        color_write: true,
-        blend: shadow.color.w < 1.0,
+        color_mask: [true; 4],
+        blend: (shadow.color.w < 1.0).then_some(illume_raster::BlendFunc::SRC_ALPHA),
         stencil: Some(stencil),
         scissor: None,
         clear_first: None,

@@ -27,7 +27,7 @@ pub fn counting() -> DrawState {
     DrawState {
         depth_test: false,
         depth_write: false,
-        color_write: false,
+        color_mask: [false; 4],
         stencil: Some(StencilState {
             func: StencilFunc::Always,
             depth_pass: StencilOp::IncrWrap,
