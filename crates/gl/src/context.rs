@@ -314,7 +314,9 @@ impl Context {
     }
 
     fn top(&mut self) -> &mut Mat4 {
-        self.stack().last_mut().expect("a matrix stack is never empty")
+        self.stack()
+            .last_mut()
+            .expect("a matrix stack is never empty")
     }
 
     fn modelview_top(&self) -> Mat4 {
@@ -371,8 +373,7 @@ impl Context {
             let mode = Self::color_material_kind(self.color_material_mode)
                 .unwrap_or(ColorMaterial::AmbientAndDiffuse);
             for (i, face) in [FRONT, BACK].into_iter().enumerate() {
-                if self.color_material_face == face || self.color_material_face == FRONT_AND_BACK
-                {
+                if self.color_material_face == face || self.color_material_face == FRONT_AND_BACK {
                     m[i] = m[i].with_color(mode, color);
                 }
             }
@@ -451,7 +452,10 @@ impl Context {
         let need = match pname {
             AMBIENT | DIFFUSE | SPECULAR | POSITION => 4,
             SPOT_DIRECTION => 3,
-            SPOT_EXPONENT | SPOT_CUTOFF | CONSTANT_ATTENUATION | LINEAR_ATTENUATION
+            SPOT_EXPONENT
+            | SPOT_CUTOFF
+            | CONSTANT_ATTENUATION
+            | LINEAR_ATTENUATION
             | QUADRATIC_ATTENUATION => 1,
             _ => {
                 self.error(INVALID_ENUM);
@@ -488,26 +492,36 @@ impl Context {
                 l.spot_direction = Mat3::from_mat4(mv) * Vec3::new(p[0], p[1], p[2]);
                 false
             }
-            SPOT_EXPONENT => !(0.0..=128.0).contains(&p[0]) || {
-                l.spot_exponent = p[0];
-                false
-            },
-            SPOT_CUTOFF => !((0.0..=90.0).contains(&p[0]) || p[0] == 180.0) || {
-                l.spot_cutoff = p[0];
-                false
-            },
-            CONSTANT_ATTENUATION => p[0].is_nan() || p[0] < 0.0 || {
-                l.constant_attenuation = p[0];
-                false
-            },
-            LINEAR_ATTENUATION => p[0].is_nan() || p[0] < 0.0 || {
-                l.linear_attenuation = p[0];
-                false
-            },
-            QUADRATIC_ATTENUATION => p[0].is_nan() || p[0] < 0.0 || {
-                l.quadratic_attenuation = p[0];
-                false
-            },
+            SPOT_EXPONENT => {
+                !(0.0..=128.0).contains(&p[0]) || {
+                    l.spot_exponent = p[0];
+                    false
+                }
+            }
+            SPOT_CUTOFF => {
+                !((0.0..=90.0).contains(&p[0]) || p[0] == 180.0) || {
+                    l.spot_cutoff = p[0];
+                    false
+                }
+            }
+            CONSTANT_ATTENUATION => {
+                p[0].is_nan() || p[0] < 0.0 || {
+                    l.constant_attenuation = p[0];
+                    false
+                }
+            }
+            LINEAR_ATTENUATION => {
+                p[0].is_nan() || p[0] < 0.0 || {
+                    l.linear_attenuation = p[0];
+                    false
+                }
+            }
+            QUADRATIC_ATTENUATION => {
+                p[0].is_nan() || p[0] < 0.0 || {
+                    l.quadratic_attenuation = p[0];
+                    false
+                }
+            }
             _ => unreachable!("checked above"),
         };
         if bad {
@@ -528,9 +542,7 @@ impl Context {
             LIGHT_MODEL_LOCAL_VIEWER => self.model.local_viewer = p[0] != 0.0,
             LIGHT_MODEL_TWO_SIDE => self.model.two_side = p[0] != 0.0,
             LIGHT_MODEL_COLOR_CONTROL => match p[0] as u32 {
-                SINGLE_COLOR if p[0] == SINGLE_COLOR as f32 => {
-                    self.model.separate_specular = false
-                }
+                SINGLE_COLOR if p[0] == SINGLE_COLOR as f32 => self.model.separate_specular = false,
                 SEPARATE_SPECULAR_COLOR if p[0] == SEPARATE_SPECULAR_COLOR as f32 => {
                     self.model.separate_specular = true
                 }
@@ -626,7 +638,11 @@ impl Context {
             blend,
             stencil,
             scissor: (!full).then_some(scissor),
-            clear_first: if full { self.pending_clear.take() } else { None },
+            clear_first: if full {
+                self.pending_clear.take()
+            } else {
+                None
+            },
         }
     }
 
@@ -663,10 +679,14 @@ impl Context {
     }
 
     fn lighting(&self) -> Lighting {
-        let mut lighting =
-            Lighting::new(self.model, self.material[0], self.material[1])
-                .with_specular_model(self.specular_model);
-        for (l, _) in self.lights.iter().zip(self.caps.light).filter(|(_, on)| *on) {
+        let mut lighting = Lighting::new(self.model, self.material[0], self.material[1])
+            .with_specular_model(self.specular_model);
+        for (l, _) in self
+            .lights
+            .iter()
+            .zip(self.caps.light)
+            .filter(|(_, on)| *on)
+        {
             lighting.add_light(l, Mat4::IDENTITY);
         }
         lighting
@@ -696,8 +716,8 @@ impl Context {
             Shading::Phong | Shading::Smooth => ShadeModel::Smooth,
             Shading::Flat => ShadeModel::Flat,
         };
-        let one_material = materials.len() <= 1
-            || verts.iter().all(|v| v.material == verts[0].material);
+        let one_material =
+            materials.len() <= 1 || verts.iter().all(|v| v.material == verts[0].material);
         let one_color = verts.iter().all(|v| v.color == verts[0].color);
         let w_one = verts.iter().all(|v| v.position.w == 1.0);
         let fast = one_material
@@ -715,7 +735,10 @@ impl Context {
                 normals: verts.iter().map(|v| v.normal).collect(),
                 triangles: tris,
             };
-            if let Some(m) = verts.first().and_then(|v| materials.get(v.material as usize)) {
+            if let Some(m) = verts
+                .first()
+                .and_then(|v| materials.get(v.material as usize))
+            {
                 lighting.front = m[0];
                 lighting.back = m[1];
             }
@@ -746,13 +769,36 @@ impl Context {
             front_ccw: self.front_ccw,
         };
         install(pool, || {
-            stage.draw(fb, &state, verts, &tris, materials, lit.then_some(&mut lighting), shading);
+            stage.draw(
+                fb,
+                &state,
+                verts,
+                &tris,
+                materials,
+                lit.then_some(&mut lighting),
+                shading,
+            );
         });
     }
 
     /// The vertices `indices` pick from the enabled client arrays, with their materials.
+    ///
+    /// Elements up to the largest index are gathered once each (vertices are shared
+    /// between the primitives that index them); an index past the vertex array's end
+    /// points at one extra NaN vertex, so the raster drops the primitives using it.
     fn gather(&self, indices: &[u32]) -> (Vec<Vtx>, Vec<u32>, Vec<[Material; 2]>) {
-        let n = indices.iter().map(|&i| i as usize + 1).max().unwrap_or(0);
+        let a = &self.vertex_array;
+        let elements = if a.data.len() < a.size {
+            0
+        } else {
+            (a.data.len() - a.size) / a.stride.max(1) + 1
+        };
+        let n = indices
+            .iter()
+            .map(|&i| i as usize + 1)
+            .max()
+            .unwrap_or(0)
+            .min(elements);
         let per_vertex_material =
             self.caps.color_material && self.caps.lighting && self.color_array.enabled;
         let mut verts = Vec::with_capacity(n);
@@ -805,12 +851,30 @@ impl Context {
                 material,
             });
         }
-        (verts, indices.to_vec(), materials)
+        let past_end = n as u32;
+        if indices.iter().any(|&i| i >= past_end) {
+            verts.push(Vtx {
+                position: Vec4::NAN,
+                normal: self.normal,
+                color: self.color,
+                material: 0,
+            });
+        }
+        let indices = indices.iter().map(|&i| i.min(past_end)).collect();
+        (verts, indices, materials)
     }
 
     /// Validates a client array pointer: FLOAT, a stride that is a non-negative multiple
     /// of 4 bytes, a size in `sizes`.
-    fn set_array(&mut self, which: u32, size: i32, type_: u32, stride: i32, data: &[f32], sizes: &[i32]) {
+    fn set_array(
+        &mut self,
+        which: u32,
+        size: i32,
+        type_: u32,
+        stride: i32,
+        data: &[f32],
+        sizes: &[i32],
+    ) {
         if !self.outside() {
             return;
         }
@@ -823,7 +887,11 @@ impl Context {
             return;
         }
         let size = size as usize;
-        let stride = if stride == 0 { size } else { stride as usize / 4 };
+        let stride = if stride == 0 {
+            size
+        } else {
+            stride as usize / 4
+        };
         let a = match which {
             VERTEX_ARRAY => &mut self.vertex_array,
             NORMAL_ARRAY => &mut self.normal_array,
@@ -848,9 +916,7 @@ impl Context {
             }]),
             MODELVIEW_STACK_DEPTH => i(&[self.modelview.len() as i64]),
             PROJECTION_STACK_DEPTH => i(&[self.projection.len() as i64]),
-            MAX_MODELVIEW_STACK_DEPTH | MAX_PROJECTION_STACK_DEPTH => {
-                i(&[MAX_STACK_DEPTH as i64])
-            }
+            MAX_MODELVIEW_STACK_DEPTH | MAX_PROJECTION_STACK_DEPTH => i(&[MAX_STACK_DEPTH as i64]),
             VIEWPORT => Value::Int(self.viewport.iter().map(|&v| i64::from(v)).collect()),
             SCISSOR_BOX => Value::Int(self.scissor_box.iter().map(|&v| i64::from(v)).collect()),
             MAX_LIGHTS => i(&[LIGHT_COUNT as i64]),
@@ -1127,11 +1193,7 @@ impl VertexStage {
             while start < tris.len() {
                 let key = |t: &[u32; 3]| verts.get(t[2] as usize).map(|v| v.material);
                 let k = key(&tris[start]);
-                let end = start
-                    + tris[start..]
-                        .iter()
-                        .take_while(|t| key(t) == k)
-                        .count();
+                let end = start + tris[start..].iter().take_while(|t| key(t) == k).count();
                 if let Some(m) = k.and_then(|k| materials.get(k as usize)) {
                     lighting.front = m[0];
                     lighting.back = m[1];
@@ -1166,7 +1228,11 @@ impl VertexStage {
                 .collect()
         };
         let front = lit(Face::Front);
-        let back = if two_side { lit(Face::Back) } else { Vec::new() };
+        let back = if two_side {
+            lit(Face::Back)
+        } else {
+            Vec::new()
+        };
         let flat = shading == ShadeModel::Flat;
         if two_side {
             let verts: Vec<Vertex<(Vec4, Vec4)>> = (0..verts.len())
@@ -1226,7 +1292,10 @@ impl Gl for Context {
     fn lightf(&mut self, light: u32, pname: u32, param: f32) {
         self.lightfv(light, pname, &[param]);
         // Single-valued glLightf takes only the scalar parameters.
-        if matches!(pname, AMBIENT | DIFFUSE | SPECULAR | POSITION | SPOT_DIRECTION) {
+        if matches!(
+            pname,
+            AMBIENT | DIFFUSE | SPECULAR | POSITION | SPOT_DIRECTION
+        ) {
             // lightfv recorded INVALID_VALUE for the short slice; GL says INVALID_ENUM.
             if self.error == INVALID_VALUE {
                 self.error = INVALID_ENUM;
@@ -1442,7 +1511,10 @@ impl Gl for Context {
         if !self.outside() {
             return;
         }
-        if [sfail, dpfail, dppass].iter().any(|&o| stencil_op(o).is_none()) {
+        if [sfail, dpfail, dppass]
+            .iter()
+            .any(|&o| stencil_op(o).is_none())
+        {
             self.error(INVALID_ENUM);
             return;
         }
@@ -1666,7 +1738,10 @@ impl Gl for Context {
             Some(Value::Color(v)) => params.iter_mut().zip(v).for_each(|(p, v)| {
                 *p = ((4_294_967_295.0 * v - 1.0) / 2.0).round() as i32;
             }),
-            Some(Value::Bool(v)) => params.iter_mut().zip(v).for_each(|(p, v)| *p = i32::from(v)),
+            Some(Value::Bool(v)) => params
+                .iter_mut()
+                .zip(v)
+                .for_each(|(p, v)| *p = i32::from(v)),
             None => {}
         }
     }
