@@ -53,6 +53,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     image::RgbaImage::from_raw(w, h, bytes)
         .ok_or("frame size")?
         .save(&out)?;
-    println!("wrote {out}");
+    eprintln!("wrote {out}");
     Ok(())
 }

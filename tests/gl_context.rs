@@ -45,7 +45,10 @@ fn the_seed_program_draws_the_seed_scene() {
                 kernel,
             },
         );
-        assert!(ours == rendered.pixels, "{kernel:?}: the GL program and the scene file differ");
+        assert!(
+            ours == rendered.pixels,
+            "{kernel:?}: the GL program and the scene file differ"
+        );
         let tol = Tolerance::default();
         let c = compare(&ours, &reference("seed-teapot"), w, tol.levels).expect("same size");
         assert!(c.passes(&tol), "{kernel:?}: against Mesa {c:?}");

@@ -18,8 +18,8 @@
 
 use illume_math::Vec4;
 use illume_raster::{
-    BlendFunc, DepthFunc,
-    CullFace, DrawState, Framebuffer, Rect, StencilFunc, StencilOp, StencilState, Vertex, draw,
+    BlendFunc, CullFace, DepthFunc, DrawState, Framebuffer, Rect, StencilFunc, StencilOp,
+    StencilState, Vertex, draw,
 };
 
 /// Decodes `data` (the layout above) into a framebuffer, a draw state and triangles,

@@ -69,7 +69,14 @@ fn draw_state() -> impl Strategy<Value = DrawState> {
         prop::option::of([0u32..40, 0u32..40, 0u32..40, 0u32..40]),
     )
         .prop_map(
-            |((cull, depth_func), [depth_test, depth_write, _], color_mask, blend, stencil, scissor)| {
+            |(
+                (cull, depth_func),
+                [depth_test, depth_write, _],
+                color_mask,
+                blend,
+                stencil,
+                scissor,
+            )| {
                 let (funcs, ops) = (StencilFunc::ALL, StencilOp::ALL);
                 use illume::raster::{BlendFactor as F, BlendFunc, DepthFunc};
                 let factors = [

@@ -723,8 +723,8 @@ impl Context {
         let fast = one_material
             && w_one
             && (lit || one_color)
-            && !(self.caps.rescale_normal && !self.caps.normalize)
-            && !(two_side && !self.front_ccw);
+            && (!self.caps.rescale_normal || self.caps.normalize)
+            && (!two_side || self.front_ccw);
         let mut lighting = self.lighting();
         let kernel = self.kernel;
         let fb = &mut self.fb;
@@ -815,19 +815,29 @@ impl Context {
                 // primitive using it.
                 None => Vec4::NAN,
             };
+            // An element past the end of an enabled array makes the vertex NaN, so that
+            // the raster drops every primitive using it.
+            let mut missing = false;
             let normal = if self.normal_array.enabled {
-                self.normal_array
-                    .get(i)
-                    .map_or(Vec3::NAN, |n| Vec3::new(n[0], n[1], n[2]))
+                match self.normal_array.get(i) {
+                    Some(n) => Vec3::new(n[0], n[1], n[2]),
+                    None => {
+                        missing = true;
+                        self.normal
+                    }
+                }
             } else {
                 self.normal
             };
             let color = if self.color_array.enabled {
-                self.color_array.get(i).map_or(Vec4::NAN, |c| match *c {
-                    [r, g, b] => Vec4::new(r, g, b, 1.0),
-                    [r, g, b, a, ..] => Vec4::new(r, g, b, a),
-                    _ => Vec4::NAN,
-                })
+                match self.color_array.get(i) {
+                    Some(&[r, g, b]) => Vec4::new(r, g, b, 1.0),
+                    Some(&[r, g, b, a, ..]) => Vec4::new(r, g, b, a),
+                    _ => {
+                        missing = true;
+                        self.color
+                    }
+                }
             } else {
                 self.color
             };
@@ -837,13 +847,7 @@ impl Context {
             } else {
                 0
             };
-            let position = if self.color_array.enabled && !color.is_finite() {
-                Vec4::NAN
-            } else if self.normal_array.enabled && !normal.is_finite() {
-                Vec4::NAN
-            } else {
-                position
-            };
+            let position = if missing { Vec4::NAN } else { position };
             verts.push(Vtx {
                 position,
                 normal,

@@ -51,3 +51,8 @@ pub use api::{Gl, draw_mesh};
 pub use consts::*;
 pub use context::Context;
 pub use illume_shade::Kernel;
+
+/// The README's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

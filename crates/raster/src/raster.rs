@@ -15,8 +15,7 @@ type U32s = u32x16;
 
 use crate::framebuffer::{Rect, Target, depth24, rgba8};
 use crate::{
-    CullFace, DrawState, Framebuffer, StencilFunc, StencilOp, StencilState, Varying,
-    DepthFunc,
+    CullFace, DepthFunc, DrawState, Framebuffer, StencilFunc, StencilOp, StencilState, Varying,
 };
 
 /// Number of fractional bits of snapped window coordinates (1/256 pixel), llvmpipe's `FIXED_ORDER`.
@@ -1501,7 +1500,11 @@ fn tests_lanes<const FAST: bool, const COLS: usize>(
     };
     let depth_pass = if depth_test {
         let not = |m: I32s| m ^ I32s::splat(-1);
-        match if FAST { DepthFunc::Less } else { state.depth_func } {
+        match if FAST {
+            DepthFunc::Less
+        } else {
+            state.depth_func
+        } {
             DepthFunc::Never => I32s::ZERO,
             DepthFunc::Less => new.simd_lt(old),
             DepthFunc::Equal => new.simd_eq(old),

@@ -32,10 +32,6 @@ pub fn perspective(fovy: f64, aspect: f64, near: f64, far: f64) -> Mat4 {
     }
 }
 
-
-
-
-
 /// The projection of `[camera]` for a `width x height` frame (aspect = width / height).
 pub fn projection(p: &Projection, width: u32, height: u32) -> Mat4 {
     match *p {
@@ -74,7 +70,6 @@ pub fn scale(s: Vec3) -> Mat4 {
     Mat4::from_scale(s)
 }
 
-
 /// The matrix of one transform step.
 pub fn step(t: &Transform) -> Mat4 {
     match *t {
@@ -93,6 +88,7 @@ pub fn object_matrix(steps: &[Transform]) -> Mat4 {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+    use illume_math::Vec4;
 
     #[test]
     fn look_at_maps_eye_to_origin_and_center_down_minus_z() {
