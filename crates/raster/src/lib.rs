@@ -63,6 +63,8 @@
 //! ```
 
 mod framebuffer;
+mod lines;
+mod points;
 mod raster;
 mod state;
 mod tiled;
@@ -72,6 +74,8 @@ pub use framebuffer::{
     DEPTH_MAX, Framebuffer, MAX_DIMENSION, Rect, Target, depth24, rgba8, round_half_even_unit,
     unorm8,
 };
+pub use lines::draw_lines;
+pub use points::draw_points;
 pub use raster::{
     BLOCK, Fragment, LANES, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex, VertexTable,
     draw, rasterize, rasterize_reference, rasterize_spans, setup, setup_each,

@@ -21,7 +21,7 @@ use crate::{
 
 /// Number of fractional bits of snapped window coordinates (1/256 pixel), llvmpipe's `FIXED_ORDER`.
 pub const SUBPIXEL_BITS: u32 = 8;
-const FIXED_ONE: i64 = 1 << SUBPIXEL_BITS;
+pub(crate) const FIXED_ONE: i64 = 1 << SUBPIXEL_BITS;
 /// The largest snapped coordinate set up (2^21 pixels): edge products stay below 2^63.
 const MAX_SNAPPED: u64 = 1 << 29;
 
@@ -53,26 +53,26 @@ pub struct Fragment<V> {
 
 /// Window coordinates of one vertex, computed exactly as Mesa's draw module does (f32, no FMA).
 #[derive(Clone, Copy, Debug)]
-struct Window {
+pub(crate) struct Window {
     /// `x_ndc * (W/2) + W/2`, with `x_ndc = x * (1/w)`.
-    x: f32,
+    pub(crate) x: f32,
     /// llvmpipe's y-down window y: `y_ndc * (-H/2) + H/2` (GL's `y_w` is `H - y_down`).
-    y_down: f32,
+    pub(crate) y_down: f32,
     /// `z_ndc * 0.5 + 0.5`.
-    z: f32,
+    pub(crate) z: f32,
     /// `1/w`.
-    oow: f32,
+    pub(crate) oow: f32,
 }
 
 #[derive(Clone, Copy, Debug)]
-struct Viewport {
+pub(crate) struct Viewport {
     half_w: f32,
     half_h: f32,
-    height: u32,
+    pub(crate) height: u32,
 }
 
 impl Viewport {
-    fn new(width: u32, height: u32) -> Self {
+    pub(crate) fn new(width: u32, height: u32) -> Self {
         Viewport {
             half_w: width as f32 * 0.5,
             half_h: height as f32 * 0.5,
@@ -80,8 +80,22 @@ impl Viewport {
         }
     }
 
+    /// The window coordinates as llvmpipe's vertex stage computes them for points and
+    /// lines: `fma(x (1/w), W/2, W/2)` (LLVM's `fmuladd`, fused on FMA hardware), where
+    /// [`Self::window`] rounds the product first (the clipper's C arithmetic).
     #[inline]
-    fn window(&self, c: Vec4) -> Window {
+    pub(crate) fn window_fused(&self, c: Vec4) -> Window {
+        let oow = 1.0 / c.w;
+        Window {
+            x: (c.x * oow).mul_add(self.half_w, self.half_w),
+            y_down: (c.y * oow).mul_add(-self.half_h, self.half_h),
+            z: (c.z * oow).mul_add(0.5, 0.5),
+            oow,
+        }
+    }
+
+    #[inline]
+    pub(crate) fn window(&self, c: Vec4) -> Window {
         let oow = 1.0 / c.w;
         Window {
             x: c.x * oow * self.half_w + self.half_w,
@@ -95,7 +109,7 @@ impl Viewport {
 /// Distances to the six view-volume planes in Mesa's order (bit i of the clip mask):
 /// `x <= w`, `x >= -w`, `y <= w`, `y >= -w`, `z >= -w`, `z <= w`; inside when `>= 0`.
 #[inline]
-fn plane_dist(c: Vec4, plane: usize) -> f32 {
+pub(crate) fn plane_dist(c: Vec4, plane: usize) -> f32 {
     match plane {
         0 => c.w - c.x,
         1 => c.x + c.w,
@@ -107,7 +121,7 @@ fn plane_dist(c: Vec4, plane: usize) -> f32 {
 }
 
 #[inline]
-fn clip_mask(c: Vec4) -> u8 {
+pub(crate) fn clip_mask(c: Vec4) -> u8 {
     let mut m = 0;
     for p in 0..6 {
         // NaN counts as outside, as in Mesa's `!(d >= 0)`.
@@ -168,9 +182,9 @@ impl<V> SetupTriangle<V> {
 
 /// A polygon vertex during clipping.
 #[derive(Clone, Copy)]
-struct ClipVert<V> {
-    clip: Vec4,
-    varying: V,
+pub(crate) struct ClipVert<V> {
+    pub(crate) clip: Vec4,
+    pub(crate) varying: V,
 }
 
 /// Mesa's bound: `2 * (6 + PIPE_MAX_CLIP_PLANES) + 1`; 6 planes need at most 9.
@@ -250,7 +264,7 @@ fn clip_polygon<V: Varying>(
 
 /// `out + t (in - out)` for position and varying (Mesa's `interp`).
 #[inline]
-fn interp<V: Varying>(t: f32, out: &ClipVert<V>, inn: &ClipVert<V>) -> ClipVert<V> {
+pub(crate) fn interp<V: Varying>(t: f32, out: &ClipVert<V>, inn: &ClipVert<V>) -> ClipVert<V> {
     let o = out.clip;
     let i = inn.clip;
     ClipVert {
@@ -1400,7 +1414,7 @@ fn weights<V>(q: [f32; 3], inv: f32, tri: &SetupTriangle<V>) -> [f32; 3] {
 
 /// Stencil test, depth test, stencil update and depth write of one pixel; whether it passed.
 #[inline(always)]
-fn tests<const FAST: bool>(
+pub(crate) fn tests<const FAST: bool>(
     target: &mut Target<'_>,
     idx: usize,
     depth: u32,
@@ -1435,7 +1449,12 @@ fn tests<const FAST: bool>(
 
 /// Writes the 8-bit colour `src` of one pixel that passed (blended when `state.blend`).
 #[inline(always)]
-fn store<const FAST: bool>(target: &mut Target<'_>, idx: usize, src: [u8; 4], state: &DrawState) {
+pub(crate) fn store<const FAST: bool>(
+    target: &mut Target<'_>,
+    idx: usize,
+    src: [u8; 4],
+    state: &DrawState,
+) {
     if FAST || state.color_write {
         let dst = &mut target.color[idx];
         *dst = if !FAST && state.blend {

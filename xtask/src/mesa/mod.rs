@@ -39,4 +39,6 @@ pub fn render_scene(scene: &illume::scene::Scene) -> anyhow::Result<image::RgbaI
 }
 
 #[cfg(test)]
+mod lines_probe;
+#[cfg(test)]
 mod tests;
