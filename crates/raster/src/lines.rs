@@ -56,7 +56,10 @@
 //!    [`DrawState`] applies exactly as for triangles, through the same per-fragment path.
 //!
 //! Total on any input: indices out of range, non-finite coordinates and segments of
-//! zero length draw nothing; nothing panics.
+//! zero length draw nothing, and so does a segment whose attribute planes (window z,
+//! `1/w`, the weights) are not finite at every corner of its bounding box (only inputs
+//! near `f32::MAX`, whose clipping overflows, make one), so no fragment gets a NaN
+//! depth; nothing panics.
 
 use illume_math::Vec4;
 
@@ -211,9 +214,8 @@ fn quad(p1: End, p2: End) -> Option<([i64; 4], [i64; 4], bool)> {
             let t = fract(p1.y) + x1d * dydx;
             t < 1.0 && t > 0.0
         };
-        let draw_end = if x2d.abs() + y2d.abs() < 0.5 {
-            false
-        } else if nonneg(x2d) != nonneg(-dx) {
+        // An end inside its diamond, or before its centre, leaves its pixel undrawn.
+        let draw_end = if x2d.abs() + y2d.abs() < 0.5 || nonneg(x2d) != nonneg(-dx) {
             false
         } else if nonneg(-y2d) == nonneg(dy) {
             true
@@ -265,15 +267,14 @@ fn quad(p1: End, p2: End) -> Option<([i64; 4], [i64; 4], bool)> {
             let t = fract(p1.x) + y1d * dxdy;
             t < 1.0 && t > 0.0
         };
-        let draw_end = if x2d.abs() + y2d.abs() < 0.5 {
-            false
-        } else if nonneg(-y2d) != nonneg(dy) {
+        let draw_end = if x2d.abs() + y2d.abs() < 0.5 || nonneg(-y2d) != nonneg(dy) {
             false
         } else if nonneg(x2d) == nonneg(-dx) {
             true
         } else {
             let t = fract(p2.x) + y2d * dxdy;
-            t < 1.0 && t >= 0.0
+            // (This one test is half-open, unlike the other three.)
+            (0.0..1.0).contains(&t)
         };
         let will_start = nonneg(y1d) == nonneg(dy);
         let will_end = nonneg(-y2d) == nonneg(dy) || y2d == 0.0;
@@ -553,6 +554,16 @@ fn rasterize_line<V: Varying>(
     let (c0, c1) = (cx0.max(rx0), cx1.min(rx1));
     let (r0, r1) = (ry0.max(rr0), ry1.min(rr1));
     if c0 > c1 || r0 > r1 {
+        return;
+    }
+    // The planes are linear: when they are finite at the corners of the box, they are
+    // finite inside it. Only inputs near f32::MAX (whose clipping overflows) fail this.
+    let planes = [line.z, line.w, line.q[0], line.q[1], line.l];
+    let corners = [(c0, r0), (c1, r0), (c0, r1), (c1, r1)];
+    if !corners
+        .iter()
+        .all(|&(c, r)| planes.iter().all(|p| p.at(c as f32, r as f32).is_finite()))
+    {
         return;
     }
     // Edge i runs from corner i to corner i + 1: value at centre (256 c, 256 r) is

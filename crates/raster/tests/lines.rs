@@ -65,18 +65,21 @@ fn vertical_and_diagonal_centre_to_centre() {
 }
 
 #[test]
-fn zero_length_and_sub_pixel_segments_inside_one_diamond_draw_nothing() {
+fn zero_length_segments_and_ones_that_never_leave_a_diamond_draw_nothing() {
     let v = [
         win(8, 8, 3.5, 3.5),
         win(8, 8, 3.5, 3.5),
         win(8, 8, 3.6, 3.55),
     ];
-    let fb = line_counts(8, 8, &v, &[[0, 1], [0, 2], [2, 0]]);
-    // [0, 1] has zero length; [0, 2] starts in the diamond of (3, 3) but never leaves it
-    // ... except that its start pixel is drawn; [2, 0] ends in the diamond.
-    assert!(count(&fb) <= 2, "{:?}", pixels(&fb));
-    let fb = line_counts(8, 8, &v, &[[0, 1]]);
-    assert_eq!(count(&fb), 0);
+    assert_eq!(count(&line_counts(8, 8, &v, &[[0, 1]])), 0);
+    // Both ends inside the diamond of pixel (3, 3): the segment never leaves it, so
+    // GL's diamond exit draws nothing, in either direction (and
+    // llvmpipe's quad for it holds no pixel centre).
+    assert_eq!(count(&line_counts(8, 8, &v, &[[0, 2]])), 0);
+    assert_eq!(count(&line_counts(8, 8, &v, &[[2, 0]])), 0);
+    // Leaving it draws it: to (4.1, 3.5), outside the diamond.
+    let v = [win(8, 8, 3.5, 3.5), win(8, 8, 4.1, 3.5)];
+    assert_eq!(pixels(&line_counts(8, 8, &v, &[[0, 1]])), [(3, 3)]);
 }
 
 #[test]
@@ -237,13 +240,14 @@ fn the_per_fragment_path_is_the_triangles_one() {
     draw_lines(&mut fb, &state, &v, &[[0, 1]], |_| {
         Vec4::new(1.0, 0.0, 0.0, 0.5)
     });
-    assert_eq!(fb.color_at(2, 1), Some([128, 0, 127, 255]));
+    // Alpha blends too: 0.5 * 128 + 255 * 127 / 255.
+    assert_eq!(fb.color_at(2, 1), Some([128, 0, 127, 191]));
     let state = DrawState {
         color_write: false,
         ..DrawState::default()
     };
     draw_lines(&mut fb, &state, &v, &[[0, 1]], |_| Vec4::ONE);
-    assert_eq!(fb.color_at(2, 1), Some([128, 0, 127, 255]));
+    assert_eq!(fb.color_at(2, 1), Some([128, 0, 127, 191]));
     // clear_first clears before drawing.
     let state = DrawState {
         clear_first: Some([9, 9, 9, 9]),
@@ -258,7 +262,8 @@ fn the_per_fragment_path_is_the_triangles_one() {
 fn points_cover_the_floor_pixel_and_are_culled_outside_the_volume() {
     let pts = [
         win(8, 8, 0.0, 0.0),                       // corner: pixel (0, 0)
-        win(8, 8, 3.999, 5.001),                   // (3, 5)
+        win(8, 8, 3.999, 5.001),                   // snapped to (4, 5): pixel (4, 5)
+        win(8, 8, 3.99, 5.01),                     // (3, 5)
         win(8, 8, 8.0, 2.5),                       // x_w = W: no pixel
         win(8, 8, 2.5, 8.0),                       // y_w = H: no pixel
         at(8, 8, 6.5, 6.5, 1.5, 1.0, Vec4::ONE),   // beyond far: culled
@@ -271,14 +276,14 @@ fn points_cover_the_floor_pixel_and_are_culled_outside_the_volume() {
         &mut fb,
         &counting(),
         &pts,
-        &[0, 1, 2, 3, 4, 5, 6, 99],
+        &[0, 1, 2, 3, 4, 5, 6, 7, 99],
         |f| {
             zs.push(f.z);
             f.varying
         },
     );
-    assert_eq!(pixels(&fb), [(0, 0), (6, 1), (3, 5)]);
-    assert_eq!(zs, [0.5, 0.5, 0.25]);
+    assert_eq!(pixels(&fb), [(0, 0), (6, 1), (3, 5), (4, 5)]);
+    assert_eq!(zs, [0.5, 0.5, 0.5, 0.25]);
 }
 
 /// A strip through `pts` (GL window coordinates), as `GL_LINE_STRIP` decomposes.
@@ -292,18 +297,23 @@ proptest! {
     /// A strip whose vertices lie inside their pixels' diamonds, heading right with
     /// x-major segments, covers each column from the first vertex's to the last one's
     /// exactly once and nothing else: the shared vertices are drawn once.
+    ///
+    /// The offsets from the centres are multiples of 1/32 pixel: a vertex less than half
+    /// a subpixel (1/512) from its centre snaps onto it, and then llvmpipe's quad can
+    /// leave that pixel's centre exactly on its top edge, where the fill rule drops it
+    /// (a start 1/2000 above a centre, heading down, loses its pixel).
     #[test]
     fn x_major_strip_covers_each_column_once(
         steps in prop::collection::vec((1u32..12, -1.0f32..1.0), 1..6),
-        off in prop::collection::vec((-0.2f32..0.2, -0.2f32..0.2), 7),
+        off in prop::collection::vec((-6i32..=6, -6i32..=6), 7),
         y0 in 20u32..44,
     ) {
         let (mut x, mut y) = (2u32, y0 as i64);
-        let mut pts = vec![(x as f32 + 0.5 + off[0].0, y as f32 + 0.5 + off[0].1)];
+        let mut pts = vec![(x as f32 + 0.5 + off[0].0 as f32 / 32.0, y as f32 + 0.5 + off[0].1 as f32 / 32.0)];
         for (i, &(dx, slope)) in steps.iter().enumerate() {
             x += dx;
             y += (slope * dx as f32).trunc() as i64;
-            pts.push((x as f32 + 0.5 + off[i + 1].0, y as f32 + 0.5 + off[i + 1].1));
+            pts.push((x as f32 + 0.5 + off[i + 1].0 as f32 / 32.0, y as f32 + 0.5 + off[i + 1].1 as f32 / 32.0));
         }
         let fb = strip(64, 64, &pts);
         let mut per_column = [0u32; 64];
@@ -324,15 +334,15 @@ proptest! {
     #[test]
     fn y_major_strip_covers_each_row_once(
         steps in prop::collection::vec((1u32..12, -1.0f32..1.0), 1..6),
-        off in prop::collection::vec((-0.2f32..0.2, -0.2f32..0.2), 7),
+        off in prop::collection::vec((-6i32..=6, -6i32..=6), 7),
         x0 in 20u32..44,
     ) {
         let (mut x, mut y) = (x0 as i64, 61u32);
-        let mut pts = vec![(x as f32 + 0.5 + off[0].0, y as f32 + 0.5 + off[0].1)];
+        let mut pts = vec![(x as f32 + 0.5 + off[0].0 as f32 / 32.0, y as f32 + 0.5 + off[0].1 as f32 / 32.0)];
         for (i, &(dy, slope)) in steps.iter().enumerate() {
             y -= dy;
             x += (slope * dy as f32).trunc() as i64;
-            pts.push((x as f32 + 0.5 + off[i + 1].0, y as f32 + 0.5 + off[i + 1].1));
+            pts.push((x as f32 + 0.5 + off[i + 1].0 as f32 / 32.0, y as f32 + 0.5 + off[i + 1].1 as f32 / 32.0));
         }
         let fb = strip(64, 64, &pts);
         for yy in 0..64u32 {

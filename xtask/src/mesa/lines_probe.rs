@@ -10,7 +10,8 @@
 //! become them (products by 0 and 1, sums with 0: no rounding).
 //!
 //! The cases mix endpoints at pixel centres, on pixel edges, half a subpixel off them
-//! and anywhere; horizontal, vertical, diagonal, x-major and y-major segments; ends
+//! and anywhere; horizontal, vertical, diagonal, x-major and y-major segments, strips
+//! and loops (Mesa draws `GL_LINE_STRIP` / `GL_LINE_LOOP`, illume their segments); ends
 //! outside the viewport, behind the eye or beyond the far plane (clipped); `w` from
 //! 0.5 to 3 (perspective-correct colours); the depth test on, and some cases blended
 //! without it. Without OSMesa the test says so on stderr and checks nothing else.
@@ -20,9 +21,11 @@ use illume::raster::{DrawState, Framebuffer, Vertex, draw_lines, draw_points};
 
 use super::ffi::{MISSING, Mesa, consts as c};
 
-/// `GL_POINTS`, `GL_LINES`.
+/// `GL_POINTS`, `GL_LINES`, `GL_LINE_LOOP`, `GL_LINE_STRIP`.
 const POINTS: u32 = 0x0000;
 const LINES: u32 = 0x0001;
+const LINE_LOOP: u32 = 0x0002;
+const LINE_STRIP: u32 = 0x0003;
 
 const W: u32 = 40;
 const H: u32 = 30;
@@ -50,14 +53,16 @@ impl Rng {
 }
 
 /// A window coordinate in `[-margin, size + margin]`: a pixel centre, a pixel edge,
-/// half a subpixel beside either, a quarter or an eighth, or anywhere.
+/// half or a quarter of a subpixel beside either, a quarter or an eighth, or anywhere.
 fn coord(rng: &mut Rng, size: u32, margin: f32) -> f32 {
     let k = rng.range(-margin, size as f32 + margin).floor();
+    let tiny = if rng.below(2) == 0 { 1.0 } else { 0.25 } / 512.0;
+    let sign = if rng.below(2) == 0 { 1.0 } else { -1.0 };
     match rng.below(7) {
         0 => k + 0.5,
         1 => k,
-        2 => k + 0.5 + if rng.below(2) == 0 { 1.0 } else { -1.0 } / 512.0,
-        3 => k + if rng.below(2) == 0 { 1.0 } else { -1.0 } / 512.0,
+        2 => k + 0.5 + sign * tiny,
+        3 => k + sign * tiny,
         4 => k + rng.below(4) as f32 * 0.25,
         5 => k + rng.below(8) as f32 * 0.125,
         _ => k + rng.unit(),
@@ -117,14 +122,39 @@ fn second_end(rng: &mut Rng, a: (f32, f32)) -> Option<(f32, f32)> {
 /// One case: what to draw and in which state.
 struct Case {
     vertices: Vec<Vertex<Vec4>>,
-    /// Segments (pairs) or points (single indices in `.0`).
+    /// Segments (pairs) or points (single indices in `.0`), as illume draws them.
     prims: Vec<[u32; 2]>,
     points: bool,
+    /// Mesa draws `GL_LINE_STRIP` or `GL_LINE_LOOP` of the three vertices, not `prims`.
+    strip: Option<u32>,
     blend: bool,
 }
 
 fn case(rng: &mut Rng, points: bool) -> Case {
     let blend = rng.below(5) == 0;
+    if !points && rng.below(6) == 0 {
+        // A strip or a loop of three vertices, each end a random step from the last.
+        let alpha = if blend { 0.5 } else { 1.0 };
+        let margin = if rng.below(4) == 0 { 12.0 } else { 0.0 };
+        let mut p = (coord(rng, W, margin), coord(rng, H, margin));
+        let mut vertices = vec![vertex(rng, Some(p), alpha)];
+        for _ in 0..2 {
+            p = second_end(rng, p).unwrap_or_else(|| (coord(rng, W, 0.0), coord(rng, H, 0.0)));
+            vertices.push(vertex(rng, Some(p), alpha));
+        }
+        let (mode, prims) = if rng.below(2) == 0 {
+            (LINE_STRIP, vec![[0, 1], [1, 2]])
+        } else {
+            (LINE_LOOP, vec![[0, 1], [1, 2], [2, 0]])
+        };
+        return Case {
+            vertices,
+            prims,
+            points,
+            strip: Some(mode),
+            blend,
+        };
+    }
     let alpha = if blend { 0.5 } else { 1.0 };
     let n = 1 + rng.below(if points { 8 } else { 3 }) as u32;
     let mut vertices = Vec::new();
@@ -146,6 +176,7 @@ fn case(rng: &mut Rng, points: bool) -> Case {
         vertices,
         prims,
         points,
+        strip: None,
         blend,
     }
 }
@@ -173,7 +204,25 @@ fn with_mesa(mesa: &Mesa, case: &Case) -> Vec<u8> {
     gl.glMatrixMode(c::MODELVIEW);
     gl.glLoadIdentity();
     gl.glMatrixMode(c::PROJECTION);
-    for p in &case.prims {
+    if let Some(mode) = case.strip {
+        // The three clip vectors as the first three columns: vertex e_k becomes column k.
+        let mut m = [0.0f64; 16];
+        for (j, v) in case.vertices.iter().enumerate() {
+            for k in 0..4 {
+                m[4 * j + k] = f64::from(v.clip[k]);
+            }
+        }
+        gl.load_matrix_d(&m);
+        gl.glBegin(mode);
+        for (j, v) in case.vertices.iter().enumerate() {
+            let mut e = [0.0f32; 3];
+            e[j] = 1.0;
+            gl.color(v.varying.to_array());
+            gl.vertex(e);
+        }
+        gl.glEnd();
+    }
+    for p in case.prims.iter().filter(|_| case.strip.is_none()) {
         let (a, b) = (&case.vertices[p[0] as usize], &case.vertices[p[1] as usize]);
         let mut m = [0.0f64; 16];
         for k in 0..4 {
@@ -276,7 +325,7 @@ fn mesa() -> Option<Mesa> {
 #[test]
 fn lines_match_llvmpipe() {
     let Some(mesa) = mesa() else { return };
-    let cases = 600;
+    let cases = 3000;
     let (identical, max_diff, pixels) = compare(&mesa, 0x1badb002, cases, false);
     eprintln!(
         "lines: {cases} cases, {pixels} covered pixels, same coverage everywhere; \
@@ -287,7 +336,7 @@ fn lines_match_llvmpipe() {
 #[test]
 fn points_match_llvmpipe() {
     let Some(mesa) = mesa() else { return };
-    let cases = 300;
+    let cases = 1000;
     let (identical, max_diff, pixels) = compare(&mesa, 0x5eed_0001, cases, true);
     eprintln!(
         "points: {cases} cases, {pixels} covered pixels, same coverage everywhere; \
