@@ -1,4 +1,4 @@
-//! A triangle rasterizer with llvmpipe's exact coverage rules. It knows nothing of lighting.
+//! A triangle, line and point rasterizer with llvmpipe's exact coverage rules. It knows nothing of lighting.
 //!
 //! It takes vertices in homogeneous clip space carrying an opaque
 //! [`Varying`], and calls back once per fragment that passes the stencil and
@@ -43,6 +43,12 @@
 //!    dispatch per pixel; the work per triangle is its clamped bounding box.
 //!    [`draw_tiled`] bins triangles into bands of [`TILE_ROWS`] rows and
 //!    renders the bands on all cores (rayon), with the same output.
+//! 8. **Points and lines** of width 1 ([`draw_points`], [`draw_lines`]) follow
+//!    llvmpipe's own rules, not the triangles': points are culled (not clipped) outside
+//!    the view volume and cover the pixel of their snapped position; segments are
+//!    clipped like Mesa's `do_clip_line`, drawn by the diamond-exit rule as llvmpipe's
+//!    4-edge quads, with attributes varying along the major axis only. They share the
+//!    per-fragment path (rule 6) with triangles.
 //!
 //! ```
 //! use illume_math::Vec4;
