@@ -264,14 +264,17 @@ fn with_illume(case: &Case) -> Vec<u8> {
     fb.to_rgba8_top_down()
 }
 
-/// Compares `cases` cases; returns (identical pictures, max colour difference) and
+/// Compares `cases` cases; returns (identical pictures, max colour difference, covered
+/// pixels, cases with a vertex outside the view volume) and
 /// panics, naming the first bad case and pixel, on a coverage difference or a colour
 /// more than 1 level off.
-fn compare(mesa: &Mesa, seed: u64, cases: usize, points: bool) -> (usize, u8, usize) {
+fn compare(mesa: &Mesa, seed: u64, cases: usize, points: bool) -> (usize, u8, usize, usize) {
     let mut rng = Rng(seed);
-    let (mut identical, mut max_diff, mut pixels) = (0, 0u8, 0usize);
+    let (mut identical, mut max_diff, mut pixels, mut outside) = (0, 0u8, 0usize, 0usize);
     for i in 0..cases {
         let case = case(&mut rng, points);
+        let out = |c: Vec4| (0..3).any(|k| c[k] > c.w || c[k] < -c.w);
+        outside += usize::from(case.vertices.iter().any(|v| out(v.clip)));
         let (theirs, ours) = (with_mesa(mesa, &case), with_illume(&case));
         if theirs == ours {
             identical += 1;
@@ -305,7 +308,7 @@ fn compare(mesa: &Mesa, seed: u64, cases: usize, points: bool) -> (usize, u8, us
             max_diff = max_diff.max(d);
         }
     }
-    (identical, max_diff, pixels)
+    (identical, max_diff, pixels, outside)
 }
 
 fn mesa() -> Option<Mesa> {
@@ -326,10 +329,11 @@ fn mesa() -> Option<Mesa> {
 fn lines_match_llvmpipe() {
     let Some(mesa) = mesa() else { return };
     let cases = 3000;
-    let (identical, max_diff, pixels) = compare(&mesa, 0x1badb002, cases, false);
+    let (identical, max_diff, pixels, outside) = compare(&mesa, 0x1badb002, cases, false);
     eprintln!(
-        "lines: {cases} cases, {pixels} covered pixels, same coverage everywhere; \
-         {identical} pictures identical, max colour difference {max_diff}"
+        "lines: {cases} cases ({outside} with an end outside the view volume), {pixels} \
+         covered pixels, same coverage everywhere; {identical} pictures identical, max \
+         colour difference {max_diff}"
     );
 }
 
@@ -337,9 +341,10 @@ fn lines_match_llvmpipe() {
 fn points_match_llvmpipe() {
     let Some(mesa) = mesa() else { return };
     let cases = 1000;
-    let (identical, max_diff, pixels) = compare(&mesa, 0x5eed_0001, cases, true);
+    let (identical, max_diff, pixels, outside) = compare(&mesa, 0x5eed_0001, cases, true);
     eprintln!(
-        "points: {cases} cases, {pixels} covered pixels, same coverage everywhere; \
-         {identical} pictures identical, max colour difference {max_diff}"
+        "points: {cases} cases ({outside} with a point outside the view volume), {pixels} \
+         covered pixels, same coverage everywhere; {identical} pictures identical, max \
+         colour difference {max_diff}"
     );
 }
