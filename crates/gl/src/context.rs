@@ -694,10 +694,13 @@ impl Context {
 
     /// Draws `verts` assembled as `mode` over `indices` (into `verts`).
     fn draw(&mut self, mode: u32, verts: &[Vtx], indices: &[u32], materials: &[[Material; 2]]) {
+        if matches!(mode, POINTS | LINES | LINE_STRIP | LINE_LOOP) {
+            self.draw_points_lines(mode, verts, indices, materials);
+            return;
+        }
         let tris = triangles(mode, indices);
         if tris.is_empty() {
-            // Points and lines are not rasterized yet; a draw with no triangle leaves
-            // the framebuffer as it is (the pending clear stays pending).
+            // Nothing to draw leaves the framebuffer as it is (a pending clear stays pending).
             return;
         }
         let Some(cull) = self.cull() else {
@@ -779,6 +782,60 @@ impl Context {
                 shading,
             );
         });
+    }
+
+    /// Points and lines of width 1 (llvmpipe's rules, illume-raster): lit per vertex
+    /// with the front material, flat or smooth; never culled.
+    fn draw_points_lines(
+        &mut self,
+        mode: u32,
+        verts: &[Vtx],
+        indices: &[u32],
+        materials: &[[Material; 2]],
+    ) {
+        let n = indices.len();
+        let segments: Vec<[u32; 2]> = match mode {
+            LINES => indices.chunks_exact(2).map(|s| [s[0], s[1]]).collect(),
+            LINE_STRIP => indices.windows(2).map(|s| [s[0], s[1]]).collect(),
+            LINE_LOOP if n >= 2 => indices
+                .windows(2)
+                .map(|s| [s[0], s[1]])
+                .chain([[indices[n - 1], indices[0]]])
+                .collect(),
+            _ => Vec::new(),
+        };
+        if mode != POINTS && segments.is_empty() || n == 0 {
+            return;
+        }
+        let state = self.draw_state();
+        let projection = self.viewport_matrix() * self.projection_top();
+        let modelview = self.modelview_top();
+        let stage = VertexStage {
+            modelview,
+            mvp: projection * modelview,
+            normal_matrix: illume_shade::normal_matrix(modelview),
+            normalize: self.caps.normalize,
+            rescale: self.caps.rescale_normal && !self.caps.normalize,
+            front_ccw: self.front_ccw,
+        };
+        let mut lighting = self.caps.lighting.then(|| self.lighting());
+        let flat = self.shading == Shading::Flat;
+        let colors = stage.colors(verts, materials, lighting.as_mut(), Face::Front);
+        let pverts: Vec<Vertex<Vec4>> = verts
+            .iter()
+            .zip(colors)
+            .map(|(v, c)| Vertex {
+                clip: stage.mvp * v.position,
+                varying: c,
+            })
+            .collect();
+        let shader = |f: &illume_raster::Fragment<Vec4>| if flat { f.provoking } else { f.varying };
+        let fb = &mut self.fb;
+        if mode == POINTS {
+            illume_raster::draw_points(fb, &state, &pverts, indices, shader);
+        } else {
+            illume_raster::draw_lines(fb, &state, &pverts, &segments, shader);
+        }
     }
 
     /// The vertices `indices` pick from the enabled client arrays, with their materials.
@@ -1147,6 +1204,32 @@ impl VertexStage {
         (p, n)
     }
 
+    /// Each vertex's colour for `face`: `clamp(primary) + clamp(secondary)` of the
+    /// lighting equation with the vertex's material, or its clamped colour unlit.
+    fn colors(
+        &self,
+        verts: &[Vtx],
+        materials: &[[Material; 2]],
+        lighting: Option<&mut Lighting>,
+        face: Face,
+    ) -> Vec<Vec4> {
+        let Some(lighting) = lighting else {
+            return verts.iter().map(|v| clamp4(v.color)).collect();
+        };
+        verts
+            .iter()
+            .map(|v| {
+                if let Some(m) = materials.get(v.material as usize) {
+                    lighting.front = m[0];
+                    lighting.back = m[1];
+                }
+                let (p, n) = self.eye(v);
+                let c = lighting.eval(p, n, face);
+                c.primary + c.secondary
+            })
+            .collect()
+    }
+
     fn face(&self, raster_front: bool) -> Face {
         if raster_front == self.front_ccw {
             Face::Front
@@ -1183,9 +1266,8 @@ impl VertexStage {
             });
             return;
         };
-        let eyes: Vec<(Vec3, Vec3)> = verts.iter().map(|v| self.eye(v)).collect();
-        let material = |v: &Vtx| materials.get(v.material as usize).copied();
         if shading == ShadeModel::Phong {
+            let eyes: Vec<(Vec3, Vec3)> = verts.iter().map(|v| self.eye(v)).collect();
             // Per pixel, each run of consecutive triangles whose provoking vertices share
             // a material drawn with that material (the provoking vertex's).
             let pverts: Vec<Vertex<(Vec3, Vec3)>> = eyes
@@ -1217,23 +1299,9 @@ impl VertexStage {
             return;
         }
         let two_side = lighting.model.two_side;
-        let mut lit = |face: Face| -> Vec<Vec4> {
-            verts
-                .iter()
-                .zip(&eyes)
-                .map(|(v, &(p, n))| {
-                    if let Some(m) = material(v) {
-                        lighting.front = m[0];
-                        lighting.back = m[1];
-                    }
-                    let c = lighting.eval(p, n, face);
-                    c.primary + c.secondary
-                })
-                .collect()
-        };
-        let front = lit(Face::Front);
+        let front = self.colors(verts, materials, Some(lighting), Face::Front);
         let back = if two_side {
-            lit(Face::Back)
+            self.colors(verts, materials, Some(lighting), Face::Back)
         } else {
             Vec::new()
         };

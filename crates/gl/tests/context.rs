@@ -478,3 +478,33 @@ proptest! {
         prop_assert_eq!(px.len(), 63);
     }
 }
+
+#[test]
+fn points_and_lines_follow_the_rasterizers_rules() {
+    let mut gl = Context::new(8, 8);
+    gl.matrix_mode(PROJECTION);
+    gl.glu_ortho_2d(0.0, 8.0, 0.0, 8.0);
+    gl.matrix_mode(MODELVIEW);
+    gl.begin(POINTS);
+    gl.color3f(1.0, 0.0, 0.0);
+    gl.vertex2f(2.5, 3.5);
+    gl.end();
+    gl.begin(LINE_STRIP);
+    gl.color3f(0.0, 1.0, 0.0);
+    gl.vertex2f(0.5, 6.5);
+    gl.vertex2f(7.5, 6.5);
+    gl.end();
+    assert_eq!(gl.get_error(), NO_ERROR);
+    let px = pixels(&mut gl);
+    let lit: Vec<usize> = (0..64).filter(|&i| px[i] != [0; 4]).collect();
+    assert_eq!(px[3 * 8 + 2], [255, 0, 0, 255], "the point's pixel");
+    assert!(
+        lit.contains(&(6 * 8)) && lit.iter().filter(|&&i| i / 8 == 6).count() >= 7,
+        "{lit:?}"
+    );
+    assert_eq!(
+        lit.iter().filter(|&&i| i / 8 != 6).count(),
+        1,
+        "only the point off the line"
+    );
+}
