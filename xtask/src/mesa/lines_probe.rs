@@ -252,7 +252,7 @@ fn with_illume(case: &Case) -> Vec<u8> {
     let state = DrawState {
         depth_test: !case.blend,
         depth_write: !case.blend,
-        blend: case.blend,
+        blend: case.blend.then_some(illume::raster::BlendFunc::SRC_ALPHA),
         ..DrawState::default()
     };
     if case.points {
