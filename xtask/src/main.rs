@@ -6,6 +6,7 @@ mod conform;
 mod diff;
 mod gallery;
 mod mesa;
+mod output;
 mod render;
 mod report;
 mod test;
@@ -27,7 +28,8 @@ enum Task {
     Render {
         /// The scene file.
         scene: PathBuf,
-        /// The PNG to write (written only when the render succeeds).
+        /// The PNG to write (written only when the render succeeds; see `output.rs` for
+        /// what may be written over).
         #[arg(short, long)]
         output: PathBuf,
         /// Override `[output] width`.
@@ -36,11 +38,15 @@ enum Task {
         /// Override `[output] height`.
         #[arg(long)]
         height: Option<u32>,
-        /// Render N more frames and print the time per frame (rendering only).
-        #[arg(long, value_name = "N")]
+        /// Render N more frames and print the time per frame (rendering only); at most 10000.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(0..=10_000))]
         time: Option<u32>,
         #[command(flatten)]
         turntable: render::Turntable,
+        /// Also let the scene's meshes come from DIR (repeatable; by default mesh files
+        /// must be inside the scene file's folder, symbolic links resolved).
+        #[arg(long = "allow-path", value_name = "DIR")]
+        allow_path: Vec<PathBuf>,
     },
     /// Render the lecture's figures (examples/gallery/) to PNGs and an index.html.
     Gallery {
@@ -171,6 +177,10 @@ fn keep_freed_memory() {}
 
 fn main() -> std::process::ExitCode {
     keep_freed_memory();
+    if let Err(e) = output::install_signal_handler() {
+        eprintln!("error: {e:#}");
+        return std::process::ExitCode::FAILURE;
+    }
     match run(Cli::parse()) {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
@@ -189,7 +199,15 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             height,
             time,
             turntable,
-        } => render::run(&scene, &output, width, height, time, &turntable),
+            allow_path,
+        } => render::run(
+            &scene,
+            &output,
+            (width, height),
+            time,
+            &turntable,
+            &allow_path,
+        ),
         Task::Gallery {
             output,
             docs,

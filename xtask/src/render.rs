@@ -17,7 +17,17 @@ pub fn load_scene(
     width: Option<u32>,
     height: Option<u32>,
 ) -> anyhow::Result<illume::scene::Scene> {
-    let mut scene = illume::scene::load(path).map_err(scene_error)?;
+    load_scene_with(path, width, height, &illume::scene::LoadOptions::default())
+}
+
+/// [`load_scene`] with [`illume::scene::LoadOptions`] (allowed mesh folders, mesh budget).
+pub fn load_scene_with(
+    path: &Path,
+    width: Option<u32>,
+    height: Option<u32>,
+    options: &illume::scene::LoadOptions,
+) -> anyhow::Result<illume::scene::Scene> {
+    let mut scene = illume::scene::load_with(path, options).map_err(scene_error)?;
     for (name, value) in [("--width", width), ("--height", height)] {
         if let Some(v) = value {
             anyhow::ensure!(
@@ -37,55 +47,55 @@ pub fn load_scene(
 
 /// A scene error for the command line: its one-line message (`FILE:LINE:COLUMN: FIELD:
 /// REASON`), then miette's graphical report, which shows the line and underlines the value.
+///
+/// Reporting never panics: should miette's handler fail or panic (it once did past column
+/// 65,535; the scene crate now hands it a window of the line), only the one-line message
+/// is given. The panic hook is silenced meanwhile, so no panic message is printed either.
 pub fn scene_error(e: illume::scene::SceneError) -> anyhow::Error {
     let handler =
         miette::GraphicalReportHandler::new_themed(miette::GraphicalTheme::unicode_nocolor());
-    let mut report = String::new();
-    if handler.render_report(&mut report, &e).is_err() {
-        report.clear();
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let report = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let mut report = String::new();
+        handler.render_report(&mut report, &e).map(|()| report)
+    }));
+    std::panic::set_hook(hook);
+    match report {
+        Ok(Ok(report)) => anyhow::anyhow!("{}\n{}", e.message, report.trim_end()),
+        _ => anyhow::anyhow!("{}", e.message),
     }
-    anyhow::anyhow!("{}\n{}", e.message, report.trim_end())
 }
 
-/// Writes `pixels` (row 0 at the top) as an RGBA PNG, atomically: a temporary file
-/// beside `out`, renamed over it only once complete, so a failure never clobbers `out`.
+/// Writes `pixels` (row 0 at the top) as an RGBA PNG to `out`, following the rules of
+/// [`crate::output`]: encoded in memory first, then written in place (never through a
+/// temporary file, never replacing a link, device or FIFO).
 pub fn write_png(out: &Path, width: u32, height: u32, pixels: &[[u8; 4]]) -> anyhow::Result<()> {
-    let bytes: Vec<u8> = pixels.iter().flatten().copied().collect();
-    let img = image::RgbaImage::from_raw(width, height, bytes)
-        .context("frame buffer does not match its size")?;
-    let dir = out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = out
-        .file_name()
-        .context("the output path has no file name")?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = img
-        .save_with_format(&tmp, image::ImageFormat::Png)
-        .with_context(|| format!("writing {}", tmp.display()))
-        .and_then(|()| {
-            std::fs::rename(&tmp, out).with_context(|| format!("writing {}", out.display()))
-        });
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
+    let png = crate::output::encode_png(width, height, pixels)?;
+    crate::output::write_checked(out, &[], &[], &png)
 }
 
 /// Peak bytes per output pixel of `render` then `write_png`: the framebuffer's colour (4),
 /// 24-bit depth (4) and stencil (1), then the top-down copy (4) and the frame's pixels (4),
-/// which coexist for a moment.
+/// which coexist for a moment. (The PNG, encoded in memory once the framebuffer is freed,
+/// needs at most the frame's size again, which is less.)
 pub const BYTES_PER_PIXEL: u64 = 4 + 4 + 1 + 4 + 4;
 
 /// Working bytes per vertex drawn: the clip position (16), the vertex with its varying
 /// (up to 48, two-sided Gouraud), the rasterizer's per-vertex window coordinates and clip
 /// mask (32), with headroom: 128.
 pub const BYTES_PER_DRAWN_VERTEX: u64 = 128;
+
+/// Bytes a loaded mesh keeps per vertex (position and normal, 12 each) and per triangle
+/// (three u32 indices): the mesh stays in memory for the whole run.
+pub const MESH_BYTES_PER_VERTEX: u64 = 24;
+/// See [`MESH_BYTES_PER_VERTEX`].
+pub const MESH_BYTES_PER_TRIANGLE: u64 = 12;
+
+/// Bytes of the in-memory animated GIF per pixel per frame: LZW with 8-bit colour indices
+/// can grow to 12 bits per pixel on noise (1.5 bytes), and the growing buffer can hold
+/// twice that: 3.
+pub const GIF_BYTES_PER_PIXEL: u64 = 3;
 
 /// Bytes for everything else (the program, the loaded scene's bookkeeping, the PNG
 /// encoder's buffers): 64 MiB. Measured: an 8192x8192 sphere render peaks at 1092 MiB
@@ -95,14 +105,32 @@ pub const FIXED_BYTES: u64 = 64 << 20;
 /// The environment variable that lowers the memory limit below `MemAvailable` (bytes).
 pub const MEMORY_LIMIT_VAR: &str = "ILLUME_MEMORY_LIMIT";
 
-/// An upper estimate of the memory a render of `scene` needs beyond the loaded scene:
-/// `FIXED_BYTES + width * height * BYTES_PER_PIXEL + max over objects of (drawn vertices * BYTES_PER_DRAWN_VERTEX + copy)`.
+/// An upper estimate of the memory a render of `scene` (with `frames` turntable frames, 0
+/// for a still) needs, counting everything that is alive at its peak:
 ///
-/// Objects are drawn one at a time, so only the largest counts. An object drawn with
-/// `normals = "face"` draws an unwelded copy of its mesh: `3 * triangles` vertices, and the
-/// copy itself (24 bytes per vertex, 12 per triangle).
-pub fn estimate_bytes(scene: &Scene) -> u64 {
+/// `FIXED_BYTES + width * height * (BYTES_PER_PIXEL + frames * GIF_BYTES_PER_PIXEL)
+///  + every distinct loaded mesh (MESH_BYTES_PER_VERTEX, MESH_BYTES_PER_TRIANGLE)
+///  + max over objects of (drawn vertices * BYTES_PER_DRAWN_VERTEX + copy)`.
+///
+/// Meshes shared between objects (the same OBJ path or the same shape) count once.
+/// Objects are drawn one at a time, so only the largest draw's working set counts. An
+/// object drawn with `normals = "face"` draws an unwelded copy of its mesh: `3 * triangles`
+/// vertices, and the copy itself (24 bytes per vertex, 12 per triangle).
+pub fn estimate_bytes(scene: &Scene, frames: u32) -> u64 {
     let pixels = u64::from(scene.output.width) * u64::from(scene.output.height);
+    let mut seen = std::collections::HashSet::new();
+    let meshes: u64 = scene
+        .objects
+        .iter()
+        .filter(|o| seen.insert(std::sync::Arc::as_ptr(&o.mesh)))
+        .map(|o| {
+            (o.mesh.positions.len() as u64)
+                .saturating_mul(MESH_BYTES_PER_VERTEX)
+                .saturating_add(
+                    (o.mesh.triangles.len() as u64).saturating_mul(MESH_BYTES_PER_TRIANGLE),
+                )
+        })
+        .fold(0, u64::saturating_add);
     let largest = scene
         .objects
         .iter()
@@ -120,14 +148,20 @@ pub fn estimate_bytes(scene: &Scene) -> u64 {
         })
         .max()
         .unwrap_or(0);
+    let per_pixel =
+        BYTES_PER_PIXEL.saturating_add(u64::from(frames).saturating_mul(GIF_BYTES_PER_PIXEL));
     pixels
-        .saturating_mul(BYTES_PER_PIXEL)
+        .saturating_mul(per_pixel)
+        .saturating_add(meshes)
         .saturating_add(largest)
         .saturating_add(FIXED_BYTES)
 }
 
-/// The memory a render may use, in bytes, and where that figure comes from: the smaller of
-/// `MemAvailable` in `/proc/meminfo` and [`MEMORY_LIMIT_VAR`]; `None` when neither is known.
+/// The memory a render may use, in bytes, and where that figure comes from: the smallest of
+/// `MemAvailable` in `/proc/meminfo`, the process's address-space limit (`ulimit -v`,
+/// `RLIMIT_AS`, from `/proc/self/limits`) less what it has mapped already (`VmSize`), its
+/// cgroup's `memory.max` less `memory.current` (cgroup v2), and [`MEMORY_LIMIT_VAR`];
+/// `None` when none is known.
 pub fn memory_limit() -> anyhow::Result<Option<(u64, String)>> {
     let from_env = match std::env::var(MEMORY_LIMIT_VAR) {
         Ok(v) => Some(
@@ -137,20 +171,47 @@ pub fn memory_limit() -> anyhow::Result<Option<(u64, String)>> {
         ),
         Err(_) => None,
     };
-    let from_proc = std::fs::read_to_string("/proc/meminfo")
-        .ok()
-        .and_then(|text| mem_available(&text));
-    Ok(match (from_env, from_proc) {
-        (Some(e), Some(p)) if p < e => Some((p, "MemAvailable in /proc/meminfo".to_owned())),
-        (Some(e), _) => Some((e, MEMORY_LIMIT_VAR.to_owned())),
-        (None, Some(p)) => Some((p, "MemAvailable in /proc/meminfo".to_owned())),
-        (None, None) => None,
-    })
+    let read = |p: &str| std::fs::read_to_string(p).ok();
+    let candidates = [
+        (
+            read("/proc/meminfo").and_then(|t| mem_available(&t)),
+            "MemAvailable in /proc/meminfo".to_owned(),
+        ),
+        (
+            read("/proc/self/limits")
+                .and_then(|t| address_space_limit(&t))
+                .map(|limit| {
+                    let used = read("/proc/self/status")
+                        .and_then(|t| vm_size(&t))
+                        .unwrap_or(0);
+                    limit.saturating_sub(used)
+                }),
+            "the address-space limit (ulimit -v) less what is mapped".to_owned(),
+        ),
+        (
+            cgroup_room(&read),
+            "the cgroup's memory.max less memory.current".to_owned(),
+        ),
+        (from_env, MEMORY_LIMIT_VAR.to_owned()),
+    ];
+    Ok(candidates
+        .into_iter()
+        .filter_map(|(v, source)| v.map(|v| (v, source)))
+        .min_by_key(|(v, _)| *v))
 }
 
 /// `MemAvailable` of a `/proc/meminfo` text, in bytes (the file gives kB = 1024 bytes).
 pub fn mem_available(meminfo: &str) -> Option<u64> {
-    let line = meminfo.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    kilobytes_field(meminfo, "MemAvailable:")
+}
+
+/// `VmSize` of a `/proc/self/status` text, in bytes.
+pub fn vm_size(status: &str) -> Option<u64> {
+    kilobytes_field(status, "VmSize:")
+}
+
+fn kilobytes_field(text: &str, key: &str) -> Option<u64> {
+    let line = text.lines().find(|l| l.starts_with(key))?;
     let mut words = line.split_whitespace().skip(1);
     let kb: u64 = words.next()?.parse().ok()?;
     match words.next() {
@@ -159,19 +220,50 @@ pub fn mem_available(meminfo: &str) -> Option<u64> {
     }
 }
 
+/// The soft `Max address space` of a `/proc/self/limits` text, in bytes; `None` when
+/// unlimited.
+pub fn address_space_limit(limits: &str) -> Option<u64> {
+    let line = limits
+        .lines()
+        .find(|l| l.starts_with("Max address space"))?;
+    line["Max address space".len()..]
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
+/// Room left in this process's cgroup (v2): `memory.max - memory.current`; `None` when
+/// unlimited or unknown.
+fn cgroup_room(read: &dyn Fn(&str) -> Option<String>) -> Option<u64> {
+    let cgroup = read("/proc/self/cgroup")?;
+    let path = cgroup.lines().find_map(|l| l.strip_prefix("0::"))?.trim();
+    let dir = format!("/sys/fs/cgroup{}", path.trim_end_matches('/'));
+    let max: u64 = read(&format!("{dir}/memory.max"))?.trim().parse().ok()?;
+    let current: u64 = read(&format!("{dir}/memory.current"))
+        .and_then(|t| t.trim().parse().ok())
+        .unwrap_or(0);
+    Some(max.saturating_sub(current))
+}
+
 /// Refuses, before anything is allocated, a render whose [`estimate_bytes`] exceeds the
 /// [`memory_limit`]; the message gives both figures and where the limit comes from.
-pub fn check_memory(scene: &Scene) -> anyhow::Result<()> {
-    let need = estimate_bytes(scene);
+pub fn check_memory(scene: &Scene, frames: u32) -> anyhow::Result<()> {
+    let need = estimate_bytes(scene, frames);
     let Some((limit, source)) = memory_limit()? else {
         return Ok(());
     };
     let mib = |b: u64| b as f64 / (1024.0 * 1024.0);
+    let frames_note = if frames > 0 {
+        format!(", {frames} GIF frames at {GIF_BYTES_PER_PIXEL} bytes per pixel")
+    } else {
+        String::new()
+    };
     anyhow::ensure!(
         need <= limit,
         "not enough memory: a {}x{} render of this scene needs about {:.1} MiB \
-         ({BYTES_PER_PIXEL} bytes per pixel and {BYTES_PER_DRAWN_VERTEX} per vertex of the largest mesh), \
-         but the limit is {:.1} MiB ({source}); lower --width/--height or use a smaller mesh",
+         ({BYTES_PER_PIXEL} bytes per pixel{frames_note}, every mesh loaded and {BYTES_PER_DRAWN_VERTEX} per vertex of the largest draw), \
+         but the limit is {:.1} MiB ({source}); lower --width/--height or use smaller meshes",
         scene.output.width,
         scene.output.height,
         mib(need),
@@ -193,9 +285,24 @@ pub struct Turntable {
     /// With `--turntable`: turn only the object with this name (repeatable; default: all).
     #[arg(long, value_name = "NAME", requires = "turntable")]
     pub spin: Vec<String>,
-    /// With `--turntable`: milliseconds per GIF frame.
-    #[arg(long, value_name = "MS", default_value_t = 40, requires = "turntable")]
+    /// With `--turntable`: milliseconds per GIF frame, 10..=655350 in steps of 10 (GIF
+    /// stores hundredths of a second in 16 bits).
+    #[arg(long, value_name = "MS", default_value_t = 40, requires = "turntable", value_parser = gif_delay)]
     pub delay: u32,
+}
+
+/// Parses `--delay`: a GIF frame delay GIF can hold exactly (see [`Turntable::delay`]).
+fn gif_delay(text: &str) -> Result<u32, String> {
+    let ms: u32 = text
+        .parse()
+        .map_err(|_| format!("`{text}` is not a whole number of milliseconds"))?;
+    if !(10..=655_350).contains(&ms) || !ms.is_multiple_of(10) {
+        return Err(format!(
+            "{ms} ms cannot be stored in a GIF: expected 10..=655350 in steps of 10 \
+             (GIF counts hundredths of a second in 16 bits)"
+        ));
+    }
+    Ok(ms)
 }
 
 /// The scene of turntable frame `angle` (degrees): `glRotatef(angle, 0, 1, 0)` prepended to
@@ -229,16 +336,30 @@ pub fn turned(scene: &Scene, angle: f32, spin: &[String]) -> anyhow::Result<Scen
 }
 
 /// Renders the turntable: `n` frames, frame `i` at `360 i / n` degrees, into an animated
-/// GIF at `out` (written through a temporary file, like [`write_png`]) and, with
-/// `frames_dir`, a PNG per frame; a progress bar on the terminal while it renders.
-fn run_turntable(scene: &Scene, out: &Path, n: u32, opts: &Turntable) -> anyhow::Result<()> {
-    use image::codecs::gif::{GifEncoder, Repeat};
+/// GIF written to `out` once complete (see [`crate::output`]) and, with `frames_dir`, a PNG
+/// per frame; a progress bar on the terminal while it renders. The GIF is encoded in
+/// memory, which [`estimate_bytes`] counts ([`GIF_BYTES_PER_PIXEL`] per pixel per frame).
+/// `read` lists the input files, which `out` must not be.
+fn run_turntable(
+    scene: &Scene,
+    out: &Path,
+    n: u32,
+    opts: &Turntable,
+    read: &[&Path],
+) -> anyhow::Result<()> {
     anyhow::ensure!(
         out.extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("gif")),
         "--turntable writes an animated GIF: -o must end in .gif, not {}",
         out.display()
     );
+    let target = crate::output::Target::prepare(out, &["gif"], read)?;
+    encode_turntable(scene, n, opts).and_then(|gif| target.write(out, &gif))
+}
+
+/// The GIF of [`run_turntable`], in memory (and the `--frames` PNGs, written as they come).
+fn encode_turntable(scene: &Scene, n: u32, opts: &Turntable) -> anyhow::Result<Vec<u8>> {
+    use image::codecs::gif::{GifEncoder, Repeat};
     if let Some(dir) = &opts.frames {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
@@ -248,22 +369,9 @@ fn run_turntable(scene: &Scene, out: &Path, n: u32, opts: &Turntable) -> anyhow:
         )
         .context("progress bar template")?,
     );
-    let dir = out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = out
-        .file_name()
-        .context("the output path has no file name")?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
+    let mut bytes = Vec::new();
     let result = (|| -> anyhow::Result<()> {
-        let file =
-            std::fs::File::create(&tmp).with_context(|| format!("writing {}", tmp.display()))?;
-        let mut gif = GifEncoder::new_with_speed(std::io::BufWriter::new(file), 10);
+        let mut gif = GifEncoder::new_with_speed(&mut bytes, 10);
         gif.set_repeat(Repeat::Infinite)?;
         for i in 0..n {
             // The angle in f64 so that 360 i / n is exact where it can be, then rounded once.
@@ -277,37 +385,66 @@ fn run_turntable(scene: &Scene, out: &Path, n: u32, opts: &Turntable) -> anyhow:
                     &frame.pixels,
                 )?;
             }
-            let bytes: Vec<u8> = frame.pixels.iter().flatten().copied().collect();
-            let img = image::RgbaImage::from_raw(frame.width, frame.height, bytes)
+            let pixels: Vec<u8> = frame.pixels.iter().flatten().copied().collect();
+            let img = image::RgbaImage::from_raw(frame.width, frame.height, pixels)
                 .context("frame buffer does not match its size")?;
             let delay = image::Delay::from_numer_denom_ms(opts.delay, 1);
             gif.encode_frame(image::Frame::from_parts(img, 0, 0, delay))?;
             bar.inc(1);
         }
-        drop(gif);
-        std::fs::rename(&tmp, out).with_context(|| format!("writing {}", out.display()))
+        Ok(())
     })();
     bar.finish_and_clear();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
+    result.map(|()| bytes)
 }
 
-/// The `render` task.
+/// The files a render of `scene` reads besides the scene file: its OBJ meshes.
+pub fn inputs(scene: &Scene) -> Vec<PathBuf> {
+    scene
+        .objects
+        .iter()
+        .filter_map(|o| match &o.source {
+            illume::scene::MeshSource::Obj(path) => Some(path.clone()),
+            illume::scene::MeshSource::Shape(_) => None,
+        })
+        .collect()
+}
+
+/// The `render` task; `allow` lists the folders besides the scene's own that its meshes
+/// may come from (`--allow-path`).
 pub fn run(
     scene_path: &Path,
     out: &Path,
-    width: Option<u32>,
-    height: Option<u32>,
+    (width, height): (Option<u32>, Option<u32>),
     time: Option<u32>,
     turntable: &Turntable,
+    allow: &[PathBuf],
 ) -> anyhow::Result<()> {
-    let scene = load_scene(scene_path, width, height)?;
-    check_memory(&scene)?;
-    if let Some(n) = turntable.turntable {
-        return run_turntable(&scene, out, n, turntable);
+    // The meshes may use what the limit leaves once the fixed part and (when the size is
+    // given on the command line) the frame are counted; the whole estimate is checked
+    // again once the scene is loaded.
+    let frame_bytes = match (width, height) {
+        (Some(w), Some(h)) => u64::from(w) * u64::from(h) * BYTES_PER_PIXEL,
+        _ => 0,
+    };
+    let options = illume::scene::LoadOptions {
+        allowed_dirs: allow.to_vec(),
+        mesh_budget: memory_limit()?
+            .map(|(limit, _)| limit.saturating_sub(FIXED_BYTES + frame_bytes)),
+    };
+    for dir in allow {
+        anyhow::ensure!(dir.is_dir(), "--allow-path {}: not a folder", dir.display());
     }
+    let scene = load_scene_with(scene_path, width, height, &options)?;
+    let mut read = inputs(&scene);
+    read.push(scene_path.to_path_buf());
+    let read: Vec<&Path> = read.iter().map(PathBuf::as_path).collect();
+    let frames = turntable.turntable.unwrap_or(0);
+    check_memory(&scene, frames)?;
+    if let Some(n) = turntable.turntable {
+        return run_turntable(&scene, out, n, turntable, &read);
+    }
+    let target = crate::output::Target::prepare(out, &["png"], &read)?;
     let frame = illume::render::render(&scene);
     if let Some(n) = time.filter(|&n| n > 0) {
         let start = Instant::now();
@@ -322,7 +459,9 @@ pub fn run(
             frame.height
         );
     }
-    write_png(out, frame.width, frame.height, &frame.pixels)
+    let png = crate::output::encode_png(frame.width, frame.height, &frame.pixels)?;
+    drop(frame);
+    target.write(out, &png)
 }
 
 #[cfg(test)]
@@ -338,23 +477,65 @@ mod tests {
     }
 
     #[test]
-    fn memory_estimate_grows_with_pixels_and_vertices() {
+    fn proc_limits_are_read() {
+        let limits = "Limit                     Soft Limit           Hard Limit           Units     \n\
+                      Max stack size            8388608              unlimited            bytes     \n\
+                      Max address space         2048000000           unlimited            bytes     \n";
+        assert_eq!(address_space_limit(limits), Some(2_048_000_000));
+        let unlimited =
+            "Max address space         unlimited            unlimited            bytes\n";
+        assert_eq!(address_space_limit(unlimited), None);
+        assert_eq!(vm_size("Name: x\nVmSize:\t  1000 kB\n"), Some(1_024_000));
+    }
+
+    #[test]
+    fn memory_estimate_counts_pixels_every_mesh_and_frames() {
         let path = Path::new("inline.toml");
         let small = illume::scene::parse("[output]\nwidth = 10\nheight = 10\n", path).unwrap();
-        assert_eq!(estimate_bytes(&small), FIXED_BYTES + 100 * BYTES_PER_PIXEL);
+        assert_eq!(
+            estimate_bytes(&small, 0),
+            FIXED_BYTES + 100 * BYTES_PER_PIXEL
+        );
+        assert_eq!(
+            estimate_bytes(&small, 36),
+            FIXED_BYTES + 100 * (BYTES_PER_PIXEL + 36 * GIF_BYTES_PER_PIXEL)
+        );
         let big = illume::scene::parse(
             "[output]\nwidth = 16384\nheight = 16384\n[[object]]\nmesh = { shape = \"cube\" }\nnormals = \"face\"\n",
             path,
         )
         .unwrap();
         let tris = big.objects[0].mesh.triangles.len() as u64;
+        let verts = big.objects[0].mesh.positions.len() as u64;
+        let mesh = verts * MESH_BYTES_PER_VERTEX + tris * MESH_BYTES_PER_TRIANGLE;
         assert_eq!(
-            estimate_bytes(&big),
+            estimate_bytes(&big, 0),
             FIXED_BYTES
                 + 16384 * 16384 * BYTES_PER_PIXEL
+                + mesh
                 + 3 * tris * (BYTES_PER_DRAWN_VERTEX + 24)
                 + tris * 12
         );
+        // Forty different teapots count forty times; forty identical ones once.
+        let pots = |same: bool| {
+            let mut text = String::new();
+            for i in 0..40 {
+                let size = if same { 1.0 } else { 1.0 + i as f32 / 64.0 };
+                text += &format!(
+                    "[[object]]\nmesh = {{ shape = \"teapot\", size = {size}, subdivisions = 16 }}\n"
+                );
+            }
+            estimate_bytes(&illume::scene::parse(&text, path).unwrap(), 0)
+        };
+        let one = illume::scene::parse(
+            "[[object]]\nmesh = { shape = \"teapot\", subdivisions = 16 }\n",
+            path,
+        )
+        .unwrap();
+        let pot = &one.objects[0].mesh;
+        let pot_bytes = pot.positions.len() as u64 * MESH_BYTES_PER_VERTEX
+            + pot.triangles.len() as u64 * MESH_BYTES_PER_TRIANGLE;
+        assert_eq!(pots(false) - pots(true), 39 * pot_bytes);
     }
 
     fn seed() -> Scene {
@@ -411,9 +592,9 @@ mod tests {
             spin: vec![],
             delay: 40,
         };
-        let err = run_turntable(&seed(), &dir.join("spin.png"), 4, &opts).unwrap_err();
+        let err = run_turntable(&seed(), &dir.join("spin.png"), 4, &opts, &[]).unwrap_err();
         assert!(err.to_string().contains("-o must end in .gif"), "{err}");
-        run_turntable(&seed(), &dir.join("spin.gif"), 4, &opts).unwrap();
+        run_turntable(&seed(), &dir.join("spin.gif"), 4, &opts, &[]).unwrap();
         let file = std::io::BufReader::new(std::fs::File::open(dir.join("spin.gif")).unwrap());
         let frames = image::codecs::gif::GifDecoder::new(file)
             .unwrap()

@@ -25,6 +25,11 @@
 //! every other statement this module does not know (`vp`, `cstype`, ...), as
 //! most loaders do: they do not change the triangles.
 //!
+//! A text may start with a UTF-8 byte-order mark (U+FEFF), which is skipped, as TOML
+//! readers do. A face may have at most [`MAX_FACE_REFERENCES`] references, and
+//! [`parse_limited`] stops, with an error at the line that crosses it, as soon as what it
+//! has built would exceed a number of bytes.
+//!
 //! Errors name the 1-based line: a number that does not parse, NaN or
 //! infinite values, missing or extra numbers, index 0, an index out of
 //! range, a face with fewer than 3 references, a malformed reference, and a
@@ -58,6 +63,10 @@ struct Ref {
     v: usize,
     vn: Option<usize>,
 }
+
+/// The most references a face may have: 65,536. A polygon of more is not a model but an
+/// attack: one line of 5 million references once took 2.5 GB to load.
+pub const MAX_FACE_REFERENCES: usize = 1 << 16;
 
 /// Parser state.
 #[derive(Default)]
@@ -201,6 +210,12 @@ impl Parser {
                 args.len()
             ));
         }
+        if args.len() > MAX_FACE_REFERENCES {
+            return Err(format!(
+                "a face may have at most {MAX_FACE_REFERENCES} vertices, found {}",
+                args.len()
+            ));
+        }
         let refs = args
             .iter()
             .map(|t| self.reference(t))
@@ -263,6 +278,40 @@ impl Parser {
 /// assert_eq!(e.line, 2);
 /// ```
 pub fn parse(text: &str) -> Result<Mesh, ObjError> {
+    parse_limited(text, u64::MAX)
+}
+
+/// Bytes the parser holds per element: a position or normal read (12), a mesh vertex
+/// (position and normal, 24), a triangle (12) and a welded `(v, vn)` pair (32, with the
+/// hash map's overhead).
+const BYTES_READ: u64 = 12;
+const BYTES_VERTEX: u64 = 24;
+const BYTES_TRIANGLE: u64 = 12;
+const BYTES_WELDED: u64 = 32;
+
+impl Parser {
+    /// The bytes of what has been read and built so far (see [`BYTES_READ`] and the rest).
+    fn bytes(&self) -> u64 {
+        let n = |x: usize| x as u64;
+        (n(self.positions.len()) + n(self.normals.len())) * BYTES_READ
+            + n(self.mesh.positions.len()) * BYTES_VERTEX
+            + n(self.mesh.triangles.len()) * BYTES_TRIANGLE
+            + n(self.welded.len()) * BYTES_WELDED
+    }
+}
+
+/// [`parse`], but refused as soon as what it reads and builds would take more than
+/// `max_bytes` (24 bytes per mesh vertex, 12 per triangle, 12 per `v` or `vn` read, 32 per
+/// welded vertex), with an error at the line that crosses the limit. A statement adds at
+/// most [`MAX_FACE_REFERENCES`] triangles, so the limit is never passed by more than that.
+///
+/// ```
+/// let e = illume_mesh::obj::parse_limited("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", 100).unwrap_err();
+/// assert_eq!(e.line, 4);
+/// assert!(e.message.starts_with("the mesh would need more than 100 bytes"));
+/// ```
+pub fn parse_limited(text: &str, max_bytes: u64) -> Result<Mesh, ObjError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut parser = Parser::default();
     let mut pending = String::new();
     let mut pending_line = 0usize;
@@ -288,6 +337,14 @@ pub fn parse(text: &str) -> Result<Mesh, ObjError> {
                 pending.push_str(code);
                 let statement = std::mem::take(&mut pending);
                 parser.statement(&statement).map_err(fail(pending_line))?;
+                if parser.bytes() > max_bytes {
+                    return Err(ObjError {
+                        line: pending_line,
+                        message: format!(
+                            "the mesh would need more than {max_bytes} bytes (the memory it may use)"
+                        ),
+                    });
+                }
             }
         }
     }

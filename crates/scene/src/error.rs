@@ -4,7 +4,7 @@ use std::fmt;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use miette::{NamedSource, SourceSpan};
+use miette::SourceSpan;
 
 /// The class of a scene-file error (the cases of `scene-format.md`, "Errors").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -72,11 +72,96 @@ pub struct SceneError {
     snippet: Box<Snippet>,
 }
 
-/// The scene text and the offending span, for [`miette::Diagnostic`].
+/// The offending part of the scene text and its span, for [`miette::Diagnostic`].
 #[derive(Clone, Debug)]
 struct Snippet {
-    source: NamedSource<String>,
+    source: Excerpt,
     span: Option<SourceSpan>,
+}
+
+/// At most this many characters of the offending line are kept before the error's start,
+/// and at most [`EXCERPT_AFTER`] from it on: the report of an error on a 3-million-number
+/// line, or past column 65,535 (where miette's graphical handler cannot pad), stays a
+/// few lines long.
+pub(crate) const EXCERPT_BEFORE: usize = 60;
+/// See [`EXCERPT_BEFORE`].
+pub(crate) const EXCERPT_AFTER: usize = 100;
+
+/// A window of one line of the scene text, which miette shows at its real line and
+/// column: the source of a [`SceneError`]'s report.
+#[derive(Clone, Debug)]
+struct Excerpt {
+    name: String,
+    text: String,
+    /// 0-based line of the window in the scene file.
+    line: usize,
+    /// 0-based column (in characters) of the window's first character.
+    column: usize,
+}
+
+impl Excerpt {
+    /// The window of `text` around byte range `span` (its first line only), and the span
+    /// relative to the window.
+    fn around(name: String, text: &str, span: Range<usize>) -> (Excerpt, SourceSpan) {
+        let start = floor_char(text, span.start.min(text.len()));
+        let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+        let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+        let before = &text[line_start..start];
+        let skip = before.chars().count().saturating_sub(EXCERPT_BEFORE);
+        let from = line_start
+            + before
+                .char_indices()
+                .nth(skip)
+                .map_or(before.len(), |(i, _)| i);
+        let after = &text[start..line_end];
+        let to = start
+            + after
+                .char_indices()
+                .nth(EXCERPT_AFTER)
+                .map_or(after.len(), |(i, _)| i);
+        let end = floor_char(text, span.end.clamp(start, to));
+        let excerpt = Excerpt {
+            name,
+            text: text[from..to].to_owned(),
+            line: text[..line_start].matches('\n').count(),
+            column: skip,
+        };
+        (excerpt, SourceSpan::new((start - from).into(), end - start))
+    }
+}
+
+/// The largest character boundary of `text` at or before `offset`.
+fn floor_char(text: &str, mut offset: usize) -> usize {
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    offset
+}
+
+impl miette::SourceCode for Excerpt {
+    fn read_span<'a>(
+        &'a self,
+        span: &SourceSpan,
+        context_lines_before: usize,
+        context_lines_after: usize,
+    ) -> Result<Box<dyn miette::SpanContents<'a> + 'a>, miette::MietteError> {
+        let inner = self
+            .text
+            .read_span(span, context_lines_before, context_lines_after)?;
+        let column = if inner.line() == 0 {
+            inner.column() + self.column
+        } else {
+            inner.column()
+        };
+        Ok(Box::new(miette::MietteSpanContents::new_named(
+            self.name.clone(),
+            inner.data(),
+            *inner.span(),
+            inner.line() + self.line,
+            column,
+            inner.line_count(),
+        )))
+    }
 }
 
 impl miette::Diagnostic for SceneError {
@@ -147,8 +232,7 @@ impl SceneError {
         } else {
             format!("{location}: {field}: {reason}")
         };
-        let start = span.start.min(text.len());
-        let len = span.end.min(text.len()).saturating_sub(start);
+        let (excerpt, span) = Excerpt::around(file.display().to_string(), text, span);
         SceneError {
             message,
             kind,
@@ -158,8 +242,8 @@ impl SceneError {
             field: field.to_owned(),
             reason,
             snippet: Box::new(Snippet {
-                source: NamedSource::new(file.display().to_string(), text.to_owned()),
-                span: Some(SourceSpan::new(start.into(), len)),
+                source: excerpt,
+                span: Some(span),
             }),
         }
     }
@@ -176,11 +260,49 @@ impl SceneError {
             field: String::new(),
             reason,
             snippet: Box::new(Snippet {
-                source: NamedSource::new(file.display().to_string(), String::new()),
+                source: Excerpt {
+                    name: file.display().to_string(),
+                    text: String::new(),
+                    line: 0,
+                    column: 0,
+                },
                 span: None,
             }),
         }
     }
+}
+
+/// At most this many names are listed in a message; the rest are counted ("and 99,990 more").
+pub(crate) const MAX_LISTED: usize = 10;
+
+/// `items` joined by `sep`, at most [`MAX_LISTED`] of them, then `and N more`.
+pub(crate) fn capped_list(items: &[String], sep: &str) -> String {
+    let mut out = items
+        .iter()
+        .take(MAX_LISTED)
+        .cloned()
+        .collect::<Vec<_>>()
+        .join(sep);
+    if items.len() > MAX_LISTED {
+        out.push_str(&format!(
+            " and {} more",
+            thousands(items.len() - MAX_LISTED)
+        ));
+    }
+    out
+}
+
+/// `n` with a comma every three digits: `99990` is `99,990`.
+pub(crate) fn thousands(n: usize) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
 }
 
 /// The closest of `candidates` to `word` by edit distance, if it is close enough to be a

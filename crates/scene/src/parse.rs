@@ -26,9 +26,10 @@ use illume_shade::{NormalSource, ShadeModel};
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
-use crate::error::{ErrorKind, SceneError, closest};
+use crate::error::{ErrorKind, SceneError, capped_list, closest};
 use crate::model::*;
 use crate::shape::{MAX_SEGMENTS, MAX_TEAPOT_SUBDIVISIONS, Shape};
+use crate::{LoadOptions, MESH_BYTES_PER_TRIANGLE, MESH_BYTES_PER_VERTEX};
 
 type Value<'i> = Spanned<DeValue<'i>>;
 type Result<T> = std::result::Result<T, SceneError>;
@@ -384,6 +385,32 @@ impl<'c, 't, 'i> Table<'c, 't, 'i> {
         }
     }
 
+    /// A light, light-model or material colour: components >= 0 and at most
+    /// [`crate::MAX_COLOR_COMPONENT`].
+    fn colour(&self, key: &str, default: Vec4) -> Result<Vec4> {
+        let c = self.rgba(key, default, non_negative, "components >= 0")?;
+        if let (Some(v), Some(i)) = (
+            self.get(key),
+            c.to_array()
+                .iter()
+                .position(|&x| x > crate::MAX_COLOR_COMPONENT),
+        ) && let DeValue::Array(items) = v.get_ref()
+        {
+            return Err(self.ctx.err(
+                ErrorKind::OutOfRange,
+                items[i].span(),
+                &format!("{}[{i}]", self.path(key)),
+                format!(
+                    "expected components <= 1e6 (the lit colour is clamped to 1, and a larger \
+                         factor only magnifies rounding: f32 results then part from GL's by many \
+                         levels), found {}",
+                    self.ctx.found(&items[i])
+                ),
+            ));
+        }
+        Ok(c)
+    }
+
     /// An array of tables (`[[key]]`), each with its path `key[i]`.
     fn tables(&self, key: &str) -> Result<Vec<(&'t Value<'i>, String)>> {
         let Some(v) = self.get(key) else {
@@ -417,7 +444,7 @@ enum MeshSpec<'t> {
         span: Range<usize>,
         field: String,
     },
-    Shape(Shape),
+    Shape(Shape, Range<usize>),
 }
 
 /// An object before its mesh is built.
@@ -437,7 +464,7 @@ struct PendingShadow<'t> {
 }
 
 /// See [`crate::parse`].
-pub(crate) fn parse_scene(text: &str, file: &Path) -> Result<Scene> {
+pub(crate) fn parse_scene(text: &str, file: &Path, options: &LoadOptions) -> Result<Scene> {
     let ctx = Ctx { text, file };
     let document = DeTable::parse(text).map_err(|e| {
         let span = e.span().unwrap_or(0..0);
@@ -551,7 +578,8 @@ pub(crate) fn parse_scene(text: &str, file: &Path) -> Result<Scene> {
         let known = if known.is_empty() {
             "none".to_owned()
         } else {
-            format!("\"{}\"", known.join("\", \""))
+            let quoted: Vec<String> = known.iter().map(|n| format!("\"{n}\"")).collect();
+            capped_list(&quoted, ", ")
         };
         ctx.err(
             ErrorKind::UnknownReference,
@@ -583,6 +611,7 @@ pub(crate) fn parse_scene(text: &str, file: &Path) -> Result<Scene> {
         scene_lights.push(light);
     }
     let mut scene_shadows = Vec::with_capacity(shadows.len());
+    let mut receivers: Vec<usize> = Vec::new();
     for s in &shadows {
         let (name, span) = &s.receiver;
         let receiver = match names.get(name) {
@@ -633,6 +662,23 @@ pub(crate) fn parse_scene(text: &str, file: &Path) -> Result<Scene> {
                 casters
             }
         };
+        if !receivers.contains(&receiver) {
+            if receivers.len() == crate::MAX_SHADOW_RECEIVERS {
+                return Err(ctx.err(
+                    ErrorKind::OutOfRange,
+                    s.receiver.1.clone(),
+                    &join(&s.path, "receiver"),
+                    format!(
+                        "at most {} different objects may receive shadows (each is tagged in \
+                         the 8-bit stencil buffer, beside the bit that marks shadowed pixels), \
+                         and this is receiver {}",
+                        crate::MAX_SHADOW_RECEIVERS,
+                        crate::MAX_SHADOW_RECEIVERS + 1
+                    ),
+                ));
+            }
+            receivers.push(receiver);
+        }
         scene_shadows.push(Shadow {
             receiver,
             light: *id,
@@ -644,18 +690,43 @@ pub(crate) fn parse_scene(text: &str, file: &Path) -> Result<Scene> {
 
     // Meshes.
     let base = file.parent().unwrap_or(Path::new(""));
+    let folders = MeshFolders::new(base, options);
+    let mut budget = options.mesh_budget.unwrap_or(u64::MAX);
     let mut obj_cache: HashMap<PathBuf, Arc<Mesh>> = HashMap::new();
-    let mut shape_cache: Vec<(Shape, Arc<Mesh>)> = Vec::new();
+    let mut shape_cache: HashMap<ShapeKey, Arc<Mesh>> = HashMap::new();
     let mut scene_objects = Vec::with_capacity(objects.len());
-    for pending in objects {
+    let over_budget = |span: Range<usize>, field: &str, what: &str| {
+        ctx.err(
+            ErrorKind::Mesh,
+            span,
+            field,
+            format!(
+                "{what} would take the meshes of this scene past the memory they may use ({:.1} MiB, \
+                 counting {MESH_BYTES_PER_VERTEX} bytes per vertex and {MESH_BYTES_PER_TRIANGLE} per triangle)",
+                options.mesh_budget.unwrap_or(u64::MAX) as f64 / (1024.0 * 1024.0)
+            ),
+        )
+    };
+    for (index, pending) in objects.into_iter().enumerate() {
         let mut object = pending.object;
         match pending.mesh {
-            MeshSpec::Shape(shape) => {
-                object.mesh = match shape_cache.iter().find(|(s, _)| *s == shape) {
-                    Some((_, mesh)) => Arc::clone(mesh),
+            MeshSpec::Shape(shape, span) => {
+                let key = ShapeKey::of(&shape);
+                object.mesh = match shape_cache.get(&key) {
+                    Some(mesh) => Arc::clone(mesh),
                     None => {
+                        let field = format!("object[{index}].mesh.shape");
+                        let bound = shape.mesh_bytes_bound();
+                        if bound > budget {
+                            return Err(over_budget(
+                                span,
+                                &field,
+                                &format!("this {} (up to {bound} bytes)", shape.name()),
+                            ));
+                        }
                         let mesh = Arc::new(shape.mesh());
-                        shape_cache.push((shape, Arc::clone(&mesh)));
+                        budget = budget.saturating_sub(mesh_bytes(&mesh));
+                        shape_cache.insert(key, Arc::clone(&mesh));
                         mesh
                     }
                 };
@@ -670,7 +741,14 @@ pub(crate) fn parse_scene(text: &str, file: &Path) -> Result<Scene> {
                 object.mesh = match obj_cache.get(&resolved) {
                     Some(mesh) => Arc::clone(mesh),
                     None => {
-                        let mesh = Arc::new(read_obj(&ctx, &resolved, span, &field)?);
+                        folders.check(&ctx, &resolved, written, span.clone(), &field)?;
+                        let mesh = read_obj(&ctx, &resolved, span.clone(), &field, budget)?;
+                        let bytes = mesh_bytes(&mesh);
+                        if bytes > budget {
+                            return Err(over_budget(span, &field, "this OBJ file"));
+                        }
+                        budget -= bytes;
+                        let mesh = Arc::new(mesh);
                         obj_cache.insert(resolved.clone(), Arc::clone(&mesh));
                         mesh
                     }
@@ -694,8 +772,16 @@ pub(crate) fn parse_scene(text: &str, file: &Path) -> Result<Scene> {
 /// Reads and parses one OBJ file; errors name the OBJ file (and its line) at the scene's `obj` value.
 ///
 /// Only regular files are read: a directory, a device (`/dev/zero` never ends), a pipe or
-/// a socket is refused before reading, as `cannot read OBJ file PATH: not a regular file`.
-fn read_obj(ctx: &Ctx<'_>, path: &Path, span: Range<usize>, field: &str) -> Result<Mesh> {
+/// a socket is refused before reading, as `cannot read OBJ file PATH: not a regular file`;
+/// so is a file larger than [`crate::MAX_OBJ_BYTES`]. The mesh it builds may take at most
+/// `budget` bytes ([`illume_mesh::obj::parse_limited`]).
+fn read_obj(
+    ctx: &Ctx<'_>,
+    path: &Path,
+    span: Range<usize>,
+    field: &str,
+    budget: u64,
+) -> Result<Mesh> {
     let cannot = |why: String| {
         ctx.err(
             ErrorKind::Mesh,
@@ -713,8 +799,16 @@ fn read_obj(ctx: &Ctx<'_>, path: &Path, span: Range<usize>, field: &str) -> Resu
         };
         return Err(cannot(format!("not a regular file ({what})")));
     }
+    if meta.len() > crate::MAX_OBJ_BYTES {
+        return Err(cannot(format!(
+            "{} bytes is more than an OBJ file may have ({} bytes, {} MiB)",
+            meta.len(),
+            crate::MAX_OBJ_BYTES,
+            crate::MAX_OBJ_BYTES >> 20
+        )));
+    }
     let text = std::fs::read_to_string(path).map_err(|e| cannot(e.to_string()))?;
-    illume_mesh::obj::parse(&text).map_err(|e| {
+    illume_mesh::obj::parse_limited(&text, budget).map_err(|e| {
         ctx.err(
             ErrorKind::Mesh,
             span,
@@ -727,6 +821,94 @@ fn read_obj(ctx: &Ctx<'_>, path: &Path, span: Range<usize>, field: &str) -> Resu
             ),
         )
     })
+}
+
+/// Bytes a loaded mesh keeps: [`MESH_BYTES_PER_VERTEX`] per vertex, [`MESH_BYTES_PER_TRIANGLE`]
+/// per triangle.
+fn mesh_bytes(mesh: &Mesh) -> u64 {
+    (mesh.positions.len() as u64) * MESH_BYTES_PER_VERTEX
+        + (mesh.triangles.len() as u64) * MESH_BYTES_PER_TRIANGLE
+}
+
+/// A shape's parameters as exact bits, for the shape cache (sizes are > 0, so `-0.0` never
+/// meets `0.0`).
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+struct ShapeKey(&'static str, [u32; 4]);
+
+impl ShapeKey {
+    fn of(shape: &Shape) -> ShapeKey {
+        let p = match *shape {
+            Shape::Teapot { size, subdivisions } => [size.to_bits(), subdivisions, 0, 0],
+            Shape::Sphere {
+                radius,
+                slices,
+                stacks,
+            } => [radius.to_bits(), slices, stacks, 0],
+            Shape::Plane { size, divisions } => [size.to_bits(), divisions, 0, 0],
+            Shape::Cube { size } => [size.to_bits(), 0, 0, 0],
+            Shape::Torus {
+                inner,
+                outer,
+                sides,
+                rings,
+            } => [inner.to_bits(), outer.to_bits(), sides, rings],
+        };
+        ShapeKey(shape.name(), p)
+    }
+}
+
+/// The folders mesh files may be read from: the scene file's own and
+/// [`LoadOptions::allowed_dirs`], each resolved (symbolic links followed).
+struct MeshFolders {
+    folders: Vec<PathBuf>,
+}
+
+impl MeshFolders {
+    fn new(base: &Path, options: &LoadOptions) -> MeshFolders {
+        let base = if base.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            base
+        };
+        let folders = std::iter::once(base)
+            .chain(options.allowed_dirs.iter().map(PathBuf::as_path))
+            .filter_map(|d| std::fs::canonicalize(d).ok())
+            .collect();
+        MeshFolders { folders }
+    }
+
+    /// Refuses `path` (as written: `written`) unless it resolves inside one of the folders.
+    /// A path that cannot be resolved is left to [`read_obj`], which reports why.
+    fn check(
+        &self,
+        ctx: &Ctx<'_>,
+        path: &Path,
+        written: &str,
+        span: Range<usize>,
+        field: &str,
+    ) -> Result<()> {
+        let Ok(real) = std::fs::canonicalize(path) else {
+            return Ok(());
+        };
+        if self.folders.iter().any(|f| real.starts_with(f)) {
+            return Ok(());
+        }
+        let scene_folder = self
+            .folders
+            .first()
+            .map_or("?".to_owned(), |f| f.display().to_string());
+        Err(ctx.err(
+            ErrorKind::Mesh,
+            span,
+            field,
+            format!(
+                "\"{written}\" resolves to {}, outside the scene file's folder {scene_folder}: \
+                 mesh files must be inside it (after symbolic links) unless a folder is allowed \
+                 explicitly (`cargo xtask render --allow-path DIR`); the file was not read",
+                real.display()
+            ),
+        ))
+    }
 }
 
 fn parse_output(ctx: &Ctx<'_>, v: &Value<'_>) -> Result<Output> {
@@ -919,7 +1101,7 @@ fn parse_light_model(ctx: &Ctx<'_>, v: &Value<'_>) -> Result<LightModel> {
     )?;
     let d = LightModel::default();
     Ok(LightModel {
-        ambient: t.rgba("ambient", d.ambient, non_negative, "components >= 0")?,
+        ambient: t.colour("ambient", d.ambient)?,
         local_viewer: t.boolean("local_viewer", d.local_viewer)?,
         two_side: t.boolean("two_side", d.two_side)?,
         separate_specular: t.boolean("separate_specular", d.separate_specular)?,
@@ -951,7 +1133,7 @@ fn parse_light<'t>(
     let id_value = t.required("id", "the light number 0..=7")?;
     let id = integer(ctx, id_value, &t.path("id"), 0, 7)? as u8;
     let d = Light::gl_default(id);
-    let rgba = |key: &str, default: Vec4| t.rgba(key, default, non_negative, "components >= 0");
+    let rgba = |key: &str, default: Vec4| t.colour(key, default);
     let position = t.vector(
         "position",
         d.position.to_array(),
@@ -965,6 +1147,24 @@ fn parse_light<'t>(
             "expected a position that is not all zero, found (0, 0, 0, 0)".into(),
         ));
     }
+    let [x, y, z, w] = position;
+    let far = x.abs().max(y.abs()).max(z.abs());
+    if w != 0.0 && (!w.is_normal() || far / w.abs() > crate::MAX_LIGHT_DISTANCE) {
+        let span = match t.get("position").map(|v| v.get_ref()) {
+            Some(DeValue::Array(items)) if items.len() == 4 => items[3].span(),
+            _ => t.span_of("position"),
+        };
+        return Err(ctx.err(
+            ErrorKind::OutOfRange,
+            span,
+            &format!("{}[3]", t.path("position")),
+            format!(
+                "expected w = 0 (a directional light) or a w that puts the light within 1e15 of \
+                 the origin (x/w, y/w, z/w; beyond that its distance overflows f32 and GL's result \
+                 is undefined), found w = {w:e} with largest |x, y, z| = {far:e}"
+            ),
+        ));
+    }
     let spot_direction = t.vector(
         "spot_direction",
         d.spot_direction.to_array(),
@@ -976,6 +1176,19 @@ fn parse_light<'t>(
             t.span_of("spot_direction"),
             &t.path("spot_direction"),
             "expected a direction that is not all zero, found (0, 0, 0)".into(),
+        ));
+    }
+    let longest = spot_direction.iter().fold(0f32, |m, c| m.max(c.abs()));
+    if !(crate::MIN_DIRECTION_COMPONENT..=crate::MAX_DIRECTION_COMPONENT).contains(&longest) {
+        return Err(ctx.err(
+            ErrorKind::OutOfRange,
+            t.span_of("spot_direction"),
+            &t.path("spot_direction"),
+            format!(
+                "expected a direction whose largest component is within 1e-18..=1e18 in \
+                 magnitude (its squared length must be a normal f32 to normalise it), found a \
+                 largest component of {longest:e}"
+            ),
         ));
     }
     let light = Light {
@@ -1021,6 +1234,29 @@ fn parse_light<'t>(
             t.span.clone(),
             &t.path,
             format!("GL refuses this light: {e}"),
+        ));
+    }
+    if w != 0.0
+        && light.constant_attenuation == 0.0
+        && light.linear_attenuation == 0.0
+        && light.quadratic_attenuation == 0.0
+    {
+        let key = [
+            "constant_attenuation",
+            "linear_attenuation",
+            "quadratic_attenuation",
+        ]
+        .into_iter()
+        .find(|k| t.get(k).is_some())
+        .unwrap_or("constant_attenuation");
+        return Err(ctx.err(
+            ErrorKind::OutOfRange,
+            t.span_of(key),
+            &t.path(key),
+            "expected one of constant, linear or quadratic attenuation > 0 for a positional \
+             light: with all three 0 the attenuation 1 / (kc + kl d + kq d^2) is infinite at \
+             every distance (GL leaves the result undefined)"
+                .into(),
         ));
     }
     let enabled = t.boolean("enabled", true)?;
@@ -1081,10 +1317,10 @@ fn parse_object<'t>(
     };
     let color = match t.get("color") {
         None => None,
-        Some(_) => Some(t.rgba("color", Vec4::ONE, non_negative, "components >= 0")?),
+        Some(_) => Some(t.colour("color", Vec4::ONE)?),
     };
     let source = match &mesh {
-        MeshSpec::Shape(shape) => MeshSource::Shape(shape.name().to_owned()),
+        MeshSpec::Shape(shape, _) => MeshSource::Shape(shape.name().to_owned()),
         MeshSpec::Obj { written, .. } => MeshSource::Obj(PathBuf::from(written)),
     };
     let object = Object {
@@ -1142,7 +1378,7 @@ fn parse_material(ctx: &Ctx<'_>, v: &Value<'_>, path: String, base: Material) ->
         path,
         &["ambient", "diffuse", "specular", "emission", "shininess"],
     )?;
-    let rgba = |key: &str, default: Vec4| t.rgba(key, default, non_negative, "components >= 0");
+    let rgba = |key: &str, default: Vec4| t.colour(key, default);
     let material = Material {
         ambient: rgba("ambient", base.ambient)?,
         diffuse: rgba("diffuse", base.diffuse)?,
@@ -1258,7 +1494,7 @@ fn parse_mesh<'t>(ctx: &Ctx<'_>, v: &'t Value<'_>, path: String) -> Result<MeshS
             rings: count("rings", 32, 3, MAX_SEGMENTS)?,
         },
     };
-    Ok(MeshSpec::Shape(shape))
+    Ok(MeshSpec::Shape(shape, shape_value.span()))
 }
 
 fn parse_transform(ctx: &Ctx<'_>, v: &Value<'_>, path: String) -> Result<Vec<Transform>> {

@@ -93,6 +93,34 @@ impl Shape {
         }
     }
 
+    /// An upper bound of the bytes [`Shape::mesh`] keeps (as counted by
+    /// [`crate::MESH_BYTES_PER_VERTEX`] and [`crate::MESH_BYTES_PER_TRIANGLE`]), computed
+    /// from the parameters alone, before anything is built.
+    ///
+    /// ```
+    /// use illume_scene::Shape;
+    /// let pot = Shape::Teapot { size: 1.0, subdivisions: 8 };
+    /// let mesh = pot.mesh();
+    /// assert!(24 * mesh.positions.len() as u64 + 12 * mesh.triangles.len() as u64 <= pot.mesh_bytes_bound());
+    /// ```
+    pub fn mesh_bytes_bound(&self) -> u64 {
+        let grid = |a: u32, b: u32| {
+            let (a, b) = (u64::from(a), u64::from(b));
+            ((a + 2) * (b + 2), 2 * a * b)
+        };
+        let (vertices, triangles) = match *self {
+            Shape::Teapot { subdivisions, .. } => {
+                let (v, t) = grid(subdivisions, subdivisions);
+                (32 * v, 32 * t)
+            }
+            Shape::Sphere { slices, stacks, .. } => grid(slices, stacks),
+            Shape::Plane { divisions, .. } => grid(divisions, divisions),
+            Shape::Cube { .. } => (24, 12),
+            Shape::Torus { sides, rings, .. } => grid(sides, rings),
+        };
+        vertices * crate::MESH_BYTES_PER_VERTEX + triangles * crate::MESH_BYTES_PER_TRIANGLE
+    }
+
     /// The triangles of the shape, built by `illume_mesh`.
     ///
     /// ```

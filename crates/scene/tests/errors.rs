@@ -952,6 +952,10 @@ fn the_diagnostic_underlines_the_value() {
     let e = parse("[[light]]\nid = 1\nspot_cutoff = 95\n", Path::new(FILE)).unwrap_err();
     let labels: Vec<_> = e.labels().unwrap().collect();
     assert_eq!(labels.len(), 1);
-    assert_eq!((labels[0].offset(), labels[0].len()), (31, 2));
-    assert!(e.source_code().is_some());
+    // The report's source is a window of the offending line: the label is 14 characters
+    // into it, and the window says where it is in the file (0-based line 2, column 14).
+    assert_eq!((labels[0].offset(), labels[0].len()), (14, 2));
+    let source = e.source_code().unwrap();
+    let at = source.read_span(labels[0].inner(), 0, 0).unwrap();
+    assert_eq!((at.line(), at.column()), (2, 14));
 }

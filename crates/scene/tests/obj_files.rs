@@ -36,9 +36,18 @@ fn a_directory_is_not_read() {
 
 #[test]
 fn a_device_is_not_read() {
-    // /dev/zero never ends: reading it would take all memory.
+    // /dev/zero never ends: reading it would take all memory. It is outside the scene's
+    // folder (refused for that by default: see tests/hostile.rs); with /dev allowed, it
+    // is still refused, as a device.
     let d = dir("device");
-    let m = refused(&d, "/dev/zero");
+    let text = "[[object]]\nmesh = { obj = \"/dev/zero\" }\n";
+    let options = illume_scene::LoadOptions {
+        allowed_dirs: vec![PathBuf::from("/dev")],
+        ..Default::default()
+    };
+    let e = illume_scene::parse_with(text, &d.join("scene.toml"), &options).unwrap_err();
+    assert_eq!((e.kind, e.line, e.column), (ErrorKind::Mesh, 2, 16));
+    let m = e.message;
     assert!(
         m.ends_with(
             "cannot read OBJ file /dev/zero: not a regular file (a device, pipe or socket)"
