@@ -503,10 +503,14 @@ fn obj_is_a_directory() {
 #[test]
 fn obj_is_a_device() {
     // `/dev/zero` never ends: reading it would exhaust memory; it is refused at once.
+    // (It is outside the scene's folder too: /dev must be allowed for the device check.)
     let scene = "[[object]]\nmesh = { obj = \"/dev/zero\" }\n";
     let start = Instant::now();
-    Case::new("obj-device", scene)
-        .refused(&["object[0].mesh.obj: cannot read OBJ file /dev/zero: not a regular file"]);
+    Case {
+        args: &["--allow-path", "/dev"],
+        ..Case::new("obj-device", scene)
+    }
+    .refused(&["object[0].mesh.obj: cannot read OBJ file /dev/zero: not a regular file"]);
     assert!(start.elapsed() < Duration::from_secs(20));
 }
 
@@ -774,5 +778,459 @@ fn a_good_render_replaces_the_output_and_leaves_no_temporary_file() {
     assert_eq!(
         listing(&dir),
         BTreeSet::from([SCENE, "out.png"].map(String::from))
+    );
+}
+
+// --- Issue 19: output writing ---
+
+/// Runs `xtask ARGS` in `dir` (no `-o` added).
+fn xtask_in(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> Outcome {
+    let start = Instant::now();
+    let out = Command::new(xtask())
+        .args(args)
+        .env_remove("ILLUME_MEMORY_LIMIT")
+        .env("RUST_BACKTRACE", "0")
+        .envs(env.iter().copied())
+        .current_dir(dir)
+        .output()
+        .expect("xtask runs");
+    Outcome {
+        code: out.status.code(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+        elapsed: start.elapsed(),
+    }
+}
+
+/// A small valid scene.
+const SMALL: &str = "[output]\nwidth = 16\nheight = 12\n[[light]]\nid = 0\n\
+                     [[object]]\nmesh = { shape = \"sphere\" }\n[camera]\neye = [0.0, 0.0, 4.0]\n";
+
+fn is_png(path: &Path) -> bool {
+    std::fs::read(path).is_ok_and(|b| b.starts_with(b"\x89PNG\r\n\x1a\n") && b.len() > 60)
+}
+
+#[test]
+fn output_equal_to_an_input_is_refused() {
+    let files = [("model.obj", &b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"[..])];
+    for (name, out) in [("out-is-scene", "scene.toml"), ("out-is-obj", "model.obj")] {
+        let dir = case_dir(name);
+        std::fs::write(dir.join(SCENE), OBJ_SCENE).expect("scene");
+        std::fs::write(dir.join("model.obj"), files[0].1).expect("obj");
+        let run = xtask_in(&dir, &["render", SCENE, "-o", out], &[]);
+        assert_eq!(run.code, Some(1), "{}", run.stderr);
+        assert!(
+            run.stderr
+                .contains(&format!("cannot write {out}: it is the input file")),
+            "{}",
+            run.stderr
+        );
+        assert_eq!(
+            std::fs::read_to_string(dir.join(SCENE)).expect("scene"),
+            OBJ_SCENE
+        );
+        assert_eq!(
+            std::fs::read(dir.join("model.obj")).expect("obj"),
+            files[0].1
+        );
+    }
+    // Through a hard link to the scene: the same file under another name.
+    let dir = case_dir("out-is-scene-link");
+    std::fs::write(dir.join(SCENE), SMALL).expect("scene");
+    std::fs::hard_link(dir.join(SCENE), dir.join("alias.png")).expect("link");
+    let run = xtask_in(&dir, &["render", SCENE, "-o", "alias.png"], &[]);
+    assert_eq!(run.code, Some(1), "{}", run.stderr);
+    assert!(
+        run.stderr.contains("it is the input file"),
+        "{}",
+        run.stderr
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join(SCENE)).expect("scene"),
+        SMALL
+    );
+}
+
+#[test]
+fn output_extension_must_be_one_the_command_writes() {
+    let case = Case::new("out-jpg", SMALL);
+    let dir = case_dir(case.name);
+    std::fs::write(dir.join(SCENE), SMALL).expect("scene");
+    let run = xtask_in(&dir, &["render", SCENE, "-o", "out.jpg"], &[]);
+    assert_eq!(run.code, Some(1), "{}", run.stderr);
+    assert_eq!(
+        run.stderr.trim_end(),
+        "error: -o out.jpg: this command writes PNG files, not .jpg; name the output *.png"
+    );
+    assert_eq!(listing(&dir), BTreeSet::from([SCENE.to_owned()]));
+}
+
+#[test]
+fn output_links_devices_and_permissions_are_respected() {
+    use std::os::unix::fs::{FileTypeExt as _, MetadataExt as _, PermissionsExt as _};
+    let dir = case_dir("out-kinds");
+    std::fs::write(dir.join(SCENE), SMALL).expect("scene");
+    // A symbolic link is followed: the target is written, the link stays a link.
+    std::fs::write(dir.join("real.png"), PREVIOUS).expect("real");
+    std::os::unix::fs::symlink("real.png", dir.join("link.png")).expect("symlink");
+    let run = xtask_in(&dir, &["render", SCENE, "-o", "link.png"], &[]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(
+        std::fs::symlink_metadata(dir.join("link.png"))
+            .expect("link")
+            .file_type()
+            .is_symlink()
+    );
+    assert!(is_png(&dir.join("real.png")));
+    // A hard link is kept: both names see the new picture, one inode.
+    std::fs::write(dir.join("a.png"), PREVIOUS).expect("a");
+    std::fs::hard_link(dir.join("a.png"), dir.join("b.png")).expect("hard link");
+    let run = xtask_in(&dir, &["render", SCENE, "-o", "a.png"], &[]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(is_png(&dir.join("b.png")));
+    let ino = |n: &str| std::fs::metadata(dir.join(n)).expect("meta").ino();
+    assert_eq!(ino("a.png"), ino("b.png"));
+    // A dangling link is not followed.
+    std::os::unix::fs::symlink("nowhere.png", dir.join("dangling.png")).expect("symlink");
+    let run = xtask_in(&dir, &["render", SCENE, "-o", "dangling.png"], &[]);
+    assert_eq!(run.code, Some(1), "{}", run.stderr);
+    assert!(
+        run.stderr.contains(
+            "cannot write dangling.png: it is a symbolic link to a file that does not exist"
+        ),
+        "{}",
+        run.stderr
+    );
+    assert!(!dir.join("nowhere.png").exists());
+    // /dev/null stays a device (written through, never replaced).
+    let run = xtask_in(&dir, &["render", SCENE, "-o", "/dev/null"], &[]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(
+        std::fs::metadata("/dev/null")
+            .expect("null")
+            .file_type()
+            .is_char_device()
+    );
+    // A directory is refused.
+    std::fs::create_dir(dir.join("folder.png")).expect("dir");
+    let run = xtask_in(&dir, &["render", SCENE, "-o", "folder.png"], &[]);
+    assert_eq!(run.code, Some(1), "{}", run.stderr);
+    assert!(
+        run.stderr
+            .contains("cannot write folder.png: it is a directory"),
+        "{}",
+        run.stderr
+    );
+    // A read-only file keeps its contents and mode when the user may not write it; root
+    // may, as `cp` does, and then the mode is kept.
+    let ro = dir.join("ro.png");
+    std::fs::write(&ro, PREVIOUS).expect("ro");
+    std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o444)).expect("chmod");
+    let run = xtask_in(&dir, &["render", SCENE, "-o", "ro.png"], &[]);
+    if std::fs::OpenOptions::new().write(true).open(&ro).is_err() {
+        assert_eq!(run.code, Some(1), "{}", run.stderr);
+        assert!(
+            run.stderr
+                .contains("cannot write ro.png: Permission denied"),
+            "{}",
+            run.stderr
+        );
+        assert_eq!(std::fs::read(&ro).expect("ro"), PREVIOUS);
+    } else {
+        assert_eq!(run.code, Some(0), "{}", run.stderr);
+        assert!(is_png(&ro));
+    }
+    assert_eq!(
+        std::fs::metadata(&ro).expect("ro").permissions().mode() & 0o777,
+        0o444
+    );
+    // Nothing else appeared: no temporary files.
+    assert_eq!(
+        listing(&dir),
+        BTreeSet::from(
+            [
+                SCENE,
+                "real.png",
+                "link.png",
+                "a.png",
+                "b.png",
+                "dangling.png",
+                "folder.png",
+                "ro.png"
+            ]
+            .map(String::from)
+        )
+    );
+}
+
+#[test]
+fn a_255_byte_output_name_is_written_under_its_own_name() {
+    let dir = case_dir("out-long-name");
+    std::fs::write(dir.join(SCENE), SMALL).expect("scene");
+    let name = format!("{}.png", "n".repeat(251));
+    assert_eq!(name.len(), 255);
+    let run = xtask_in(&dir, &["render", SCENE, "-o", &name], &[]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(is_png(&dir.join(&name)));
+    assert_eq!(listing(&dir), BTreeSet::from([SCENE.to_owned(), name]));
+}
+
+#[test]
+fn interrupted_renders_leave_nothing_behind() {
+    // A render long enough to be interrupted (200 frames at 4096x4096).
+    let scene = "[output]\nwidth = 4096\nheight = 4096\n[[light]]\nid = 0\n\
+                 [[object]]\nmesh = { shape = \"sphere\", slices = 512, stacks = 512 }\nshading = \"phong\"\n\
+                 [camera]\neye = [0.0, 0.0, 3.0]\n";
+    for signal in ["INT", "TERM"] {
+        let dir = case_dir(&format!("interrupted-{signal}"));
+        std::fs::write(dir.join(SCENE), scene).expect("scene");
+        std::fs::write(dir.join("out.png"), PREVIOUS).expect("previous");
+        let mut child = Command::new(xtask())
+            .args(["render", SCENE, "-o", "out.png", "--time", "200"])
+            .env_remove("ILLUME_MEMORY_LIMIT")
+            .current_dir(&dir)
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("xtask starts");
+        std::thread::sleep(Duration::from_millis(700));
+        let status = Command::new("kill")
+            .args([&format!("-{signal}"), &child.id().to_string()])
+            .status()
+            .expect("kill runs");
+        assert!(status.success());
+        let out = child.wait_with_output().expect("xtask ends");
+        assert_eq!(
+            out.status.code(),
+            Some(130),
+            "{signal}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert_eq!(
+            std::fs::read(dir.join("out.png")).expect("out"),
+            PREVIOUS,
+            "{signal}"
+        );
+        assert_eq!(
+            listing(&dir),
+            BTreeSet::from([SCENE, "out.png"].map(String::from)),
+            "{signal}"
+        );
+    }
+}
+
+// --- Issue 19: memory and time ---
+
+#[test]
+fn every_mesh_counts_against_the_memory_limit() {
+    let mut scene = String::from("[[light]]\nid = 0\n");
+    for i in 0..40 {
+        scene += &format!(
+            "[[object]]\nmesh = {{ shape = \"teapot\", size = {}, subdivisions = 128 }}\n",
+            1.0 + f64::from(i) / 64.0
+        );
+    }
+    let case = Case {
+        env: &[("ILLUME_MEMORY_LIMIT", "500000000")],
+        ..Case::new("forty-teapots", &scene)
+    };
+    let e = case.refused(&[
+        ".mesh.shape: this teapot (up to ",
+        "past the memory they may use (412.8 MiB",
+    ]);
+    assert!(e.len() < 2_000, "{e}");
+}
+
+#[test]
+fn a_fan_of_five_million_references_is_refused_at_its_line() {
+    let mut obj = String::from("v 0 0 0\nv 1 0 0\nv 0 1 0\nf");
+    for i in 0..5_000_000 {
+        obj += [" 1", " 2", " 3"][i % 3];
+    }
+    obj.push('\n');
+    obj_case(
+        "obj-fan",
+        obj.as_bytes(),
+        &["model.obj:4: a face may have at most 65536 vertices, found 5000000"],
+    );
+}
+
+#[test]
+fn the_process_limits_bound_the_memory_estimate() {
+    let dir = case_dir("ulimit");
+    std::fs::write(dir.join(SCENE), "").expect("scene");
+    let run = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -v 2000000 && exec '{}' render scene.toml -o out.png --width 16384 --height 16384",
+            xtask().display()
+        ))
+        .env_remove("ILLUME_MEMORY_LIMIT")
+        .env("RUST_BACKTRACE", "0")
+        .current_dir(&dir)
+        .output()
+        .expect("sh runs");
+    let e = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{e}");
+    assert!(
+        e.starts_with("error: not enough memory: a 16384x16384 render")
+            && e.contains("(the address-space limit (ulimit -v) less what is mapped)"),
+        "{e}"
+    );
+    assert_eq!(listing(&dir), BTreeSet::from([SCENE.to_owned()]));
+}
+
+#[test]
+fn option_values_a_format_cannot_hold_are_refused() {
+    let dir = case_dir("options");
+    std::fs::write(dir.join(SCENE), SMALL).expect("scene");
+    for (args, says) in [
+        (
+            &["--time", "4294967295"][..],
+            "4294967295 is not in 0..=10000",
+        ),
+        (
+            &["--turntable", "4", "--delay", "5"],
+            "5 ms cannot be stored in a GIF",
+        ),
+        (
+            &["--turntable", "4", "--delay", "4294967295"],
+            "4294967295 ms cannot be stored in a GIF",
+        ),
+    ] {
+        let mut all = vec!["render", SCENE, "-o", "out.gif"];
+        all.extend_from_slice(args);
+        let run = xtask_in(&dir, &all, &[]);
+        assert_eq!(run.code, Some(2), "{args:?}: {}", run.stderr);
+        assert!(run.stderr.contains(says), "{args:?}: {}", run.stderr);
+    }
+    // 3600 GIF frames of 16384x16384 are counted before the first one is drawn.
+    let run = xtask_in(
+        &dir,
+        &[
+            "render",
+            SCENE,
+            "-o",
+            "out.gif",
+            "--turntable",
+            "3600",
+            "--width",
+            "16384",
+            "--height",
+            "16384",
+        ],
+        &[],
+    );
+    assert_eq!(run.code, Some(1), "{}", run.stderr);
+    assert!(
+        run.stderr.contains("not enough memory") && run.stderr.contains("3600 GIF frames"),
+        "{}",
+        run.stderr
+    );
+    assert!(run.elapsed < Duration::from_secs(20));
+    assert_eq!(listing(&dir), BTreeSet::from([SCENE.to_owned()]));
+}
+
+// --- Issue 19: paths ---
+
+#[test]
+fn mesh_files_outside_the_scene_folder_are_not_read() {
+    for (name, path) in [
+        ("obj-etc", "/etc/passwd"),
+        ("obj-dotdot", "../../../../etc/passwd"),
+    ] {
+        let scene = format!("[[object]]\nmesh = {{ obj = \"{path}\" }}\n");
+        let e = Case::new(name, &scene).refused(&[
+            "scene.toml:2:16: object[0].mesh.obj: ",
+            &format!("\"{path}\" resolves to /etc/passwd, outside the scene file's folder"),
+            "--allow-path DIR",
+        ]);
+        assert!(!e.contains("root:"), "{e}");
+    }
+}
+
+// --- Issue 19: error size ---
+
+#[test]
+fn errors_far_along_a_line_or_on_huge_lines_stay_short() {
+    let spaces = format!("[output]\n{}width = 0\n", " ".repeat(70_000));
+    let e = Case::new("column-70000", &spaces).refused(&[
+        "error: scene.toml:2:70009: output.width: expected an integer in 1..=16384",
+        "[scene.toml:2:70009]",
+    ]);
+    assert!(e.len() < 2_000, "{} bytes", e.len());
+    let numbers = format!(
+        "[output]\nbackground = [{}]\n",
+        vec!["0.5"; 3_000_000].join(", ")
+    );
+    let e = Case::new("three-million", &numbers).refused(&[
+        "scene.toml:2:14: output.background: expected an RGBA colour (an array of 4 numbers), found an array of 3000000 items",
+    ]);
+    assert!(e.len() < 2_000, "{} bytes", e.len());
+    let mut many = String::from("[[light]]\nid = 0\nframe = \"nowhere\"\n");
+    for i in 0..100_000 {
+        many += &format!("[[object]]\nname = \"o{i}\"\nmesh = {{ shape = \"cube\" }}\n");
+    }
+    let e = Case::new("hundred-thousand-names", &many).refused(&["\"o7\" and 99,992 more)"]);
+    assert!(e.len() < 2_000, "{} bytes", e.len());
+}
+
+#[test]
+fn an_obj_file_with_a_byte_order_mark_renders() {
+    let dir = case_dir("obj-bom");
+    std::fs::write(dir.join(SCENE), OBJ_SCENE).expect("scene");
+    std::fs::write(
+        dir.join("model.obj"),
+        "\u{feff}v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+    )
+    .expect("obj");
+    let run = render(&dir, &[], &[]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(is_png(&dir.join("out.png")));
+}
+
+// --- Issue 19: degenerate but valid scenes ---
+
+#[test]
+fn degenerate_scenes_are_refused_saying_why() {
+    let mut receivers = String::from("[[light]]\nid = 0\nposition = [0.0, 9.0, 0.0, 1.0]\n");
+    for i in 0..128 {
+        receivers += &format!("[[object]]\nname = \"r{i}\"\nmesh = {{ shape = \"cube\" }}\n");
+    }
+    for i in 0..128 {
+        receivers += &format!("[[shadow]]\nreceiver = \"r{i}\" \nlight = 0\n");
+    }
+    scene_case(
+        "receivers-128",
+        &receivers,
+        "\"r127\" ",
+        "shadow[127].receiver",
+        &["at most 127 different objects may receive shadows"],
+    );
+    scene_case(
+        "attenuation-zero",
+        "[[light]]\nid = 0\nposition = [0.0, 1.0, 0.0, 1.0]\nconstant_attenuation = 0.0\n",
+        "0.0\n",
+        "light[0].constant_attenuation",
+        &["infinite at every distance"],
+    );
+    scene_case(
+        "diffuse-1e30",
+        "[[object]]\nmesh = { shape = \"cube\" }\nmaterial = { diffuse = [1e30, 0.5, 0.5, 1.0] }\n",
+        "1e30",
+        "object[0].material.diffuse[0]",
+        &["expected components <= 1e6", "found a float `1e30`"],
+    );
+    scene_case(
+        "light-w-denormal",
+        "[[light]]\nid = 0\nposition = [1.0, 1.0, 0.0, 1e-45]\n",
+        "1e-45",
+        "light[0].position[3]",
+        &["expected w = 0 (a directional light) or a w that puts the light within 1e15"],
+    );
+    scene_case(
+        "spot-denormal",
+        "[[light]]\nid = 0\nspot_direction = [1e-40, 0.0, 0.0]\n",
+        "[1e-40",
+        "light[0].spot_direction",
+        &["its squared length must be a normal f32"],
     );
 }

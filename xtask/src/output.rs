@@ -68,16 +68,24 @@ impl Target {
     /// accepted, so `-o /dev/null` works; an empty list skips the check), `inputs` the
     /// files the command reads, which `out` must not be.
     pub fn prepare(out: &Path, extensions: &[&str], inputs: &[&Path]) -> anyhow::Result<Target> {
-        let shown = out.display();
+        // What the path is comes first: `-o scene.toml` is refused as the input it is.
+        let target = Target::resolve(out, inputs)?;
         if let (Some(ext), false) = (out.extension(), extensions.is_empty()) {
             let ext = ext.to_string_lossy();
             anyhow::ensure!(
                 extensions.iter().any(|e| e.eq_ignore_ascii_case(&ext)),
-                "-o {shown}: this command writes {} files, not .{ext}; name the output *.{}",
+                "-o {}: this command writes {} files, not .{ext}; name the output *.{}",
+                out.display(),
                 extensions.join(", ").to_uppercase(),
                 extensions[0]
             );
         }
+        Ok(target)
+    }
+
+    /// [`Target::prepare`] without the extension check.
+    fn resolve(out: &Path, inputs: &[&Path]) -> anyhow::Result<Target> {
+        let shown = out.display();
         let cannot = |why: &str| anyhow::anyhow!("cannot write {shown}: {why}");
         let link = match std::fs::symlink_metadata(out) {
             Ok(meta) => meta,

@@ -83,9 +83,9 @@ struct Snippet {
 /// and at most [`EXCERPT_AFTER`] from it on: the report of an error on a 3-million-number
 /// line, or past column 65,535 (where miette's graphical handler cannot pad), stays a
 /// few lines long.
-pub(crate) const EXCERPT_BEFORE: usize = 60;
+pub(crate) const EXCERPT_BEFORE: usize = 120;
 /// See [`EXCERPT_BEFORE`].
-pub(crate) const EXCERPT_AFTER: usize = 100;
+pub(crate) const EXCERPT_AFTER: usize = 120;
 
 /// A window of one line of the scene text, which miette shows at its real line and
 /// column: the source of a [`SceneError`]'s report.
