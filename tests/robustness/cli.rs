@@ -984,7 +984,7 @@ fn interrupted_renders_leave_nothing_behind() {
         let dir = case_dir(&format!("interrupted-{signal}"));
         std::fs::write(dir.join(SCENE), scene).expect("scene");
         std::fs::write(dir.join("out.png"), PREVIOUS).expect("previous");
-        let mut child = Command::new(xtask())
+        let child = Command::new(xtask())
             .args(["render", SCENE, "-o", "out.png", "--time", "200"])
             .env_remove("ILLUME_MEMORY_LIMIT")
             .current_dir(&dir)

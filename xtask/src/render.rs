@@ -427,10 +427,22 @@ pub fn run(
         (Some(w), Some(h)) => u64::from(w) * u64::from(h) * BYTES_PER_PIXEL,
         _ => 0,
     };
+    let limit = memory_limit()?;
+    if let (Some((limit, source)), Some(w), Some(h)) = (&limit, width, height) {
+        // The frame alone does not fit: say so before reading anything.
+        let need = FIXED_BYTES + frame_bytes;
+        anyhow::ensure!(
+            need <= *limit,
+            "not enough memory: a {w}x{h} render needs about {:.1} MiB before any mesh \
+             ({BYTES_PER_PIXEL} bytes per pixel), but the limit is {:.1} MiB ({source}); \
+             lower --width/--height",
+            need as f64 / (1024.0 * 1024.0),
+            *limit as f64 / (1024.0 * 1024.0),
+        );
+    }
     let options = illume::scene::LoadOptions {
         allowed_dirs: allow.to_vec(),
-        mesh_budget: memory_limit()?
-            .map(|(limit, _)| limit.saturating_sub(FIXED_BYTES + frame_bytes)),
+        mesh_budget: limit.map(|(limit, _)| limit.saturating_sub(FIXED_BYTES + frame_bytes)),
     };
     for dir in allow {
         anyhow::ensure!(dir.is_dir(), "--allow-path {}: not a folder", dir.display());
