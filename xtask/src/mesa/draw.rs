@@ -8,7 +8,9 @@ use illume::raster::CullFace;
 use illume::scene::{Frame, Object, Projection, Scene, Shadow, Transform};
 use illume::shade::{NormalSource, ShadeModel};
 
-use super::ffi::{GLuint, Gl, Mesa, consts as c};
+use illume_mesa::{GLuint, GlFns as Gl, MesaContext as Mesa};
+
+use super::c;
 use super::phong;
 
 /// Stencil bit 7 marks "already darkened by the current shadow"; bits 0..=6 hold receiver tags.
@@ -117,9 +119,10 @@ pub(crate) fn draw_scene(mesa: &Mesa, scene: &Scene) -> anyhow::Result<()> {
     let mut phong = [None, None];
     let result = draw_scene_keeping(mesa, scene, &mut phong);
     for p in phong.into_iter().flatten() {
-        mesa.gl().glDeleteProgram(p);
+        mesa.fns().glDeleteProgram(p);
     }
-    result.and_then(|()| mesa.gl().check("drawing the scene"))
+    result?;
+    Ok(mesa.fns().check("drawing the scene")?)
 }
 
 /// [`draw_scene`] keeping the linked phong programs in `phong` (by `normalize`) for the
@@ -129,7 +132,7 @@ pub(crate) fn draw_scene_keeping(
     scene: &Scene,
     phong: &mut [Option<GLuint>; 2],
 ) -> anyhow::Result<()> {
-    let gl = mesa.gl();
+    let gl = mesa.fns();
     let (w, h) = (scene.output.width, scene.output.height);
 
     // Step 1: clear and fixed state.
@@ -197,7 +200,8 @@ pub(crate) fn draw_scene_keeping(
     gl.glMatrixMode(c::MODELVIEW);
     gl.glLoadIdentity();
     let cam = &scene.camera;
-    mesa.look_at(cam.eye.to_array(), cam.center.to_array(), cam.up.to_array());
+    let d = |v: illume::math::Vec3| v.to_array().map(f64::from);
+    mesa.look_at(d(cam.eye), d(cam.center), d(cam.up));
     let view = gl.get_matrix(c::MODELVIEW_MATRIX);
     for i in 0..8 {
         gl.glDisable(c::LIGHT0 + i);
@@ -259,7 +263,7 @@ pub(crate) fn draw_scene_keeping(
     }
     gl.glUseProgram(0);
     *phong = frame.phong;
-    gl.check("drawing the scene")
+    Ok(gl.check("drawing the scene")?)
 }
 
 /// Loads the modelview a light of `frame` is specified under.
@@ -276,7 +280,7 @@ fn load_light_frame(gl: &Gl, view: &[f64; 16], scene: &Scene, frame: Frame) {
 
 /// Draws object `index` with its own transform, state and material.
 fn draw_object(mesa: &Mesa, scene: &Scene, frame: &mut Frame3, index: usize) -> anyhow::Result<()> {
-    let gl = mesa.gl();
+    let gl = mesa.fns();
     let o = &scene.objects[index];
     gl.load_matrix_d(&frame.view);
     apply_transform(gl, &o.transform);
@@ -306,7 +310,7 @@ fn draw_object(mesa: &Mesa, scene: &Scene, frame: &mut Frame3, index: usize) -> 
         gl.color(v4(o.color.unwrap_or(o.material.diffuse)));
         emit_mesh(gl, o, false, None);
         gl.glEnable(c::LIGHTING);
-        return gl.check("drawing an unlit object");
+        return Ok(gl.check("drawing an unlit object")?);
     }
     if o.shading == ShadeModel::Phong {
         // The tracked colour goes straight into the material the shader reads.
@@ -332,7 +336,7 @@ fn draw_object(mesa: &Mesa, scene: &Scene, frame: &mut Frame3, index: usize) -> 
         gl.glUseProgram(program);
         emit_mesh(gl, o, true, None);
         gl.glUseProgram(0);
-        return gl.check("drawing a phong object");
+        return Ok(gl.check("drawing a phong object")?);
     }
     set_material(gl, c::FRONT, &o.material);
     set_material(gl, c::BACK, &o.back_material);
@@ -347,7 +351,7 @@ fn draw_object(mesa: &Mesa, scene: &Scene, frame: &mut Frame3, index: usize) -> 
     }
     emit_mesh(gl, o, true, o.color);
     gl.glDisable(c::COLOR_MATERIAL);
-    gl.check("drawing an object")
+    Ok(gl.check("drawing an object")?)
 }
 
 /// Column-major f64 matrix from GL's layout.
@@ -367,7 +371,7 @@ fn light_world_position(
         Frame::World => p,
         Frame::Eye => dmat(view).inverse() * p,
         Frame::Object(i) => {
-            let gl = mesa.gl();
+            let gl = mesa.fns();
             gl.glLoadIdentity();
             apply_transform(gl, &scene.objects[i].transform);
             dmat(&gl.get_matrix(c::MODELVIEW_MATRIX)) * p
@@ -406,7 +410,7 @@ fn draw_shadow(
     s: &Shadow,
     tag: u32,
 ) -> anyhow::Result<()> {
-    let gl = mesa.gl();
+    let gl = mesa.fns();
     let Some(light) = scene.lights.iter().find(|l| l.id == s.light) else {
         anyhow::bail!(
             "shadow refers to light {} which the scene does not have",
@@ -449,5 +453,5 @@ fn draw_shadow(
     gl.glDepthMask(1);
     gl.glEnable(c::DEPTH_TEST);
     gl.glEnable(c::LIGHTING);
-    gl.check("drawing a shadow")
+    Ok(gl.check("drawing a shadow")?)
 }

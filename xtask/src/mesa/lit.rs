@@ -38,7 +38,9 @@ use illume::math::{DVec3, DVec4, Vec3, Vec4};
 use serde::Serialize;
 
 use super::draw::{set_light, set_material};
-use super::ffi::{Mesa, consts as c};
+use illume_mesa::{ColorFormat, MesaContext as Mesa};
+
+use super::c;
 
 /// The seed of the case generator (fixed: the table is reproducible).
 const SEED: u64 = 0x5EED_0001_1AB1_E5ED;
@@ -501,8 +503,8 @@ const WIDTH: u32 = 256;
 pub(super) fn light_with_mesa(cases: &mut [CaseJ]) -> anyhow::Result<(String, String)> {
     let total: usize = cases.iter().map(|c| c.vertices.len()).sum();
     let height = (total as u32).div_ceil(WIDTH).max(1);
-    let mesa = Mesa::new(WIDTH, height, true)?;
-    let gl = mesa.gl();
+    let mesa = Mesa::new(WIDTH, height, ColorFormat::Rgba32F)?;
+    let gl = mesa.fns();
     gl.glViewport(0, 0, WIDTH as i32, height as i32);
     gl.glClampColor(c::CLAMP_VERTEX_COLOR, c::TRUE);
     gl.glClampColor(c::CLAMP_FRAGMENT_COLOR, c::TRUE);

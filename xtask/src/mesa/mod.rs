@@ -1,16 +1,13 @@
 //! The reference backend: scenes drawn by Mesa's fixed-function OpenGL
-//! (llvmpipe through OSMesa), and Mesa's per-vertex lit colours.
+//! (llvmpipe through the `illume-mesa` crate: OSMesa, or EGL's surfaceless platform
+//! where OSMesa is gone), and Mesa's per-vertex lit colours.
 //!
-//! 1. Mesa is loaded at run time ([`ffi`]): the workspace builds without it,
-//!    and [`render_scene`] fails with "Mesa's OSMesa is not installed:
-//!    apt-get install libosmesa6" when `libOSMesa.so.8` is missing.
-//! 2. GLU: the real `libGLU.so.1`. OSMesa is opened with `RTLD_GLOBAL` first,
-//!    so GLU's `gl*` calls bind to OSMesa rather than to glvnd's
-//!    `libOpenGL` (which has no OSMesa context). Every context checks it:
-//!    after `gluLookAt` the modelview must match GLU's formula; if GLU is
-//!    missing or the check fails, GLU's formulas (`gluLookAt` in float with
-//!    `glMultMatrixf` + `glTranslated`, `gluPerspective` in double with
-//!    `glMultMatrixd`) are multiplied in by us instead.
+//! 1. Mesa is loaded at run time (`illume_mesa::MesaContext`): the workspace builds
+//!    without it, and [`render_scene`] fails with "Mesa's OSMesa is not installed:
+//!    apt-get install libosmesa6" (and EGL's packages) when neither loads.
+//!    `ILLUME_MESA=osmesa|egl` forces one.
+//! 2. GLU: the real `libGLU.so.1` when its `gl*` calls reach the context (each context
+//!    probes it), else GLU's formulas multiplied in by the backend.
 //! 3. [`render_scene`] follows scene-format.md's "Meaning" step by step
 //!    ([`draw`]); `phong` objects use a generated GLSL 1.20 program
 //!    ([`phong`]). Shadows: receiver `k` (in object order) tags its pixels
@@ -20,7 +17,6 @@
 //! 4. [`write_lit_table`] writes Mesa's per-vertex lit colours ([`lit`]).
 
 mod draw;
-mod ffi;
 mod lit;
 mod phong;
 mod timing;
@@ -33,9 +29,17 @@ pub use timing::MesaTimer;
 /// Image pixel `(x, y)` is GL's window pixel `(x, height - 1 - y)`. The context
 /// has 8-bit RGBA colour, 24-bit depth and 8-bit stencil.
 pub fn render_scene(scene: &illume::scene::Scene) -> anyhow::Result<image::RgbaImage> {
-    let mesa = ffi::Mesa::new(scene.output.width, scene.output.height, false)?;
+    let (w, h) = (scene.output.width, scene.output.height);
+    let mesa = illume_mesa::MesaContext::new(w, h, illume_mesa::ColorFormat::Rgba8)?;
     draw::draw_scene(&mesa, scene)?;
-    Ok(mesa.read_rgba8())
+    image::RgbaImage::from_raw(w, h, mesa.read_rgba8_top_down())
+        .ok_or_else(|| anyhow::anyhow!("Mesa's frame is not {w}x{h}"))
+}
+
+/// GL's enumerants: illume-gl's and the raw extras of illume-mesa.
+pub(crate) mod c {
+    pub(crate) use illume_gl::*;
+    pub(crate) use illume_mesa::consts::*;
 }
 
 #[cfg(test)]

@@ -14,13 +14,15 @@ use illume::scene::{
 use illume::shade::{NormalSource, ShadeModel};
 
 use super::draw::shadow_matrix;
-use super::ffi::{GluPath, MISSING, Mesa, consts as c, look_at_f32};
+use illume_mesa::{ColorFormat, GluPath, MesaContext as Mesa, OSMESA_MISSING as MISSING};
+
+use super::c;
 use super::lit::{CaseJ, LightJ, MaterialJ, ModelJ, VertexJ, light_with_mesa, reference};
 use super::render_scene;
 
 /// A context, or `None` after checking that the error is the documented "not installed" one.
 fn mesa(w: u32, h: u32) -> Option<Mesa> {
-    match Mesa::new(w, h, false) {
+    match Mesa::new(w, h, ColorFormat::Rgba8) {
         Ok(m) => Some(m),
         Err(e) => {
             assert!(
@@ -87,6 +89,36 @@ fn floor_scene(w: u32, h: u32, diffuse: Vec4) -> Scene {
     }
 }
 
+/// The rotation part of SGI GLU's `gluLookAt`, column-major, computed as its source
+/// does: in `float`, `forward = normalize(center - eye)`, `side = normalize(forward x
+/// up)`, `up' = side x forward`, rows `(side, up', -forward)`. `normalize` divides by
+/// `sqrt` of the squared length (computed in double, stored in float).
+fn look_at_f32(eye: [f32; 3], center: [f32; 3], up: [f32; 3]) -> [f32; 16] {
+    fn normalize(v: &mut [f32; 3]) {
+        let r = f64::from(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() as f32;
+        if r != 0.0 {
+            for c in v.iter_mut() {
+                *c /= r;
+            }
+        }
+    }
+    fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    }
+    let mut f = [center[0] - eye[0], center[1] - eye[1], center[2] - eye[2]];
+    normalize(&mut f);
+    let mut s = cross(f, up);
+    normalize(&mut s);
+    let u = cross(s, f);
+    [
+        s[0], u[0], -f[0], 0.0, s[1], u[1], -f[1], 0.0, s[2], u[2], -f[2], 0.0, 0.0, 0.0, 0.0, 1.0,
+    ]
+}
+
 fn px(img: &image::RgbaImage, x: u32, y: u32) -> [u8; 4] {
     img.get_pixel(x, y).0
 }
@@ -95,7 +127,7 @@ fn px(img: &image::RgbaImage, x: u32, y: u32) -> [u8; 4] {
 fn glu_is_the_real_library_and_matches_its_formula() {
     let Some(m) = mesa(4, 4) else { return };
     assert_eq!(m.glu_path(), GluPath::Real);
-    let gl = m.gl();
+    let gl = m.fns();
     gl.glMatrixMode(c::MODELVIEW);
     gl.glLoadIdentity();
     m.look_at([6.0, 5.0, 8.0], [0.0, 0.5, 0.0], [0.0, 1.0, 0.0]);

@@ -2,7 +2,9 @@
 
 use std::time::Instant;
 
-use super::{draw, ffi};
+use illume_mesa::{ColorFormat, GLuint, MesaContext};
+
+use super::draw;
 
 /// One OSMesa context kept for timing frames of one scene.
 ///
@@ -11,17 +13,17 @@ use super::{draw, ffi};
 /// `draw_scene` (clear, state, immediate-mode geometry) followed by `glFinish`, so
 /// llvmpipe's deferred rasterization is included.
 pub struct MesaTimer {
-    mesa: ffi::Mesa,
-    programs: [Option<ffi::GLuint>; 2],
+    mesa: MesaContext,
+    programs: [Option<GLuint>; 2],
 }
 
 impl MesaTimer {
     /// A context of the scene's size, after the warm-up frame.
     pub fn new(scene: &illume::scene::Scene) -> anyhow::Result<Self> {
-        let mesa = ffi::Mesa::new(scene.output.width, scene.output.height, false)?;
+        let mesa = MesaContext::new(scene.output.width, scene.output.height, ColorFormat::Rgba8)?;
         let mut programs = [None, None];
         draw::draw_scene_keeping(&mesa, scene, &mut programs)?;
-        mesa.gl().glFinish();
+        mesa.fns().glFinish();
         Ok(MesaTimer { mesa, programs })
     }
 
@@ -29,14 +31,14 @@ impl MesaTimer {
     pub fn frame(&mut self, scene: &illume::scene::Scene) -> anyhow::Result<f64> {
         let start = Instant::now();
         draw::draw_scene_keeping(&self.mesa, scene, &mut self.programs)?;
-        self.mesa.gl().glFinish();
+        self.mesa.fns().glFinish();
         Ok(start.elapsed().as_secs_f64() * 1e3)
     }
 }
 
 impl Drop for MesaTimer {
     fn drop(&mut self) {
-        let gl = self.mesa.gl();
+        let gl = self.mesa.fns();
         for p in self.programs.iter_mut().filter_map(Option::take) {
             gl.glDeleteProgram(p);
         }
