@@ -466,7 +466,7 @@ impl MesaContext {
 
     fn formula_look_at(&self, eye: [f64; 3], center: [f64; 3], up: [f64; 3]) {
         self.fns
-            .mult_matrix_f(&gl::glu::look_at_rotation(eye, center, up));
+            .mult_matrix_f(&glu_look_at_rotation(eye, center, up));
         self.fns.glTranslated(-eye[0], -eye[1], -eye[2]);
     }
 
@@ -607,6 +607,46 @@ impl MesaContext {
         }
         Ok(s)
     }
+}
+
+/// The rotation of SGI GLU 9.0's `gluLookAt`, column-major, exactly as its C source
+/// computes it: `float` vectors, `f = normalize(center - eye)`, `s = normalize(f x up)`,
+/// `u = s x f`, rows `(s, u, -f)`, where `normalize` takes `float r = sqrt(x.x)` (the sum
+/// in float, the root in double, stored in float) and divides in float.
+///
+/// (`illume_gl::glu::look_at_rotation` keeps `r` in double and divides in double, which
+/// differs from the real `libGLU.so.1` by an ulp in most cameras: 401 of 500 in
+/// `tests/egl_first.rs`; this one matches it in all 500.)
+#[must_use]
+pub fn glu_look_at_rotation(eye: [f64; 3], center: [f64; 3], up: [f64; 3]) -> [f32; 16] {
+    fn normalize(v: &mut [f32; 3]) {
+        let r = f64::from(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() as f32;
+        if r != 0.0 {
+            for c in v.iter_mut() {
+                *c /= r;
+            }
+        }
+    }
+    fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    }
+    let mut f = [
+        (center[0] - eye[0]) as f32,
+        (center[1] - eye[1]) as f32,
+        (center[2] - eye[2]) as f32,
+    ];
+    let up = [up[0] as f32, up[1] as f32, up[2] as f32];
+    normalize(&mut f);
+    let mut s = cross(f, up);
+    normalize(&mut s);
+    let u = cross(s, f);
+    [
+        s[0], u[0], -f[0], 0.0, s[1], u[1], -f[1], 0.0, s[2], u[2], -f[2], 0.0, 0.0, 0.0, 0.0, 1.0,
+    ]
 }
 
 /// Releases the current context of `backend` on this thread.

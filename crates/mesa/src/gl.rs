@@ -7,7 +7,7 @@ use std::ffi::c_void;
 use illume_gl::*;
 
 use crate::Error;
-use crate::context::{Backend, ColorFormat, GluPath, MesaContext};
+use crate::context::{Backend, ColorFormat, MesaContext};
 use crate::ffi::{GLuint, GlFns};
 use crate::phong::{PhongLight, PhongSetup, sources};
 
@@ -61,8 +61,8 @@ impl ClientArray {
 ///   Mesa's own shade model is `SMOOTH` meanwhile; `get_integerv(SHADE_MODEL)` answers
 ///   `ILLUME_PHONG`.
 /// - **GLU**: [`Gl::glu_look_at`] and [`Gl::glu_perspective`] call the real `libGLU`
-///   when its `gl*` calls reach this context ([`GluPath::Real`]), else GLU's formulas
-///   ([`illume_gl::glu`]).
+///   when its `gl*` calls reach this context ([`crate::GluPath::Real`]), else GLU's
+///   formulas ([`crate::glu_look_at_rotation`], [`illume_gl::glu::perspective_matrix`]).
 ///
 /// Not `Send`: a GL context is current on one thread. Several `MesaGl`s may be used in
 /// turn on one thread; each call makes its context current first.
@@ -1036,24 +1036,16 @@ impl Gl for MesaGl {
         up_y: f64,
         up_z: f64,
     ) {
-        let (eye, center, up) = (
+        // The real GLU when it reaches this context, else its source's formula.
+        self.ctx.look_at(
             [eye_x, eye_y, eye_z],
             [center_x, center_y, center_z],
             [up_x, up_y, up_z],
         );
-        if self.ctx.glu_path() == GluPath::Real {
-            return self.ctx.look_at(eye, center, up);
-        }
-        self.mult_matrixf(&illume_gl::glu::look_at_rotation(eye, center, up));
-        self.translated(-eye_x, -eye_y, -eye_z);
     }
     fn glu_perspective(&mut self, fovy: f64, aspect: f64, near: f64, far: f64) {
-        if self.ctx.glu_path() == GluPath::Real {
-            return self.ctx.perspective(fovy, aspect, near, far);
-        }
-        if let Some(m) = illume_gl::glu::perspective_matrix(fovy, aspect, near, far) {
-            self.mult_matrixd(&m);
-        }
+        // The real GLU when it reaches this context, else illume_gl::glu's formula.
+        self.ctx.perspective(fovy, aspect, near, far);
     }
 }
 

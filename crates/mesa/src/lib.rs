@@ -31,7 +31,7 @@ pub mod phong;
 #[cfg(feature = "programs")]
 pub mod programs;
 
-pub use context::{Backend, ColorFormat, GluPath, MesaContext};
+pub use context::{Backend, ColorFormat, GluPath, MesaContext, glu_look_at_rotation};
 pub use ffi::{GLboolean, GLenum, GLint, GLsizei, GLuint, GlFns, consts};
 pub use gl::MesaGl;
 
