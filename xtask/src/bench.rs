@@ -170,8 +170,11 @@ pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
         })
         .collect();
     paths.sort();
+    // Which interface the Mesa contexts go through (OSMesa, or EGL where it is gone).
+    let backend = illume_mesa::MesaContext::new(1, 1, illume_mesa::ColorFormat::Rgba8)
+        .map_or("no Mesa", |m| m.backend().name());
     println!(
-        "{} threads, median of {frames} frames after a warm-up; Mesa through OSMesa (llvmpipe), glFinish per frame.\n\
+        "{} threads, median of {frames} frames after a warm-up; Mesa through {backend} (llvmpipe), glFinish per frame.\n\
          Speed-up: llvmpipe's median over illume's, each timed {frames} frames in a row; alternating frames:\n\
          the median ratio of {frames} illume/llvmpipe frame pairs timed back to back (the same machine load, caches shared).\n",
         std::thread::available_parallelism().map_or(1, |n| n.get())

@@ -1,20 +1,26 @@
 //! `cargo xtask test`: installs what the suite needs on a fresh machine, then runs it.
 //!
-//! 1. Mesa's OSMesa (Debian's `libosmesa6`) for the live conformance tests, and Debian's
-//!    `chromium` for the gallery page test: installed with apt-get when missing.
+//! 1. Mesa for the live conformance tests (illume-mesa: OSMesa, Debian's `libosmesa6`, or
+//!    Mesa's EGL where OSMesa is gone), and Debian's `chromium` for the gallery page test:
+//!    installed with apt-get when missing (`libosmesa6` when neither Mesa library is there).
 //! 2. `cargo fmt --check`, `cargo clippy --workspace --all-targets -D warnings`,
 //!    `cargo doc --workspace --no-deps` with warnings denied, `cargo test --workspace`.
 
 use std::process::Command;
 
-fn osmesa_present() -> bool {
+fn present(library: &str) -> bool {
     [
-        "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8",
-        "/usr/lib/aarch64-linux-gnu/libOSMesa.so.8",
-        "/usr/lib/libOSMesa.so.8",
+        "/usr/lib/x86_64-linux-gnu",
+        "/usr/lib/aarch64-linux-gnu",
+        "/usr/lib",
     ]
     .iter()
-    .any(|p| std::path::Path::new(p).exists())
+    .any(|dir| std::path::Path::new(dir).join(library).exists())
+}
+
+/// OSMesa, or Mesa's EGL (which illume-mesa falls back to).
+fn mesa_present() -> bool {
+    present("libOSMesa.so.8") || (present("libEGL.so.1") && present("libEGL_mesa.so.0"))
 }
 
 fn sh(cmd: &mut Command) -> anyhow::Result<()> {
@@ -31,7 +37,7 @@ fn chromium_present() -> bool {
 /// Makes sure the Debian packages the tests need (libosmesa6, chromium) are installed.
 pub fn ensure_packages() -> anyhow::Result<()> {
     let mut missing = Vec::new();
-    if !osmesa_present() {
+    if !mesa_present() {
         missing.push("libosmesa6");
     }
     if !chromium_present() {
@@ -50,7 +56,7 @@ pub fn ensure_packages() -> anyhow::Result<()> {
         .args(&missing)
         .env("DEBIAN_FRONTEND", "noninteractive"))?;
     anyhow::ensure!(
-        osmesa_present(),
+        mesa_present(),
         "libosmesa6 installed but libOSMesa.so.8 not found"
     );
     anyhow::ensure!(
