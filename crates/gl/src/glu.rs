@@ -4,8 +4,9 @@
 /// `f = normalize(center - eye)`, `s = normalize(f x up)`, `u = s x f`, rows
 /// `(s, u, -f)`. GLU then calls `glMultMatrixf` of it and `glTranslated(-eye)`.
 ///
-/// GLU's `normalize` divides by `sqrt` of the squared length (the sum in `float`, the
-/// root and quotient in `double`, stored in `float`) and leaves a zero vector alone, so
+/// GLU's `normalize` takes `float r = sqrt(x.x)` (the sum in `float`, the root in
+/// `double`, stored in `float`), divides in `float` and leaves a zero vector alone (equal
+/// to the real `libGLU.so.1` in 500 of 500 random cameras, `crates/mesa/tests`), so
 /// `eye == center` or `up` parallel to the view gives zero rows, as in GLU.
 ///
 /// ```
@@ -15,10 +16,10 @@
 #[must_use]
 pub fn look_at_rotation(eye: [f64; 3], center: [f64; 3], up: [f64; 3]) -> [f32; 16] {
     fn normalize(v: &mut [f32; 3]) {
-        let r = f64::from(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let r = f64::from(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() as f32;
         if r != 0.0 {
             for c in v.iter_mut() {
-                *c = (f64::from(*c) / r) as f32;
+                *c /= r;
             }
         }
     }

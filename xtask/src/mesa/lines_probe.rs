@@ -19,7 +19,7 @@
 use illume::math::Vec4;
 use illume::raster::{DrawState, Framebuffer, Vertex, draw_lines, draw_points};
 
-use super::ffi::{MISSING, Mesa, consts as c};
+use illume_mesa::{ColorFormat, MesaContext as Mesa, consts as c};
 
 /// `GL_POINTS`, `GL_LINES`, `GL_LINE_LOOP`, `GL_LINE_STRIP`.
 const POINTS: u32 = 0x0000;
@@ -183,7 +183,7 @@ fn case(rng: &mut Rng, points: bool) -> Case {
 
 /// Mesa's picture of `case` (top row first).
 fn with_mesa(mesa: &Mesa, case: &Case) -> Vec<u8> {
-    let gl = mesa.gl();
+    let gl = mesa.fns();
     gl.glViewport(0, 0, W as i32, H as i32);
     gl.glClearColor(0.0, 0.0, 0.0, 0.0);
     gl.glClearDepth(1.0);
@@ -242,7 +242,7 @@ fn with_mesa(mesa: &Mesa, case: &Case) -> Vec<u8> {
     gl.glMatrixMode(c::PROJECTION);
     gl.glLoadIdentity();
     gl.check("drawing the probe").expect("GL error");
-    mesa.read_rgba8().into_raw()
+    mesa.read_rgba8_top_down()
 }
 
 /// illume's picture of `case` (top row first).
@@ -311,18 +311,9 @@ fn compare(mesa: &Mesa, seed: u64, cases: usize, points: bool) -> (usize, u8, us
     (identical, max_diff, pixels, outside)
 }
 
+/// Mesa is a required test dependency (`cargo xtask test` installs it).
 fn mesa() -> Option<Mesa> {
-    match Mesa::new(W, H, false) {
-        Ok(m) => Some(m),
-        Err(e) => {
-            assert!(
-                format!("{e:#}").contains(MISSING),
-                "unexpected error: {e:#}"
-            );
-            eprintln!("skipped: {MISSING}");
-            None
-        }
-    }
+    Some(Mesa::new(W, H, ColorFormat::Rgba8).expect("Mesa's OpenGL: apt-get install libosmesa6"))
 }
 
 #[test]
