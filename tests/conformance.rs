@@ -29,13 +29,17 @@ fn save(path: &Path, width: u32, height: u32, pixels: &[[u8; 4]]) {
 }
 
 /// Renders one scene and compares it with its reference; returns a failure description.
-fn check(entry: &illume::scene::CatalogueEntry) -> Option<String> {
+/// `render` of the entry's scene against Mesa's reference picture: `None` when it passes.
+fn check(
+    entry: &illume::scene::CatalogueEntry,
+    render: &dyn Fn(&illume::scene::Scene) -> illume::render::Frame,
+) -> Option<String> {
     let (name, scene_path) = (&entry.name, entry.path.as_path());
     let scene = match illume::scene::load(scene_path) {
         Ok(s) => s,
         Err(e) => return Some(format!("{name}: does not load: {e}")),
     };
-    let frame = illume::render::render(&scene);
+    let frame = render(&scene);
     let reference_path = root().join("tests/reference").join(format!("{name}.png"));
     let reference = match image::open(&reference_path) {
         Ok(img) => img.to_rgba8(),
@@ -100,13 +104,66 @@ fn every_catalogue_scene_matches_mesa() {
         "the catalogue lost scenes: {}",
         scenes.len()
     );
-    let failures: Vec<String> = scenes.iter().filter_map(check).collect();
+    let failures: Vec<String> = scenes
+        .iter()
+        .filter_map(|e| check(e, &|s| illume::render::render(s)))
+        .collect();
     assert!(
         failures.is_empty(),
         "{} of {} scenes differ from Mesa:\n{}",
         failures.len(),
         scenes.len(),
         failures.join("\n")
+    );
+}
+
+/// The scene as GL calls (`illume::render::draw_scene`) on illume's GL context.
+fn render_through_gl(scene: &illume::scene::Scene) -> illume::render::Frame {
+    use illume::gl::Gl;
+    let (width, height) = (scene.output.width, scene.output.height);
+    let mut gl = illume::gl::Context::new(width, height);
+    illume::render::draw_scene(&mut gl, scene);
+    assert_eq!(
+        gl.get_error(),
+        illume::gl::NO_ERROR,
+        "the scene's calls are valid GL"
+    );
+    let mut pixels = Vec::new();
+    gl.read_top_down(&mut pixels);
+    illume::render::Frame {
+        width,
+        height,
+        pixels,
+    }
+}
+
+/// The same catalogue drawn by the scene's GL program on illume's `Context`: within the
+/// tolerance of Mesa's pictures, and (informative) how many frames equal the direct
+/// renderer's byte for byte.
+#[test]
+fn every_catalogue_scene_through_the_gl_context_matches_mesa() {
+    let scenes = catalogue();
+    let failures: Vec<String> = scenes
+        .iter()
+        .filter_map(|e| check(e, &render_through_gl))
+        .collect();
+    assert!(
+        failures.is_empty(),
+        "{} of {} scenes drawn through Gl differ from Mesa:\n{}",
+        failures.len(),
+        scenes.len(),
+        failures.join("\n")
+    );
+    let same = scenes
+        .iter()
+        .filter(|e| {
+            let scene = illume::scene::load(&e.path).expect("loads");
+            render_through_gl(&scene) == illume::render::render(&scene)
+        })
+        .count();
+    eprintln!(
+        "{same} of {} scenes: the GL program's frame equals render()'s",
+        scenes.len()
     );
 }
 

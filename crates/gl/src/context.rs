@@ -860,6 +860,7 @@ impl Context {
             self.caps.color_material && self.caps.lighting && self.color_array.enabled;
         let mut verts = Vec::with_capacity(n);
         let mut materials = vec![self.material];
+        let mut last_color = None;
         for i in 0..n {
             let position = match self.vertex_array.get(i) {
                 Some(p) => match *p {
@@ -898,8 +899,13 @@ impl Context {
             } else {
                 self.color
             };
+            // One material per run of equal colours, so a uniform colour array keeps
+            // the draw on the one-material path.
             let material = if per_vertex_material {
-                materials.push(self.tracked(self.material, color));
+                if last_color != Some(color) {
+                    materials.push(self.tracked(self.material, color));
+                    last_color = Some(color);
+                }
                 (materials.len() - 1) as u32
             } else {
                 0

@@ -26,7 +26,10 @@
 //! ```
 
 pub mod compare;
+mod gl;
 pub mod transform;
+
+pub use gl::draw_scene;
 
 use illume_material::Lighting;
 use illume_math::{Mat4, Vec4};

@@ -114,19 +114,11 @@ struct Frame3 {
     phong: [Option<GLuint>; 2],
 }
 
-/// Draws `scene` into the current context (cleared first).
-pub(crate) fn draw_scene(mesa: &Mesa, scene: &Scene) -> anyhow::Result<()> {
-    let mut phong = [None, None];
-    let result = draw_scene_keeping(mesa, scene, &mut phong);
-    for p in phong.into_iter().flatten() {
-        mesa.fns().glDeleteProgram(p);
-    }
-    result?;
-    Ok(mesa.fns().check("drawing the scene")?)
-}
-
-/// [`draw_scene`] keeping the linked phong programs in `phong` (by `normalize`) for the
-/// next frame, as a program that draws many frames does (used to time Mesa).
+/// Draws `scene` into the current context on the raw GL table, keeping the linked phong
+/// programs in `phong` (by `normalize`) for the next frame, as a program that draws many
+/// frames does (used to time Mesa: `illume_mesa::MesaGl` links a phong program per draw).
+/// The same calls as `illume::render::draw_scene`, in immediate mode; the catalogue's
+/// pictures from the two agree (xtask's `the_scene_program_on_mesa_gl_draws_the_references`).
 pub(crate) fn draw_scene_keeping(
     mesa: &Mesa,
     scene: &Scene,

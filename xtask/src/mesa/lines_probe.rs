@@ -19,7 +19,8 @@
 use illume::math::Vec4;
 use illume::raster::{DrawState, Framebuffer, Vertex, draw_lines, draw_points};
 
-use illume_mesa::{ColorFormat, MesaContext as Mesa, consts as c};
+use illume::gl as c;
+use illume_mesa::{ColorFormat, MesaContext as Mesa};
 
 /// `GL_POINTS`, `GL_LINES`, `GL_LINE_LOOP`, `GL_LINE_STRIP`.
 const POINTS: u32 = 0x0000;

@@ -24,15 +24,21 @@ mod timing;
 pub use lit::write_lit_table;
 pub use timing::MesaTimer;
 
-/// Renders `scene` with Mesa; row 0 of the image is the top row.
+/// Renders `scene` with Mesa through the scene's GL program (`illume::render::draw_scene`
+/// on `illume_mesa::MesaGl`, the same calls illume's context runs); row 0 of the image
+/// is the top row.
 ///
 /// Image pixel `(x, y)` is GL's window pixel `(x, height - 1 - y)`. The context
 /// has 8-bit RGBA colour, 24-bit depth and 8-bit stencil.
 pub fn render_scene(scene: &illume::scene::Scene) -> anyhow::Result<image::RgbaImage> {
+    use illume::gl::Gl;
     let (w, h) = (scene.output.width, scene.output.height);
-    let mesa = illume_mesa::MesaContext::new(w, h, illume_mesa::ColorFormat::Rgba8)?;
-    draw::draw_scene(&mesa, scene)?;
-    image::RgbaImage::from_raw(w, h, mesa.read_rgba8_top_down())
+    let mut gl = illume_mesa::MesaGl::new(w, h)?;
+    illume::render::draw_scene(&mut gl, scene);
+    let e = gl.get_error();
+    anyhow::ensure!(e == c::NO_ERROR, "GL error 0x{e:04X} drawing the scene");
+    gl.finish();
+    image::RgbaImage::from_raw(w, h, gl.context().read_rgba8_top_down())
         .ok_or_else(|| anyhow::anyhow!("Mesa's frame is not {w}x{h}"))
 }
 

@@ -351,3 +351,50 @@ fn color_material_tracks_the_current_colour() {
         assert_eq!(px(&img, 4, 4), [255, 138, 10, 255], "{shading:?}");
     }
 }
+
+/// Mesa's picture of `scene` drawn by the bench's immediate-mode path
+/// (`draw::draw_scene_keeping` on the raw GL table).
+fn render_immediate(scene: &Scene) -> Vec<u8> {
+    let (w, h) = (scene.output.width, scene.output.height);
+    let mesa = Mesa::new(w, h, ColorFormat::Rgba8).expect("Mesa's OpenGL");
+    let mut phong = [None, None];
+    super::draw::draw_scene_keeping(&mesa, scene, &mut phong).expect("draws");
+    for p in phong.into_iter().flatten() {
+        mesa.fns().glDeleteProgram(p);
+    }
+    mesa.read_rgba8_top_down()
+}
+
+/// The two ways xtask draws a scene on Mesa agree: the scene's GL program on
+/// `illume_mesa::MesaGl` (`render_scene`: `mesa`, `bless`, `conform`) and the bench's
+/// immediate-mode path that keeps its phong programs linked. Every frame within one level;
+/// the count of byte-identical frames is printed.
+#[test]
+fn the_scene_program_and_the_bench_path_draw_the_same_pictures() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let entries = illume::scene::catalogue(&root.join("examples")).expect("examples/");
+    let mut identical = 0;
+    let mut worst = (0u8, String::new());
+    for e in &entries {
+        let scene = illume::scene::load(&e.path).expect("catalogue scenes load");
+        let program = render_scene(&scene).expect("Mesa draws").into_raw();
+        let immediate = render_immediate(&scene);
+        let max = program
+            .iter()
+            .zip(&immediate)
+            .map(|(a, b)| a.abs_diff(*b))
+            .max()
+            .unwrap_or(0);
+        identical += usize::from(max == 0);
+        if max > worst.0 {
+            worst = (max, e.name.clone());
+        }
+    }
+    eprintln!(
+        "{identical} of {} byte-identical; worst {} levels ({})",
+        entries.len(),
+        worst.0,
+        worst.1
+    );
+    assert!(worst.0 <= 1, "{} differs by {} levels", worst.1, worst.0);
+}
