@@ -301,12 +301,12 @@ fn draw_object<G: Gl + ?Sized>(gl: &mut G, view: &[f32; 16], scene: &Scene, inde
 }
 
 /// The light's position in world space: its frame's matrix without the camera, times
-/// its position, in f64.
-fn light_world_position(view: &[f32; 16], scene: &Scene, light: &SceneLight) -> DVec4 {
+/// its position, in f64 (the shadow matrix of both renderers is built from it).
+pub(crate) fn light_world_position(view: Mat4, scene: &Scene, light: &SceneLight) -> DVec4 {
     let p = light.light.position.as_dvec4();
     match light.frame {
         LightFrame::World => p,
-        LightFrame::Eye => Mat4::from_cols_array(view).as_dmat4().inverse() * p,
+        LightFrame::Eye => view.as_dmat4().inverse() * p,
         LightFrame::Object(i) => {
             crate::transform::object_matrix(&scene.objects[i].transform).as_dmat4() * p
         }
@@ -319,7 +319,7 @@ fn draw_shadow<G: Gl + ?Sized>(gl: &mut G, view: &[f32; 16], scene: &Scene, s: &
     let Some(light) = scene.lights.iter().find(|l| l.id == s.light) else {
         return;
     };
-    let l = light_world_position(view, scene, light);
+    let l = light_world_position(Mat4::from_cols_array(view), scene, light);
     let Some(matrix) = illume_shadow::oriented_shadow_matrix_f64(s.plane.as_dvec4(), l) else {
         return;
     };

@@ -300,17 +300,6 @@ fn draw_object(
     illume_shade::draw_with(fb, &state, &surface, &Coloring::Lit(&lighting), kernel);
 }
 
-/// The light's position in world space: what its frame's modelview maps to eye space,
-/// brought back through the inverse camera.
-fn world_light_position(scene: &Scene, cam: &Camera, id: u8) -> Option<Vec4> {
-    let l = scene.lights.iter().find(|l| l.id == id)?;
-    let p = l.light.position;
-    Some(match l.frame {
-        LightFrame::World => p,
-        LightFrame::Eye => cam.view.inverse() * p,
-        LightFrame::Object(i) => cam.objects[i] * p,
-    })
-}
 
 /// Scene-format step 4: every caster through `gluLookAt * S * transform`, unlit, no depth
 /// test or writes, blended when alpha < 1, only on the receiver's pixels and at most once
@@ -322,11 +311,15 @@ fn draw_shadow(
     shadow: &illume_scene::Shadow,
     tag: u8,
 ) {
-    let Some(light) = world_light_position(scene, cam, shadow.light) else {
+    let Some(light) = scene.lights.iter().find(|l| l.id == shadow.light) else {
         return;
     };
-    // The plane oriented so that P.L > 0; the light in the plane casts no shadow.
-    let Some(s) = illume_shadow::oriented_shadow_matrix(shadow.plane, light) else {
+    let light = gl::light_world_position(cam.view, scene, light);
+    // The plane oriented so that P.L > 0; the light in the plane casts no shadow. Built in
+    // f64 and rounded, as `draw_scene`'s `glMultMatrixd` does.
+    let Some(s) = illume_shadow::oriented_shadow_matrix_f64(shadow.plane.as_dvec4(), light)
+        .map(|m| m.as_mat4())
+    else {
         return;
     };
     let stencil = StencilState {
