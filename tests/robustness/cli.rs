@@ -172,6 +172,13 @@ fn scene_case(name: &str, text: &str, at: &str, field: &str, says: &[&str]) {
         first.starts_with(&format!("error: {prefix}")),
         "{name}: {first}"
     );
+    // Printed once: the plain line, then the report's excerpt without its own header.
+    let reason = first.trim_start_matches("error: ");
+    assert_eq!(
+        e.matches(reason).count(),
+        1,
+        "{name}: the message repeats: {e}"
+    );
     // The miette report quotes the offending line of the file.
     let quoted = text[..text.find(at).expect("marker")]
         .rsplit('\n')
@@ -1133,10 +1140,9 @@ fn option_values_a_format_cannot_hold_are_refused() {
 
 #[test]
 fn mesh_files_outside_the_scene_folder_are_not_read() {
-    for (name, path) in [
-        ("obj-etc", "/etc/passwd"),
-        ("obj-dotdot", "../../../../etc/passwd"),
-    ] {
+    // Enough `..` to reach `/` from any target directory (past the root, `..` stays there).
+    let dotdot = format!("{}etc/passwd", "../".repeat(32));
+    for (name, path) in [("obj-etc", "/etc/passwd"), ("obj-dotdot", dotdot.as_str())] {
         let scene = format!("[[object]]\nmesh = {{ obj = \"{path}\" }}\n");
         let e = Case::new(name, &scene).refused(&[
             "scene.toml:2:16: object[0].mesh.obj: ",

@@ -291,13 +291,24 @@ proptest! {
         v in view(),
     ) {
         let mesh = perturbed_sphere(slices, stacks, &radii);
-        let Some((front, back, _)) = count(&mesh, &v) else {
+        let Some((front, back, win)) = count(&mesh, &v) else {
             return Err(TestCaseError::reject("degenerate view"));
         };
         for i in 0..front.len() {
             prop_assert_eq!(front[i], back[i], "pixel {}: {} front, {} back hits", i, front[i], back[i]);
         }
-        prop_assert!(front.iter().any(|&f| f > 0), "the mesh is in view");
+        // A star-shaped mesh's silhouette contains the hull of its inner vertices, at least
+        // the pole's neighbourhood; where some pixel centre lies well inside the convex hull
+        // of the projected vertices, and the mesh is star-shaped about the origin, pixels are
+        // hit. A projection smaller than a pixel can fall between pixel centres (the saved
+        // regression: an octahedron 0.9 px across): then no pixel need be hit.
+        let h = hull(&win);
+        let deep = (0..v.height).any(|y| {
+            (0..v.width).any(|x| inside_by(&h, (f64::from(x) + 0.5, f64::from(y) + 0.5)) > 2.0)
+        });
+        if deep {
+            prop_assert!(front.iter().any(|&f| f > 0), "the mesh is in view");
+        }
     }
 }
 

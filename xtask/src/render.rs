@@ -62,7 +62,20 @@ pub fn scene_error(e: illume::scene::SceneError) -> anyhow::Error {
     }));
     std::panic::set_hook(hook);
     match report {
-        Ok(Ok(report)) => anyhow::anyhow!("{}\n{}", e.message, report.trim_end()),
+        // miette's report opens with `  × MESSAGE`: the message is printed once, as the
+        // plain first line, followed by the report's source excerpt.
+        Ok(Ok(report)) => {
+            let excerpt: Vec<&str> = report
+                .trim_end()
+                .lines()
+                .skip_while(|l| !l.trim_start().starts_with('\u{256d}'))
+                .collect();
+            if excerpt.is_empty() {
+                anyhow::anyhow!("{}", e.message)
+            } else {
+                anyhow::anyhow!("{}\n{}", e.message, excerpt.join("\n"))
+            }
+        }
         _ => anyhow::anyhow!("{}", e.message),
     }
 }
