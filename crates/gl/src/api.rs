@@ -280,6 +280,23 @@ pub trait Gl {
     /// provided methods; not a GL call.
     fn record_error(&mut self, error: u32);
 
+    /// illume's extension, not a GL call: draws `mesh` as
+    /// `glDrawElements(GL_TRIANGLES)` over client arrays of its positions, its normals
+    /// (when `normals`) and, when `color` is given, a colour array of that one colour;
+    /// the client arrays are disabled afterwards, as freeglut leaves them.
+    ///
+    /// The provided method makes exactly those GL calls (so Mesa and the recorder see
+    /// plain GL); illume's [`crate::Context`] draws the borrowed mesh directly, without
+    /// copying it into arrays, and gives the same pixels.
+    fn illume_draw_mesh(
+        &mut self,
+        mesh: &illume_mesh::Mesh,
+        normals: bool,
+        color: Option<[f32; 4]>,
+    ) {
+        draw_mesh_arrays(self, mesh, normals, color);
+    }
+
     // ---- GLU --------------------------------------------------------------------------
 
     /// `gluLookAt(eye, center, up)`, as SGI GLU 9.0 computes it: the rotation in `float`
@@ -359,22 +376,41 @@ pub trait Gl {
 }
 
 /// Draws `mesh` as freeglut 3 draws its solids: vertex and normal arrays enabled,
-/// `glDrawElements(GL_TRIANGLES, ...)`, both arrays disabled afterwards.
+/// `glDrawElements(GL_TRIANGLES, ...)`, both arrays disabled afterwards
+/// ([`Gl::illume_draw_mesh`] with normals and no colour).
 pub fn draw_mesh<G: Gl + ?Sized>(gl: &mut G, mesh: &illume_mesh::Mesh) {
-    if mesh.triangles.is_empty() {
+    gl.illume_draw_mesh(mesh, true, None);
+}
+
+/// [`Gl::illume_draw_mesh`] as plain GL calls on client arrays.
+pub(crate) fn draw_mesh_arrays<G: Gl + ?Sized>(
+    gl: &mut G,
+    mesh: &illume_mesh::Mesh,
+    normals: bool,
+    color: Option<[f32; 4]>,
+) {
+    let Ok(count) = i32::try_from(mesh.triangles.len() * 3) else {
+        return;
+    };
+    if count == 0 {
         return;
     }
     let positions: Vec<f32> = mesh.positions.iter().flat_map(|p| p.to_array()).collect();
-    let normals: Vec<f32> = mesh.normals.iter().flat_map(|n| n.to_array()).collect();
     let indices: Vec<u32> = mesh.triangles.iter().flatten().copied().collect();
-    let Ok(count) = i32::try_from(indices.len()) else {
-        return;
-    };
     gl.enable_client_state(VERTEX_ARRAY);
-    gl.enable_client_state(NORMAL_ARRAY);
     gl.vertex_pointer(3, FLOAT, 0, &positions);
-    gl.normal_pointer(FLOAT, 0, &normals);
+    if normals {
+        let n: Vec<f32> = mesh.normals.iter().flat_map(|n| n.to_array()).collect();
+        gl.enable_client_state(NORMAL_ARRAY);
+        gl.normal_pointer(FLOAT, 0, &n);
+    }
+    if let Some(c) = color {
+        let colors: Vec<f32> = (0..mesh.positions.len()).flat_map(|_| c).collect();
+        gl.enable_client_state(COLOR_ARRAY);
+        gl.color_pointer(4, FLOAT, 0, &colors);
+    }
     gl.draw_elements(TRIANGLES, count, UNSIGNED_INT, &indices);
     gl.disable_client_state(VERTEX_ARRAY);
     gl.disable_client_state(NORMAL_ARRAY);
+    gl.disable_client_state(COLOR_ARRAY);
 }

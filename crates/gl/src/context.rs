@@ -2107,6 +2107,10 @@ impl Gl for Context {
     fn record_error(&mut self, error: u32) {
         self.error(error);
     }
+
+    fn illume_draw_mesh(&mut self, mesh: &Mesh, normals: bool, color: Option<[f32; 4]>) {
+        self.draw_borrowed_mesh(mesh, normals, color);
+    }
 }
 
 impl Context {
@@ -2122,3 +2126,6 @@ impl Context {
         }
     }
 }
+
+#[path = "context_mesh.rs"]
+mod mesh;

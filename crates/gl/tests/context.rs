@@ -508,3 +508,50 @@ fn points_and_lines_follow_the_rasterizers_rules() {
         "only the point off the line"
     );
 }
+
+/// `illume_draw_mesh` (the borrowed mesh straight to the shade path) gives the pixels of
+/// the client-array calls it stands for, lit with colour material and unlit.
+#[test]
+fn the_mesh_extension_draws_what_its_client_arrays_draw() {
+    let mesh = illume_mesh::torus(0.3, 0.7, 10, 14);
+    for (lit, color) in [
+        (true, None),
+        (true, Some([0.9, 0.2, 0.1, 1.0])),
+        (false, Some([0.2, 0.5, 0.9, 1.0])),
+    ] {
+        let setup = |gl: &mut Context| {
+            gl.matrix_mode(PROJECTION);
+            gl.ortho(-1.0, 1.0, -1.0, 1.0, -5.0, 5.0);
+            gl.matrix_mode(MODELVIEW);
+            gl.rotatef(40.0, 1.0, 0.5, 0.0);
+            gl.enable(DEPTH_TEST);
+            gl.enable(LIGHT0);
+            if lit {
+                gl.enable(LIGHTING);
+                gl.enable(COLOR_MATERIAL);
+            }
+            gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT);
+        };
+        let mut a = Context::new(40, 40);
+        setup(&mut a);
+        a.illume_draw_mesh(&mesh, true, color);
+        let mut b = Context::new(40, 40);
+        setup(&mut b);
+        let p: Vec<f32> = mesh.positions.iter().flat_map(|v| v.to_array()).collect();
+        let n: Vec<f32> = mesh.normals.iter().flat_map(|v| v.to_array()).collect();
+        let idx: Vec<u32> = mesh.triangles.iter().flatten().copied().collect();
+        b.enable_client_state(VERTEX_ARRAY);
+        b.enable_client_state(NORMAL_ARRAY);
+        b.vertex_pointer(3, FLOAT, 0, &p);
+        b.normal_pointer(FLOAT, 0, &n);
+        if let Some(c) = color {
+            let cs: Vec<f32> = (0..mesh.positions.len()).flat_map(|_| c).collect();
+            b.enable_client_state(COLOR_ARRAY);
+            b.color_pointer(4, FLOAT, 0, &cs);
+        }
+        b.draw_elements(TRIANGLES, idx.len() as i32, UNSIGNED_INT, &idx);
+        let pa = pixels(&mut a);
+        assert!(pa.iter().any(|p| p[..3] != [0, 0, 0]), "drawn");
+        assert_eq!(pa, pixels(&mut b), "lit {lit}, colour {color:?}");
+    }
+}

@@ -5,7 +5,6 @@
 use illume_gl::*;
 use illume_material::{ColorMaterial, Material};
 use illume_math::{DMat4, DVec4, Mat4, Vec4};
-use illume_mesh::Mesh;
 use illume_raster::CullFace;
 use illume_scene::{Frame as LightFrame, Object, Projection, Scene, SceneLight, Shadow, Transform};
 use illume_shade::{NormalSource, ShadeModel};
@@ -214,45 +213,21 @@ fn color_material_mode(mode: ColorMaterial) -> u32 {
     }
 }
 
-/// The object's triangles as client arrays (`glDrawElements(GL_TRIANGLES)`), normals
-/// when `normals` is set (face normals from the unshared copy of the mesh), and the
-/// colour `color` as a colour array when given (Mesa 22 lights a draw under
-/// `GL_COLOR_MATERIAL` with the material set before it, not with a `glColor` made
+/// The object's triangles ([`Gl::illume_draw_mesh`]: client arrays for Mesa and the
+/// recorder), normals when `normals` is set (face normals from the unshared copy of the
+/// mesh), and the colour `color` as a colour array when given (Mesa 22 lights a draw
+/// under `GL_COLOR_MATERIAL` with the material set before it, not with a `glColor` made
 /// outside `glBegin`/`glEnd`; a per-vertex colour it honours).
 fn draw_mesh<G: Gl + ?Sized>(gl: &mut G, object: &Object, normals: bool, color: Option<Vec4>) {
-    let face;
-    let mesh: &Mesh = if normals && object.normals == NormalSource::Face {
-        face = object.mesh.with_face_normals();
-        &face
+    if normals && object.normals == NormalSource::Face {
+        gl.illume_draw_mesh(
+            &object.mesh.with_face_normals(),
+            true,
+            color.map(|c| c.to_array()),
+        );
     } else {
-        &object.mesh
-    };
-    let Ok(count) = i32::try_from(mesh.triangles.len() * 3) else {
-        return;
-    };
-    if count == 0 {
-        return;
+        gl.illume_draw_mesh(&object.mesh, normals, color.map(|c| c.to_array()));
     }
-    let positions: Vec<f32> = mesh.positions.iter().flat_map(|p| p.to_array()).collect();
-    let indices: Vec<u32> = mesh.triangles.iter().flatten().copied().collect();
-    gl.enable_client_state(VERTEX_ARRAY);
-    gl.vertex_pointer(3, FLOAT, 0, &positions);
-    if normals {
-        let n: Vec<f32> = mesh.normals.iter().flat_map(|n| n.to_array()).collect();
-        gl.enable_client_state(NORMAL_ARRAY);
-        gl.normal_pointer(FLOAT, 0, &n);
-    }
-    if let Some(c) = color {
-        let colors: Vec<f32> = (0..mesh.positions.len())
-            .flat_map(|_| c.to_array())
-            .collect();
-        gl.enable_client_state(COLOR_ARRAY);
-        gl.color_pointer(4, FLOAT, 0, &colors);
-    }
-    gl.draw_elements(TRIANGLES, count, UNSIGNED_INT, &indices);
-    gl.disable_client_state(VERTEX_ARRAY);
-    gl.disable_client_state(NORMAL_ARRAY);
-    gl.disable_client_state(COLOR_ARRAY);
 }
 
 /// Draws object `index` with its own transform, state and material.

@@ -1,0 +1,81 @@
+//! `Gl::illume_draw_mesh` on [`Context`]: a borrowed mesh drawn straight through
+//! illume-shade's tiled path, with no copy into client arrays.
+
+use illume_material::Material;
+use illume_mesh::Mesh;
+use illume_shade::{Coloring, NormalSource, ShadeModel, Surface};
+
+use super::{Context, Shading, clamp4, install};
+use crate::consts::INVALID_OPERATION;
+
+impl Context {
+    /// [`crate::Gl::illume_draw_mesh`]: the same pixels as the client-array calls it
+    /// stands for (the colour under `GL_COLOR_MATERIAL` as the material's tracked colour,
+    /// or unlit as the colour of every vertex), drawn from the borrowed mesh. What the
+    /// shade path does not cover (no normals while lit, `GL_RESCALE_NORMAL`, two-sided
+    /// lighting with `GL_CW` fronts) goes through the client arrays.
+    pub(super) fn draw_borrowed_mesh(
+        &mut self,
+        mesh: &Mesh,
+        normals: bool,
+        color: Option<[f32; 4]>,
+    ) {
+        if self.begin.is_some() {
+            self.error(INVALID_OPERATION);
+            return;
+        }
+        let lit = self.caps.lighting;
+        let two_side = lit && self.model.two_side;
+        let covered = (normals || !lit)
+            && mesh.normals.len() == mesh.positions.len()
+            && (!self.caps.rescale_normal || self.caps.normalize)
+            && (!two_side || self.front_ccw);
+        if !covered {
+            crate::api::draw_mesh_arrays(self, mesh, normals, color);
+            return;
+        }
+        if mesh.triangles.is_empty() {
+            return;
+        }
+        let Some(cull) = self.cull() else {
+            return;
+        };
+        let color = color.map(illume_math::Vec4::from_array);
+        let materials: [Material; 2] = match color {
+            Some(c) => self.tracked(self.material, c),
+            None => self.material,
+        };
+        let state = illume_raster::DrawState {
+            cull,
+            ..self.draw_state()
+        };
+        let projection = self.viewport_matrix() * self.projection_top();
+        let modelview = self.modelview_top();
+        let shading = match self.shading {
+            Shading::Phong if lit => ShadeModel::Phong,
+            Shading::Phong | Shading::Smooth => ShadeModel::Smooth,
+            Shading::Flat => ShadeModel::Flat,
+        };
+        let mut lighting = self.lighting();
+        lighting.front = materials[0];
+        lighting.back = materials[1];
+        let coloring = if lit {
+            Coloring::Lit(&lighting)
+        } else {
+            Coloring::Unlit(clamp4(color.unwrap_or(self.color)))
+        };
+        let surface = Surface {
+            mesh,
+            normals: NormalSource::Mesh,
+            normalize: self.caps.normalize,
+            shading,
+            modelview,
+            projection,
+        };
+        let kernel = self.kernel;
+        let fb = &mut self.fb;
+        install(self.pool.as_ref(), || {
+            illume_shade::draw_with(fb, &state, &surface, &coloring, kernel);
+        });
+    }
+}
