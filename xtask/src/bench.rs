@@ -66,6 +66,44 @@ impl<'a> IllumeTimer<'a> {
     }
 }
 
+/// Frames of one scene drawn as a program calls GL: `illume::render::draw_scene` on one
+/// `illume::gl::Context` kept from frame to frame (its buffers and thread pool made
+/// once), the frame read back with `Context::read_top_down` into one reused buffer.
+struct GlTimer<'a> {
+    scene: &'a Scene,
+    gl: illume::gl::Context,
+    out: Vec<[u8; 4]>,
+}
+
+impl<'a> GlTimer<'a> {
+    /// A context for `scene`, after one untimed warm-up frame.
+    fn new(scene: &'a Scene) -> Self {
+        let (w, h) = (scene.output.width, scene.output.height);
+        let mut timer = GlTimer {
+            scene,
+            gl: illume::gl::Context::new(w, h),
+            out: vec![[0; 4]; w as usize * h as usize],
+        };
+        timer.frame();
+        timer
+    }
+
+    /// The ms one frame takes, read-back included.
+    fn frame(&mut self) -> f64 {
+        let start = Instant::now();
+        illume::render::draw_scene(&mut self.gl, std::hint::black_box(self.scene));
+        self.gl.read_top_down(&mut self.out);
+        std::hint::black_box(&self.out);
+        start.elapsed().as_secs_f64() * 1e3
+    }
+}
+
+/// The median ms/frame of `frames` frames through the GL context ([`GlTimer`]).
+fn time_gl(scene: &Scene, frames: u32) -> f64 {
+    let mut timer = GlTimer::new(scene);
+    median((0..frames.max(1)).map(|_| timer.frame()).collect())
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -179,10 +217,17 @@ pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
          the median ratio of {frames} illume/llvmpipe frame pairs timed back to back (the same machine load, caches shared).\n",
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
-    println!(
-        "| scene | size | triangles | illume ms/frame | illume general | llvmpipe ms/frame | speed-up | speed-up, alternating frames |"
-    );
-    println!("|---|---|---:|---:|---:|---:|---:|---:|");
+    if opts.mesa {
+        println!(
+            "| scene | size | triangles | illume ms/frame | illume through Gl | illume general | llvmpipe ms/frame | speed-up | speed-up through Gl | speed-up, alternating frames |"
+        );
+        println!("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+    } else {
+        println!(
+            "| scene | size | triangles | illume ms/frame | illume through Gl | illume general |"
+        );
+        println!("|---|---|---:|---:|---:|---:|");
+    }
     for path in &paths {
         let scene = crate::render::load_scene(path, None, None)?;
         let name = path
@@ -211,13 +256,17 @@ pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
             },
             frames,
         );
-        println!(
-            "| {name} | {}x{} | {} | {fast:.1} | {general:.1} | {mesa:.1} | {:.1}x | {alternating:.1}x |",
-            scene.output.width,
-            scene.output.height,
-            triangles(&scene),
-            mesa / fast,
-        );
+        let through_gl = time_gl(&scene, frames);
+        let (w, h, t) = (scene.output.width, scene.output.height, triangles(&scene));
+        if opts.mesa {
+            println!(
+                "| {name} | {w}x{h} | {t} | {fast:.1} | {through_gl:.1} | {general:.1} | {mesa:.1} | {:.1}x | {:.1}x | {alternating:.1}x |",
+                mesa / fast,
+                mesa / through_gl,
+            );
+        } else {
+            println!("| {name} | {w}x{h} | {t} | {fast:.1} | {through_gl:.1} | {general:.1} |");
+        }
     }
     if scaling {
         scaling_tables(&dir, frames)?;
