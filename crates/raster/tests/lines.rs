@@ -315,6 +315,10 @@ proptest! {
             y += (slope * dx as f32).trunc() as i64;
             pts.push((x as f32 + 0.5 + off[i + 1].0 as f32 / 32.0, y as f32 + 0.5 + off[i + 1].1 as f32 / 32.0));
         }
+        // A strip leaving the window is cut by clipping: its columns there are empty.
+        if pts.iter().any(|&(_, y)| !(1.0..63.0).contains(&y)) {
+            return Err(TestCaseError::reject("leaves the window"));
+        }
         let fb = strip(64, 64, &pts);
         let mut per_column = [0u32; 64];
         for yy in 0..64 {
@@ -343,6 +347,9 @@ proptest! {
             y -= dy;
             x += (slope * dy as f32).trunc() as i64;
             pts.push((x as f32 + 0.5 + off[i + 1].0 as f32 / 32.0, y as f32 + 0.5 + off[i + 1].1 as f32 / 32.0));
+        }
+        if pts.iter().any(|&(x, _)| !(1.0..63.0).contains(&x)) {
+            return Err(TestCaseError::reject("leaves the window"));
         }
         let fb = strip(64, 64, &pts);
         for yy in 0..64u32 {
