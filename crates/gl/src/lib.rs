@@ -46,11 +46,13 @@ mod consts;
 mod context;
 pub mod glu;
 pub mod matrix;
+mod recorder;
 
 pub use api::{Gl, draw_mesh};
 pub use consts::*;
 pub use context::Context;
 pub use illume_shade::Kernel;
+pub use recorder::Recorder;
 
 /// The README's example, compiled and run as a doctest.
 #[cfg(doctest)]
