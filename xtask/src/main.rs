@@ -2,6 +2,7 @@
 
 mod bench;
 mod bless;
+mod code;
 mod conform;
 mod diff;
 mod gallery;
@@ -101,6 +102,18 @@ enum Task {
     Bless {
         /// Only scenes whose name contains this.
         filter: Option<String>,
+    },
+    /// Print the scene's GL program as C (`cargo xtask code SCENE > scene.c`; build with
+    /// `gcc scene.c -lglut -lGLU -lGL -lm`, run `./a.out out.ppm`).
+    Code {
+        /// The scene file.
+        scene: PathBuf,
+        /// Override `[output] width` (the window's).
+        #[arg(long)]
+        width: Option<u32>,
+        /// Override `[output] height`.
+        #[arg(long)]
+        height: Option<u32>,
     },
     /// Install what the test suite needs (Mesa) and run it: fmt, clippy, cargo test.
     Test {
@@ -235,6 +248,11 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         ),
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
         Task::Test { quick } => test::run(quick),
+        Task::Code {
+            scene,
+            width,
+            height,
+        } => code::run(&scene, width, height),
         Task::Mesa {
             scene,
             output,

@@ -300,7 +300,6 @@ fn draw_object(
     illume_shade::draw_with(fb, &state, &surface, &Coloring::Lit(&lighting), kernel);
 }
 
-
 /// Scene-format step 4: every caster through `gluLookAt * S * transform`, unlit, no depth
 /// test or writes, blended when alpha < 1, only on the receiver's pixels and at most once
 /// per pixel; then the "darkened" marks are cleared for the next shadow.
