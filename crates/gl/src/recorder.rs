@@ -19,10 +19,17 @@
 //!    draw that reach past an enabled array's end are dropped, as [`Gl::draw_elements`]
 //!    documents.
 //! 4. **Queries are real C.** `get_error`, `glGet*`, `glIsEnabled` and `glReadPixels` are
-//!    made by the C program, which prints what they answer on stderr. The recorder itself
-//!    cannot know GL's answers: [`Gl::get_error`] answers the errors of point 3 (else
-//!    `NO_ERROR`), [`Gl::is_enabled`] `false`, and the `glGet*` calls and
-//!    [`Gl::read_pixels`] leave their output slices as they are.
+//!    made by the C program, which prints what they answer on stderr. The recorder does
+//!    not run GL, with one exception: it keeps the modelview and projection stacks (with
+//!    illume-gl's formulas, GLU's included), because programs read the matrices back and
+//!    load them again (`illume_render::draw_scene` keeps the camera's view that way).
+//!    `get_floatv(MODELVIEW_MATRIX | PROJECTION_MATRIX)` answers that matrix, and the C
+//!    program keeps GL's own answer in a variable (`modelview_1`) which a later
+//!    `glLoadMatrixf`/`glMultMatrixf` of the same values names instead of literals, so
+//!    the C program uses exactly what real GL computed. Otherwise [`Gl::get_error`]
+//!    answers the errors of point 3 (else `NO_ERROR`), [`Gl::is_enabled`] `false`, and
+//!    the other `glGet*` calls and [`Gl::read_pixels`] leave their output slices as they
+//!    are.
 //!
 //! What has no GL 1.x equivalent: [`ILLUME_PHONG`] is written as `glShadeModel(GL_SMOOTH)`
 //! with a comment (real GL lights per vertex, so the C program's picture is Gouraud's),
@@ -31,8 +38,14 @@
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
+use illume_math::{Mat4, Vec3};
+
 use crate::api::Gl;
 use crate::consts::*;
+use crate::{glu, matrix};
+
+/// GL's (and Mesa's) matrix stack depth.
+const MAX_STACK_DEPTH: usize = 32;
 
 /// A [`Gl`] that appends each call to C source text; [`Recorder::finish`] wraps it in a
 /// complete GLUT program.
@@ -85,6 +98,12 @@ pub struct Recorder {
     /// Which C helpers the body uses (only those are written: `-Wall` warns about unused ones).
     uses_floats: bool,
     uses_ints: bool,
+    /// The modelview and projection stacks (never empty), and which one is current
+    /// (`None`: another mode, not tracked).
+    stacks: [Vec<Mat4>; 2],
+    mode: Option<usize>,
+    /// Matrices read back with `glGetFloatv`: their values and the C variable holding them.
+    read_back: Vec<([u32; 16], String)>,
 }
 
 const VERTEX: usize = 0;
@@ -488,6 +507,34 @@ impl Recorder {
             checks: 0,
             uses_floats: false,
             uses_ints: false,
+            stacks: [vec![Mat4::IDENTITY], vec![Mat4::IDENTITY]],
+            mode: Some(0),
+            read_back: Vec::new(),
+        }
+    }
+
+    /// The current matrix, when tracked and outside begin/end (where GL refuses matrix calls).
+    fn top(&mut self) -> Option<&mut Mat4> {
+        if self.in_begin {
+            return None;
+        }
+        let stack = &mut self.stacks[self.mode?];
+        stack.last_mut()
+    }
+
+    /// `C = C * m` on the tracked matrix.
+    fn mult(&mut self, m: Mat4) {
+        if let Some(t) = self.top() {
+            *t *= m;
+        }
+    }
+
+    /// `m` as C: the variable that holds these values read back from GL, or literals.
+    fn matrix_f(&self, m: &[f32]) -> String {
+        let bits: Vec<u32> = m.iter().map(|v| v.to_bits()).collect();
+        match self.read_back.iter().rev().find(|(b, _)| b[..] == bits[..]) {
+            Some((_, name)) => name.clone(),
+            None => Self::floats(m),
         }
     }
 
@@ -1214,6 +1261,29 @@ impl Gl for Recorder {
         if count.is_some_and(|n| params.len() < n) {
             return self.refuse("glGetFloatv", "too small an array", INVALID_VALUE);
         }
+        let which = match pname {
+            MODELVIEW_MATRIX => Some((0, "modelview")),
+            PROJECTION_MATRIX => Some((1, "projection")),
+            _ => None,
+        };
+        if let (Some((stack, prefix)), false) = (which, self.in_begin) {
+            // The tracked matrix for the Rust side; GL's own answer in a C variable.
+            let m = self.stacks[stack]
+                .last()
+                .expect("never empty")
+                .to_cols_array();
+            params[..16].copy_from_slice(&m);
+            let name = format!("{prefix}_{}", self.read_back.len() + 1);
+            let pname = enum_name(pname, Kind::Any);
+            self.uses_floats = true;
+            self.line(&format!("GLfloat {name}[16];"));
+            self.line(&format!("glGetFloatv({pname}, {name});"));
+            self.line(&format!(
+                "show_floats(\"glGetFloatv({pname})\", {name}, 16);"
+            ));
+            self.read_back.push((m.map(f32::to_bits), name));
+            return;
+        }
         let n = count.unwrap_or(params.len()).min(16);
         let args = format!("{}, v", enum_name(pname, Kind::Any));
         self.query("GLfloat", "glGetFloatv", &args, n);
@@ -1263,47 +1333,84 @@ impl Gl for Recorder {
 
     fn matrix_mode(&mut self, mode: u32) {
         self.line(&format!("glMatrixMode({});", enum_name(mode, Kind::Any)));
+        if !self.in_begin {
+            match mode {
+                MODELVIEW => self.mode = Some(0),
+                PROJECTION => self.mode = Some(1),
+                TEXTURE => self.mode = None,
+                _ => {}
+            }
+        }
     }
     fn load_identity(&mut self) {
         self.line("glLoadIdentity();");
+        if let Some(t) = self.top() {
+            *t = Mat4::IDENTITY;
+        }
     }
     fn load_matrixf(&mut self, m: &[f32]) {
-        if m.len() < 16 {
+        let Ok(a) = <&[f32; 16]>::try_from(m.get(..16).unwrap_or_default()) else {
             return self.refuse("glLoadMatrixf", "fewer than 16 values", INVALID_VALUE);
+        };
+        self.line(&format!("glLoadMatrixf({});", self.matrix_f(a)));
+        if let Some(t) = self.top() {
+            *t = Mat4::from_cols_array(a);
         }
-        self.line(&format!("glLoadMatrixf({});", Self::floats(&m[..16])));
     }
     fn load_matrixd(&mut self, m: &[f64]) {
         if m.len() < 16 {
             return self.refuse("glLoadMatrixd", "fewer than 16 values", INVALID_VALUE);
         }
         self.line(&format!("glLoadMatrixd({});", Self::doubles(&m[..16])));
+        let a: [f32; 16] = std::array::from_fn(|i| m[i] as f32);
+        if let Some(t) = self.top() {
+            *t = Mat4::from_cols_array(&a);
+        }
     }
     fn mult_matrixf(&mut self, m: &[f32]) {
-        if m.len() < 16 {
+        let Ok(a) = <&[f32; 16]>::try_from(m.get(..16).unwrap_or_default()) else {
             return self.refuse("glMultMatrixf", "fewer than 16 values", INVALID_VALUE);
-        }
-        self.line(&format!("glMultMatrixf({});", Self::floats(&m[..16])));
+        };
+        self.line(&format!("glMultMatrixf({});", self.matrix_f(a)));
+        self.mult(Mat4::from_cols_array(a));
     }
     fn mult_matrixd(&mut self, m: &[f64]) {
         if m.len() < 16 {
             return self.refuse("glMultMatrixd", "fewer than 16 values", INVALID_VALUE);
         }
         self.line(&format!("glMultMatrixd({});", Self::doubles(&m[..16])));
+        let a: [f32; 16] = std::array::from_fn(|i| m[i] as f32);
+        self.mult(Mat4::from_cols_array(&a));
     }
     fn push_matrix(&mut self) {
         self.line("glPushMatrix();");
+        if let (false, Some(mode)) = (self.in_begin, self.mode) {
+            let s = &mut self.stacks[mode];
+            if s.len() < MAX_STACK_DEPTH {
+                s.push(*s.last().expect("never empty"));
+            }
+        }
     }
     fn pop_matrix(&mut self) {
         self.line("glPopMatrix();");
+        if let (false, Some(mode)) = (self.in_begin, self.mode) {
+            let s = &mut self.stacks[mode];
+            if s.len() > 1 {
+                s.pop();
+            }
+        }
     }
     fn translatef(&mut self, x: f32, y: f32, z: f32) {
         let f = Self::float_literal;
         self.line(&format!("glTranslatef({}, {}, {});", f(x), f(y), f(z)));
+        self.mult(Mat4::from_translation(Vec3::new(x, y, z)));
     }
     fn translated(&mut self, x: f64, y: f64, z: f64) {
         let d = Self::double_literal;
         self.line(&format!("glTranslated({}, {}, {});", d(x), d(y), d(z)));
+        self.mult(Mat4::from_translation(Vec3::new(
+            x as f32, y as f32, z as f32,
+        )));
     }
     fn rotatef(&mut self, angle: f32, x: f32, y: f32, z: f32) {
         let f = Self::float_literal;
@@ -1314,6 +1421,7 @@ impl Gl for Recorder {
             f(y),
             f(z)
         ));
+        self.mult(matrix::rotate(angle, Vec3::new(x, y, z)));
     }
     fn rotated(&mut self, angle: f64, x: f64, y: f64, z: f64) {
         let d = Self::double_literal;
@@ -1324,42 +1432,37 @@ impl Gl for Recorder {
             d(y),
             d(z)
         ));
+        let v = Vec3::new(x as f32, y as f32, z as f32);
+        self.mult(matrix::rotate(angle as f32, v));
     }
     fn scalef(&mut self, x: f32, y: f32, z: f32) {
         let f = Self::float_literal;
         self.line(&format!("glScalef({}, {}, {});", f(x), f(y), f(z)));
+        self.mult(Mat4::from_scale(Vec3::new(x, y, z)));
     }
     fn scaled(&mut self, x: f64, y: f64, z: f64) {
         let d = Self::double_literal;
         self.line(&format!("glScaled({}, {}, {});", d(x), d(y), d(z)));
+        self.mult(Mat4::from_scale(Vec3::new(x as f32, y as f32, z as f32)));
     }
     fn frustum(&mut self, left: f64, right: f64, bottom: f64, top: f64, near: f64, far: f64) {
+        let [l, r, b, t, n, f] = [left, right, bottom, top, near, far].map(|v| v as f32);
+        if !(n <= 0.0 || f <= 0.0 || n == f || l == r || b == t) {
+            self.mult(matrix::frustum(l, r, b, t, n, f));
+        }
         let d = Self::double_literal;
-        let s = format!(
-            "glFrustum({}, {}, {}, {}, {}, {});",
-            d(left),
-            d(right),
-            d(bottom),
-            d(top),
-            d(near),
-            d(far)
-        );
-        self.line(&s);
+        let v = [left, right, bottom, top, near, far].map(d);
+        self.line(&format!("glFrustum({});", v.join(", ")));
     }
     fn ortho(&mut self, left: f64, right: f64, bottom: f64, top: f64, near: f64, far: f64) {
+        let [l, r, b, t, n, f] = [left, right, bottom, top, near, far].map(|v| v as f32);
+        if !(n == f || l == r || b == t) {
+            self.mult(matrix::ortho(l, r, b, t, n, f));
+        }
         let d = Self::double_literal;
-        let s = format!(
-            "glOrtho({}, {}, {}, {}, {}, {});",
-            d(left),
-            d(right),
-            d(bottom),
-            d(top),
-            d(near),
-            d(far)
-        );
-        self.line(&s);
+        let v = [left, right, bottom, top, near, far].map(d);
+        self.line(&format!("glOrtho({});", v.join(", ")));
     }
-
     fn begin(&mut self, mode: u32) {
         self.line(&format!("glBegin({});", enum_name(mode, Kind::Primitive)));
         if mode <= POLYGON {
@@ -1539,37 +1642,37 @@ impl Gl for Recorder {
         up_y: f64,
         up_z: f64,
     ) {
-        let args: Vec<String> = [
+        let v = [
             eye_x, eye_y, eye_z, center_x, center_y, center_z, up_x, up_y, up_z,
         ]
-        .iter()
-        .map(|&v| Self::double_literal(v))
-        .collect();
-        self.line(&format!("gluLookAt({});", args.join(", ")));
+        .map(Self::double_literal);
+        self.line(&format!("gluLookAt({});", v.join(", ")));
+        // GLU's own steps, with illume-gl's copy of its formula (which the real GLU matches).
+        let m = glu::look_at_rotation(
+            [eye_x, eye_y, eye_z],
+            [center_x, center_y, center_z],
+            [up_x, up_y, up_z],
+        );
+        self.mult(Mat4::from_cols_array(&m));
+        let eye = Vec3::new(-eye_x as f32, -eye_y as f32, -eye_z as f32);
+        self.mult(Mat4::from_translation(eye));
     }
     fn glu_perspective(&mut self, fovy: f64, aspect: f64, near: f64, far: f64) {
-        let d = Self::double_literal;
-        let s = format!(
-            "gluPerspective({}, {}, {}, {});",
-            d(fovy),
-            d(aspect),
-            d(near),
-            d(far)
-        );
-        self.line(&s);
+        let v = [fovy, aspect, near, far].map(Self::double_literal);
+        self.line(&format!("gluPerspective({});", v.join(", ")));
+        if let Some(m) = glu::perspective_matrix(fovy, aspect, near, far) {
+            let a: [f32; 16] = std::array::from_fn(|i| m[i] as f32);
+            self.mult(Mat4::from_cols_array(&a));
+        }
     }
     fn glu_ortho_2d(&mut self, left: f64, right: f64, bottom: f64, top: f64) {
-        let d = Self::double_literal;
-        let s = format!(
-            "gluOrtho2D({}, {}, {}, {});",
-            d(left),
-            d(right),
-            d(bottom),
-            d(top)
-        );
-        self.line(&s);
+        let v = [left, right, bottom, top].map(Self::double_literal);
+        self.line(&format!("gluOrtho2D({});", v.join(", ")));
+        let [l, r, b, t] = [left, right, bottom, top].map(|v| v as f32);
+        if !(l == r || b == t) {
+            self.mult(matrix::ortho(l, r, b, t, -1.0, 1.0));
+        }
     }
-
     fn glut_solid_teapot(&mut self, size: f64) {
         self.line(&format!("glutSolidTeapot({});", Self::double_literal(size)));
     }

@@ -435,3 +435,211 @@ fn recorded_programs_draw_on_real_gl_as_on_mesa_gl() {
     assert!(log.contains("glIsEnabled(GL_LIGHTING) = 0"), "{log}");
     assert!(log.contains("glGetBooleanv(GL_DEPTH_TEST) = 1"), "{log}");
 }
+
+/// Every catalogue scene (`examples/**/*.toml`) as `cargo xtask code` writes it, on a
+/// GLX window: within the conformance tolerance of MesaGl's and Context's pictures of
+/// the same `draw_scene` program. Phong objects are drawn Gouraud in all three (the C
+/// program has no per-pixel lighting; the recorder writes `GL_SMOOTH` for
+/// `ILLUME_PHONG`, checked below).
+#[test]
+fn catalogue_scenes_as_c_draw_as_on_mesa_gl() {
+    let dir = scratch("catalogue");
+    let entries = illume::scene::catalogue(&crate::workspace_root().join("examples"))
+        .expect("examples/ is readable");
+    assert!(entries.len() >= 60, "{} scenes", entries.len());
+    let mut cases = Vec::new();
+    let mut phong = 0;
+    for entry in &entries {
+        let mut scene = illume::scene::load(&entry.path).expect("a catalogue scene loads");
+        let source = super::program(&scene);
+        if scene.objects.iter().any(|o| o.shading == ShadeModel::Phong) {
+            phong += 1;
+            for o in &mut scene.objects {
+                if o.shading == ShadeModel::Phong {
+                    o.shading = ShadeModel::Smooth;
+                }
+            }
+            let smooth = super::program(&scene);
+            assert!(source.contains("ILLUME_PHONG"), "{}", entry.name);
+            let strip = |s: &str| s.replace(PHONG_COMMENT, "");
+            assert_eq!(
+                strip(&source),
+                strip(&smooth),
+                "{}: ILLUME_PHONG is GL_SMOOTH in C",
+                entry.name
+            );
+        }
+        let (w, h) = (scene.output.width, scene.output.height);
+        cases.push(case!(dir, entry.name.clone(), (w, h), |gl| {
+            illume::render::draw_scene(gl, &scene)
+        }));
+    }
+    assert!(phong > 0);
+    let outcomes = run_cases(&dir, cases);
+    assert_passes(&outcomes);
+    let identical = outcomes.iter().filter(|(o, _)| o.identical_to_mesa).count();
+    eprintln!(
+        "{} scenes ({phong} with phong objects, drawn Gouraud): {identical} identical to MesaGl's",
+        outcomes.len()
+    );
+}
+
+/// The comment the recorder puts after `glShadeModel(GL_SMOOTH)` for `ILLUME_PHONG`.
+const PHONG_COMMENT: &str =
+    " /* illume: ILLUME_PHONG (per-pixel lighting) has no GL 1.x equivalent: Gouraud instead */";
+
+/// Floats printed by the recorder read back in C (gcc, `strtof`'s rules at compile time)
+/// to the same bits: edge cases and 20,000 random bit patterns, as `GLfloat` and `GLdouble`.
+#[test]
+fn every_float_literal_reads_back_to_its_bits_in_c() {
+    let mut floats: Vec<f32> = vec![
+        0.0,
+        -0.0,
+        0.1,
+        1.0 / 3.0,
+        f32::MIN_POSITIVE,
+        f32::from_bits(1),
+        f32::from_bits(0x007F_FFFF),
+        f32::MAX,
+        f32::MIN,
+        f32::EPSILON,
+        16_777_217.0,
+        1e-7,
+        1e20,
+        -123_456.79,
+    ];
+    let mut doubles: Vec<f64> = vec![
+        0.0,
+        -0.0,
+        0.1,
+        1.0 / 3.0,
+        f64::MIN_POSITIVE,
+        f64::from_bits(1),
+        f64::MAX,
+        f64::MIN,
+        f64::EPSILON,
+        1e300,
+        -2.5e-310,
+    ];
+    // A fixed xorshift stream of bit patterns (finite ones; NaN and infinities below).
+    let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x
+    };
+    while floats.len() < 10_000 {
+        let f = f32::from_bits(next() as u32);
+        if f.is_finite() {
+            floats.push(f);
+        }
+    }
+    while doubles.len() < 10_000 {
+        let d = f64::from_bits(next());
+        if d.is_finite() {
+            doubles.push(d);
+        }
+    }
+    let mut c = String::from(
+        "#include <math.h>\n#include <stdio.h>\n#include <stdint.h>\n#include <string.h>\n",
+    );
+    c.push_str("static const float fs[] = {\n");
+    for &f in &floats {
+        c.push_str(&format!("    {},\n", Recorder::float_literal(f)));
+    }
+    c.push_str("};\nstatic const uint32_t fbits[] = {\n");
+    for &f in &floats {
+        c.push_str(&format!("    0x{:08X}u,\n", f.to_bits()));
+    }
+    c.push_str("};\nstatic const double ds[] = {\n");
+    for &d in &doubles {
+        c.push_str(&format!("    {},\n", Recorder::double_literal(d)));
+    }
+    c.push_str("};\nstatic const uint64_t dbits[] = {\n");
+    for &d in &doubles {
+        c.push_str(&format!("    0x{:016X}ull,\n", d.to_bits()));
+    }
+    c.push_str(&format!(
+        r#"}};
+int main(void)
+{{
+    int bad = 0;
+    for (int i = 0; i < {nf}; i++) {{
+        uint32_t b;
+        memcpy(&b, &fs[i], 4);
+        if (b != fbits[i]) {{ printf("float %d: %08X != %08X\n", i, b, fbits[i]); bad++; }}
+    }}
+    for (int i = 0; i < {nd}; i++) {{
+        uint64_t b;
+        memcpy(&b, &ds[i], 8);
+        if (b != dbits[i]) {{ printf("double %d: %016llX\n", i, (unsigned long long)b); bad++; }}
+    }}
+    float specials[] = {{ {nan}, {mnan}, {inf}, {minf} }};
+    if (!isnan(specials[0]) || signbit(specials[0]) || !isnan(specials[1]) || !signbit(specials[1])
+        || specials[2] != INFINITY || specials[3] != -INFINITY) {{ printf("specials\n"); bad++; }}
+    double dspecials[] = {{ {dnan}, {dinf} }};
+    if (!isnan(dspecials[0]) || dspecials[1] != INFINITY) {{ printf("double specials\n"); bad++; }}
+    printf("%d bad\n", bad);
+    return bad != 0;
+}}
+"#,
+        nf = floats.len(),
+        nd = doubles.len(),
+        nan = Recorder::float_literal(f32::NAN),
+        mnan = Recorder::float_literal(-f32::NAN),
+        inf = Recorder::float_literal(f32::INFINITY),
+        minf = Recorder::float_literal(f32::NEG_INFINITY),
+        dnan = Recorder::double_literal(f64::NAN),
+        dinf = Recorder::double_literal(f64::INFINITY),
+    ));
+    let dir = scratch("floats");
+    let exe = build(&dir, "floats", &c);
+    let out = Command::new(&exe).output().expect("runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    assert_eq!(stdout.trim(), "0 bad");
+}
+
+/// Every call of the recorder, with every enum name it can print, compiles warning-free
+/// (the names exist in GL/gl.h) and runs.
+#[test]
+fn every_name_the_recorder_prints_compiles() {
+    let mut gl = Recorder::new(16, 16);
+    // Enable/disable every value of the table that GL/gl.h names: the C compiler checks
+    // that each name exists; GL itself answers the non-capabilities with errors.
+    for v in (0u32..0x9000).chain([ILLUME_PHONG]) {
+        gl.is_enabled(v);
+    }
+    gl.shade_model(ILLUME_PHONG);
+    gl.light_modeli(ILLUME_SPECULAR_MODEL, ILLUME_REFLECTION as i32);
+    gl.light_modeli(ILLUME_SPECULAR_MODEL, ILLUME_HALF_VECTOR as i32);
+    gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT | STENCIL_BUFFER_BIT | ACCUM_BUFFER_BIT);
+    for f in [ZERO, ONE, SRC_ALPHA_SATURATE, DST_COLOR] {
+        gl.blend_func(f, f);
+    }
+    gl.stencil_op(ZERO, INCR_WRAP, DECR_WRAP);
+    for mode in POINTS..=POLYGON {
+        gl.begin(mode);
+        gl.end();
+    }
+    gl.light_modeliv(LIGHT_MODEL_COLOR_CONTROL, &[SINGLE_COLOR as i32]);
+    gl.lightiv(LIGHT0, DIFFUSE, &[i32::MIN, 0, i32::MAX, 7]);
+    gl.materialiv(FRONT, AMBIENT, &[1, 2, 3, 4]);
+    gl.stencil_func(NOTEQUAL, -5, u32::MAX);
+    gl.load_matrixd(&[1.0; 16]);
+    gl.load_identity();
+    gl.clear_depth(f64::NAN);
+    let source = gl.finish();
+    assert!(source.contains("GL_SRC_ALPHA_SATURATE") && source.contains("GL_DECR_WRAP"));
+    let dir = scratch("names");
+    let exe = build(&dir, "names", &source);
+    let logs = run_in_xvfb(&[(exe, dir.join("names.ppm"))]);
+    assert!(
+        logs[0].contains("glIsEnabled(GL_LIGHTING) = 0"),
+        "{}",
+        logs[0]
+    );
+    let (w, h, _) = read_ppm(&dir.join("names.ppm"));
+    assert_eq!((w, h), (16, 16));
+}
