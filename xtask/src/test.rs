@@ -1,8 +1,11 @@
 //! `cargo xtask test`: installs what the suite needs on a fresh machine, then runs it.
 //!
 //! 1. Mesa for the live conformance tests (illume-mesa: OSMesa, Debian's `libosmesa6`, or
-//!    Mesa's EGL where OSMesa is gone), and Debian's `chromium` for the gallery page test:
-//!    installed with apt-get when missing (`libosmesa6` when neither Mesa library is there).
+//!    Mesa's EGL where OSMesa is gone), Debian's `chromium` for the gallery page test, and
+//!    for the recorder's C programs (`cargo xtask code`; `xtask/src/code/tests.rs`)
+//!    freeglut's and GLU's headers (`libglut-dev`, `libglu1-mesa-dev`) and `xvfb` with
+//!    `xauth` for a real GLX window: installed with apt-get when missing (`libosmesa6`
+//!    when neither Mesa library is there).
 //! 2. `cargo fmt --check`, `cargo clippy --workspace --all-targets -D warnings`,
 //!    `cargo doc --workspace --no-deps` with warnings denied, `cargo test --workspace`.
 
@@ -34,7 +37,16 @@ fn chromium_present() -> bool {
     std::path::Path::new("/usr/bin/chromium").exists()
 }
 
-/// Makes sure the Debian packages the tests need (libosmesa6, chromium) are installed.
+/// The packages the recorder's C tests need, each with a file that shows it is installed.
+const C_PROGRAM_PACKAGES: [(&str, &str); 4] = [
+    ("libglut-dev", "/usr/include/GL/glut.h"),
+    ("libglu1-mesa-dev", "/usr/include/GL/glu.h"),
+    ("xvfb", "/usr/bin/xvfb-run"),
+    ("xauth", "/usr/bin/xauth"),
+];
+
+/// Makes sure the Debian packages the tests need (libosmesa6, chromium, and those of
+/// [`C_PROGRAM_PACKAGES`]) are installed.
 pub fn ensure_packages() -> anyhow::Result<()> {
     let mut missing = Vec::new();
     if !mesa_present() {
@@ -42,6 +54,11 @@ pub fn ensure_packages() -> anyhow::Result<()> {
     }
     if !chromium_present() {
         missing.push("chromium");
+    }
+    for (package, file) in C_PROGRAM_PACKAGES {
+        if !std::path::Path::new(file).exists() {
+            missing.push(package);
+        }
     }
     if missing.is_empty() {
         return Ok(());
@@ -63,6 +80,12 @@ pub fn ensure_packages() -> anyhow::Result<()> {
         chromium_present(),
         "chromium installed but /usr/bin/chromium not found"
     );
+    for (package, file) in C_PROGRAM_PACKAGES {
+        anyhow::ensure!(
+            std::path::Path::new(file).exists(),
+            "{package} installed but {file} not found"
+        );
+    }
     Ok(())
 }
 

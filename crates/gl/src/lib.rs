@@ -7,6 +7,7 @@
 //!   real GL, or becomes C source.
 //! - The constants are GL's names without `GL_` ([`LIGHT0`], [`POSITION`],
 //!   [`COLOR_BUFFER_BIT`]), with GL's values.
+//! - [`Recorder`] is the recorder: a [`Gl`] whose calls become a C program on real GL.
 //! - [`glu`] holds GLU's matrix formulas and [`matrix`] Mesa's, each with the precision
 //!   of the real call.
 //!
