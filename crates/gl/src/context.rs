@@ -100,7 +100,9 @@ enum Value {
     Int(Vec<i64>),
     /// Floats (matrices, normals, depths).
     Float(Vec<f64>),
-    /// Colours: to integers as `round((2^32 - 1) c - 1) / 2)`, GL's rule.
+    /// Colours: to integers as Mesa converts them, `trunc((2^31 - 1) c)` (GL 4's
+    /// `c (2^31 - 1)` truncated; GL 2.1's `((2^32 - 1) c - 1) / 2` differs at 0, where it
+    /// is -1/2, and by rounding).
     Color(Vec<f64>),
     /// Booleans.
     Bool(Vec<bool>),
@@ -205,11 +207,13 @@ impl Context {
         let stencil = Stencil {
             func: ALWAYS,
             reference: 0,
-            value_mask: 0xFFFF_FFFF,
+            // GL: "all 1's" of the stencil buffer's 8 bits (Mesa answers 255); a mask the
+            // program sets is kept whole.
+            value_mask: 0xFF,
             fail: KEEP,
             depth_fail: KEEP,
             depth_pass: KEEP,
-            write_mask: 0xFFFF_FFFF,
+            write_mask: 0xFF,
         };
         Context {
             fb: Framebuffer::new(w, h),
@@ -575,16 +579,27 @@ impl Context {
         let mut m = self.material;
         for &f in faces {
             let c = || Vec4::new(p[0], p[1], p[2], p[3]);
+            // Under GL_COLOR_MATERIAL the tracked colours follow the current colour
+            // continuously: glMaterial leaves them alone (as Mesa does).
+            let tracked = |which: u32| {
+                self.caps.color_material
+                    && (self.color_material_face == FRONT_AND_BACK
+                        || self.color_material_face == [FRONT, BACK][f])
+                    && (self.color_material_mode == which
+                        || (self.color_material_mode == AMBIENT_AND_DIFFUSE
+                            && matches!(which, AMBIENT | DIFFUSE)))
+            };
+            if !tracked(AMBIENT) && matches!(pname, AMBIENT | AMBIENT_AND_DIFFUSE) {
+                m[f].ambient = c();
+            }
+            if !tracked(DIFFUSE) && matches!(pname, DIFFUSE | AMBIENT_AND_DIFFUSE) {
+                m[f].diffuse = c();
+            }
             match pname {
-                AMBIENT => m[f].ambient = c(),
-                DIFFUSE => m[f].diffuse = c(),
-                SPECULAR => m[f].specular = c(),
-                EMISSION => m[f].emission = c(),
-                AMBIENT_AND_DIFFUSE => {
-                    m[f].ambient = c();
-                    m[f].diffuse = c();
-                }
-                _ => m[f].shininess = p[0],
+                SPECULAR if !tracked(SPECULAR) => m[f].specular = c(),
+                EMISSION if !tracked(EMISSION) => m[f].emission = c(),
+                SHININESS => m[f].shininess = p[0],
+                _ => {}
             }
         }
         self.set_material(m);
@@ -629,6 +644,11 @@ impl Context {
             None => vp,
         };
         let full = scissor.intersect(&self.fb.rect()) == self.fb.rect();
+        if !full {
+            // The raster fuses a clear into a draw only when the draw covers the whole
+            // framebuffer; a draw cut by the viewport or the scissor must see it done.
+            self.resolve_clear();
+        }
         DrawState {
             cull: CullFace::None,
             depth_test: self.caps.depth_test,
@@ -692,13 +712,47 @@ impl Context {
         lighting
     }
 
-    /// Draws `verts` assembled as `mode` over `indices` (into `verts`).
-    fn draw(&mut self, mode: u32, verts: &[Vtx], indices: &[u32], materials: &[[Material; 2]]) {
+    /// Whether a vertex of `tris` lies outside GL's view volume (`|x|, |y|, |z| <= w`
+    /// in clip space, before the viewport), so that Mesa's draw module sends the whole
+    /// draw through its clipping pipeline.
+    fn clips(&self, verts: &[Vtx], tris: &[[u32; 3]]) -> bool {
+        let mvp = self.projection_top() * self.modelview_top();
+        tris.iter().flatten().any(|&i| {
+            let Some(v) = verts.get(i as usize) else {
+                return true;
+            };
+            let c = mvp * v.position;
+            !(c.x.abs() <= c.w && c.y.abs() <= c.w && c.z.abs() <= c.w)
+        })
+    }
+
+    /// Draws `verts` assembled as `mode` over `indices` (into `verts`); `indexed` for
+    /// `glDrawElements`, which Mesa decomposes otherwise (see [`QuadSplit`]).
+    fn draw(
+        &mut self,
+        mode: u32,
+        verts: &[Vtx],
+        indices: &[u32],
+        materials: &[[Material; 2]],
+        indexed: bool,
+    ) {
         if matches!(mode, POINTS | LINES | LINE_STRIP | LINE_LOOP) {
             self.draw_points_lines(mode, verts, indices, materials);
             return;
         }
-        let tris = triangles(mode, indices);
+        let split = if indexed {
+            QuadSplit::Indexed
+        } else {
+            QuadSplit::Pipeline
+        };
+        let mut tris = triangles(mode, indices, split);
+        if matches!(mode, QUADS | QUAD_STRIP)
+            && !indexed
+            && self.shading != Shading::Flat
+            && !self.clips(verts, &tris)
+        {
+            tris = triangles(mode, indices, QuadSplit::Setup);
+        }
         if tris.is_empty() {
             // Nothing to draw leaves the framebuffer as it is (a pending clear stays pending).
             return;
@@ -1128,13 +1182,31 @@ fn blend_factor(f: u32) -> Option<BlendFactor> {
     })
 }
 
+/// How quads and quad strips become triangles: Mesa's three paths differ (in the
+/// diagonal, or in the order of the two triangles, which shows where they overlap).
+/// Measured on llvmpipe with quads of four colours (the two diagonals differ in 732 of
+/// 1024 pixels) and twisted quad strips (the two orders differ in 21 of 1024).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum QuadSplit {
+    /// `glDrawElements`: Mesa translates the indices (u_indices, provoking vertex last):
+    /// quads `(0, 1, 3), (1, 2, 3)`, quad strips `(i, i+1, i+3), (i+2, i, i+3)`.
+    Indexed,
+    /// Mesa's draw pipeline, taken by flat shading and by every draw with a vertex
+    /// outside the view volume: quads `(0, 1, 3), (1, 2, 3)`, quad strips
+    /// `(i+2, i, i+3), (i, i+1, i+3)`.
+    Pipeline,
+    /// llvmpipe's own setup, for smooth immediate-mode and `glDrawArrays` draws needing
+    /// no clipping: quads `(0, 1, 2), (0, 2, 3)`, quad strips `(i, i+1, i+3), (i+2, i, i+3)`.
+    Setup,
+}
+
 /// The triangles of a primitive over `idx`, each with its provoking vertex last, as
 /// Mesa's draw module decomposes them (for last-vertex provoking):
-/// strips alternate `(i, i+1, i+2)` and `(i+1, i, i+2)`; fans `(0, i+1, i+2)`; quads
-/// `(0, 1, 3), (1, 2, 3)`; quad strips `(i+2, i, i+3), (i, i+1, i+3)`; polygons
-/// `(i+1, i+2, 0)` (GL's provoking vertex of a polygon is its first). Incomplete
-/// primitives at the end are ignored; points and lines give none.
-fn triangles(mode: u32, idx: &[u32]) -> Vec<[u32; 3]> {
+/// strips alternate `(i, i+1, i+2)` and `(i+1, i, i+2)`; fans `(0, i+1, i+2)`; quads and
+/// quad strips as `split` says;
+/// polygons `(i+1, i+2, 0)` (GL's provoking vertex of a polygon is its first).
+/// Incomplete primitives at the end are ignored; points and lines give none.
+fn triangles(mode: u32, idx: &[u32], split: QuadSplit) -> Vec<[u32; 3]> {
     let n = idx.len();
     let t = |a: usize, b: usize, c: usize| [idx[a], idx[b], idx[c]];
     let mut out = Vec::new();
@@ -1151,15 +1223,25 @@ fn triangles(mode: u32, idx: &[u32]) -> Vec<[u32; 3]> {
         QUADS => {
             for q in 0..n / 4 {
                 let b = 4 * q;
-                out.push(t(b, b + 1, b + 3));
-                out.push(t(b + 1, b + 2, b + 3));
+                if split != QuadSplit::Setup {
+                    out.push(t(b, b + 1, b + 3));
+                    out.push(t(b + 1, b + 2, b + 3));
+                } else {
+                    out.push(t(b, b + 1, b + 2));
+                    out.push(t(b, b + 2, b + 3));
+                }
             }
         }
         QUAD_STRIP => {
             let mut i = 0;
             while i + 3 < n {
-                out.push(t(i + 2, i, i + 3));
-                out.push(t(i, i + 1, i + 3));
+                if split != QuadSplit::Pipeline {
+                    out.push(t(i, i + 1, i + 3));
+                    out.push(t(i + 2, i, i + 3));
+                } else {
+                    out.push(t(i + 2, i, i + 3));
+                    out.push(t(i, i + 1, i + 3));
+                }
                 i += 2;
             }
         }
@@ -1808,7 +1890,7 @@ impl Gl for Context {
                 .zip(v)
                 .for_each(|(p, v)| *p = v.round() as i32),
             Some(Value::Color(v)) => params.iter_mut().zip(v).for_each(|(p, v)| {
-                *p = ((4_294_967_295.0 * v - 1.0) / 2.0).round() as i32;
+                *p = (2_147_483_647.0 * v).trunc() as i32;
             }),
             Some(Value::Bool(v)) => params
                 .iter_mut()
@@ -2010,7 +2092,7 @@ impl Gl for Context {
         let verts = std::mem::take(&mut self.batch);
         let materials = std::mem::take(&mut self.materials);
         let indices: Vec<u32> = (0..verts.len() as u32).collect();
-        self.draw(mode, &verts, &indices, &materials);
+        self.draw(mode, &verts, &indices, &materials, false);
         self.batch = verts;
         self.materials = materials;
     }
@@ -2075,7 +2157,7 @@ impl Gl for Context {
         }
         let indices: Vec<u32> = (first as u32..first as u32 + count as u32).collect();
         let (verts, indices, materials) = self.gather(&indices);
-        self.draw(mode, &verts, &indices, &materials);
+        self.draw(mode, &verts, &indices, &materials, false);
     }
 
     fn draw_elements(&mut self, mode: u32, count: i32, type_: u32, indices: &[u32]) {
@@ -2095,7 +2177,7 @@ impl Gl for Context {
             return;
         }
         let (verts, indices, materials) = self.gather(&indices[..count as usize]);
-        self.draw(mode, &verts, &indices, &materials);
+        self.draw(mode, &verts, &indices, &materials, true);
     }
 
     fn record_error(&mut self, error: u32) {

@@ -225,9 +225,26 @@ fn polygon_primitives_decompose_with_gls_provoking_vertex() {
         assert_eq!(gl.get_error(), NO_ERROR);
         pixels(&mut gl)
     };
-    // Quads split into (0, 1, 3) and (1, 2, 3): the same as those two triangles.
+    // A smooth quad inside the view volume splits into (0, 1, 2) and (0, 2, 3), as
+    // llvmpipe's setup does (Mesa draws exactly these pixels); flat ones, and every quad
+    // of a draw that clips, into (0, 1, 3) and (1, 2, 3), as Mesa's draw pipeline does.
     let quad = draw(QUADS, &[0, 1, 2, 3], false);
-    assert_eq!(quad, draw(TRIANGLES, &[0, 1, 3, 1, 2, 3], false));
+    assert_eq!(quad, draw(TRIANGLES, &[0, 1, 2, 0, 2, 3], false));
+    assert_ne!(quad, draw(TRIANGLES, &[0, 1, 3, 1, 2, 3], false));
+    let clipped = |mode: u32, order: &[usize]| {
+        let mut gl = Context::new(8, 8);
+        gl.scalef(1.5, 1.5, 1.0); // the corners leave the view volume
+        square(&mut gl, mode, order);
+        pixels(&mut gl)
+    };
+    assert_eq!(
+        clipped(QUADS, &[0, 1, 2, 3]),
+        clipped(TRIANGLES, &[0, 1, 3, 1, 2, 3])
+    );
+    assert_ne!(
+        clipped(QUADS, &[0, 1, 2, 3]),
+        clipped(TRIANGLES, &[0, 1, 2, 0, 2, 3])
+    );
     // Quad strips split into (i+2, i, i+3) and (i, i+1, i+3).
     assert_eq!(
         draw(QUAD_STRIP, &[0, 1, 3, 2], false),
