@@ -609,7 +609,6 @@ impl MesaContext {
     }
 }
 
-
 /// Releases the current context of `backend` on this thread.
 fn release(backend: Option<Backend>) {
     match backend {

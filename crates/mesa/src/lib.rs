@@ -32,10 +32,10 @@ pub mod phong;
 pub mod programs;
 
 pub use context::{Backend, ColorFormat, GluPath, MesaContext};
-/// GLU's `gluLookAt` rotation (the fallback when the real GLU does not reach a context).
-pub use illume_gl::glu::look_at_rotation as glu_look_at_rotation;
 pub use ffi::{GLboolean, GLenum, GLint, GLsizei, GLuint, GlFns, consts};
 pub use gl::MesaGl;
+/// GLU's `gluLookAt` rotation (the fallback when the real GLU does not reach a context).
+pub use illume_gl::glu::look_at_rotation as glu_look_at_rotation;
 
 /// Why a Mesa context could not be made or used.
 #[derive(Clone, Debug, PartialEq, Eq)]

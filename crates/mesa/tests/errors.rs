@@ -60,3 +60,28 @@ fn the_table_marks_few_deviations_and_covers_every_error_code() {
         );
     }
 }
+
+/// The same table on illume's own context: every answer is the specification's (where
+/// Mesa deviates, `expected` is still GL's, and illume follows GL).
+#[test]
+fn every_error_case_gives_gls_error_on_illumes_context() {
+    let mut gl = Context::new(16, 16);
+    let answers = run_error_cases(&mut gl);
+    let cases = error_cases();
+    assert_eq!(answers.len(), cases.len());
+    let wrong: Vec<String> = cases
+        .iter()
+        .zip(&answers)
+        .filter(|(case, answer)| answer.first != case.expected || answer.second != NO_ERROR)
+        .map(|(case, answer)| {
+            format!(
+                "{}: expected 0x{:04X}, got 0x{:04X} then 0x{:04X}",
+                case.name, case.expected, answer.first, answer.second
+            )
+        })
+        .collect();
+    assert!(wrong.is_empty(), "illume's Context:\n{}", wrong.join("\n"));
+    let mut depth = [0];
+    gl.get_integerv(MODELVIEW_STACK_DEPTH, &mut depth);
+    assert_eq!((depth[0], gl.get_error()), (1, NO_ERROR));
+}
