@@ -19,7 +19,7 @@ const DONE_BIT: u32 = 0x80;
 /// (built in f64, then `glMultMatrixd`), then every other object in file order.
 ///
 /// Meshes go through client arrays (`glDrawElements(GL_TRIANGLES)`); face normals
-/// through the mesh's unshared copy ([`Mesh::with_face_normals`]). Phong objects use
+/// through the mesh's unshared copy ([`illume_mesh::Mesh::with_face_normals`]). Phong objects use
 /// illume's `ILLUME_PHONG` shade model. The calls leave `gl` in a documented state: depth
 /// test and lighting on, every light enabled by the scene, the modelview current.
 ///
