@@ -10,7 +10,7 @@ use illume_raster::{
     BlendFactor, BlendFunc, CullFace, DepthFunc, DrawState, Framebuffer, Rect, StencilFunc,
     StencilOp, StencilState, Vertex,
 };
-use illume_shade::{Coloring, Kernel, NormalSource, ShadeModel, Surface};
+use illume_shade::{Kernel, ShadeModel};
 
 use crate::consts::*;
 use crate::{Gl, matrix};
@@ -764,15 +764,8 @@ impl Context {
             cull,
             ..self.draw_state()
         };
-        let projection = self.viewport_matrix() * self.projection_top();
-        let modelview = self.modelview_top();
         let lit = self.caps.lighting;
         let two_side = lit && self.model.two_side;
-        let shading = match self.shading {
-            Shading::Phong if lit => ShadeModel::Phong,
-            Shading::Phong | Shading::Smooth => ShadeModel::Smooth,
-            Shading::Flat => ShadeModel::Flat,
-        };
         let one_material =
             materials.len() <= 1 || verts.iter().all(|v| v.material == verts[0].material);
         let one_color = verts.iter().all(|v| v.color == verts[0].color);
@@ -782,41 +775,26 @@ impl Context {
             && (lit || one_color)
             && (!self.caps.rescale_normal || self.caps.normalize)
             && (!two_side || self.front_ccw);
-        let mut lighting = self.lighting();
-        let kernel = self.kernel;
-        let fb = &mut self.fb;
-        let pool = self.pool.as_ref();
         if fast {
             let mesh = Mesh {
                 positions: verts.iter().map(|v| v.position.truncate()).collect(),
                 normals: verts.iter().map(|v| v.normal).collect(),
                 triangles: tris,
             };
-            if let Some(m) = verts
+            let material = verts
                 .first()
                 .and_then(|v| materials.get(v.material as usize))
-            {
-                lighting.front = m[0];
-                lighting.back = m[1];
-            }
-            let surface = Surface {
-                mesh: &mesh,
-                normals: NormalSource::Mesh,
-                normalize: self.caps.normalize,
-                shading,
-                modelview,
-                projection,
-            };
-            let coloring = if lit {
-                Coloring::Lit(&lighting)
-            } else {
-                Coloring::Unlit(clamp4(verts[0].color))
-            };
-            install(pool, || {
-                illume_shade::draw_with(fb, &state, &surface, &coloring, kernel);
-            });
+                .copied()
+                .unwrap_or(self.material);
+            self.shade_mesh(&mesh, state, material, verts[0].color);
             return;
         }
+        let projection = self.viewport_matrix() * self.projection_top();
+        let modelview = self.modelview_top();
+        let shading = self.shade_model_of_draw();
+        let mut lighting = self.lighting();
+        let fb = &mut self.fb;
+        let pool = self.pool.as_ref();
         let stage = VertexStage {
             modelview,
             mvp: projection * modelview,

@@ -49,28 +49,47 @@ impl Context {
             cull,
             ..self.draw_state()
         };
-        let projection = self.viewport_matrix() * self.projection_top();
-        let modelview = self.modelview_top();
-        let shading = match self.shading {
-            Shading::Phong if lit => ShadeModel::Phong,
+        self.shade_mesh(mesh, state, materials, color.unwrap_or(self.color));
+    }
+}
+
+impl Context {
+    /// The shade model of a triangle draw: `ILLUME_PHONG` lights per pixel only when
+    /// lighting is on (unlit, it is smooth shading).
+    pub(super) fn shade_model_of_draw(&self) -> ShadeModel {
+        match self.shading {
+            Shading::Phong if self.caps.lighting => ShadeModel::Phong,
             Shading::Phong | Shading::Smooth => ShadeModel::Smooth,
             Shading::Flat => ShadeModel::Flat,
-        };
-        let mut lighting = self.lighting();
-        lighting.front = materials[0];
-        lighting.back = materials[1];
-        let coloring = if lit {
-            Coloring::Lit(&lighting)
-        } else {
-            Coloring::Unlit(clamp4(color.unwrap_or(self.color)))
-        };
+        }
+    }
+
+    /// Draws `mesh` (w = 1 positions, per-vertex normals) through illume-shade's tiled
+    /// path under the current matrices, lights and `state`: lit with the front and back
+    /// `material` when lighting is on, else in the clamped colour `unlit` everywhere.
+    pub(super) fn shade_mesh(
+        &mut self,
+        mesh: &Mesh,
+        state: illume_raster::DrawState,
+        material: [Material; 2],
+        unlit: illume_math::Vec4,
+    ) {
+        let projection = self.viewport_matrix() * self.projection_top();
         let surface = Surface {
             mesh,
             normals: NormalSource::Mesh,
             normalize: self.caps.normalize,
-            shading,
-            modelview,
+            shading: self.shade_model_of_draw(),
+            modelview: self.modelview_top(),
             projection,
+        };
+        let mut lighting = self.lighting();
+        lighting.front = material[0];
+        lighting.back = material[1];
+        let coloring = if self.caps.lighting {
+            Coloring::Lit(&lighting)
+        } else {
+            Coloring::Unlit(clamp4(unlit))
         };
         let kernel = self.kernel;
         let fb = &mut self.fb;
