@@ -43,6 +43,7 @@
 //! ```
 
 mod api;
+pub mod arrays;
 mod consts;
 mod context;
 pub mod glu;

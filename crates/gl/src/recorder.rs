@@ -356,39 +356,6 @@ fn uint(v: u32) -> String {
     format!("0x{v:X}u")
 }
 
-/// Values `glLight*v(pname)` reads (0: not a light pname).
-fn light_count(pname: u32) -> usize {
-    match pname {
-        AMBIENT | DIFFUSE | SPECULAR | POSITION => 4,
-        SPOT_DIRECTION => 3,
-        SPOT_EXPONENT
-        | SPOT_CUTOFF
-        | CONSTANT_ATTENUATION
-        | LINEAR_ATTENUATION
-        | QUADRATIC_ATTENUATION => 1,
-        _ => 0,
-    }
-}
-
-/// Values `glMaterial*v(pname)` reads (0: not a material pname).
-fn material_count(pname: u32) -> usize {
-    match pname {
-        AMBIENT | DIFFUSE | SPECULAR | EMISSION | AMBIENT_AND_DIFFUSE => 4,
-        0x1603 /* COLOR_INDEXES */ => 3,
-        SHININESS => 1,
-        _ => 0,
-    }
-}
-
-/// Values `glLightModel*v(pname)` reads (0: not a light-model pname).
-fn light_model_count(pname: u32) -> usize {
-    match pname {
-        LIGHT_MODEL_AMBIENT => 4,
-        LIGHT_MODEL_LOCAL_VIEWER | LIGHT_MODEL_TWO_SIDE | LIGHT_MODEL_COLOR_CONTROL => 1,
-        _ => 0,
-    }
-}
-
 /// Values a `glGet*v(pname)` writes, for the pnames illume knows (`None`: another).
 fn get_count(pname: u32) -> Option<usize> {
     Some(match pname {
@@ -400,94 +367,6 @@ fn get_count(pname: u32) -> Option<usize> {
         p if NAMES.iter().any(|(v, _)| *v == p) && p > 1 => 1,
         _ => return None,
     })
-}
-
-/// Elements readable from `len` values of `size` components every `step` values.
-fn elements(len: usize, size: usize, step: usize) -> usize {
-    if len < size {
-        0
-    } else {
-        (len - size) / step.max(1) + 1
-    }
-}
-
-/// The primitives of `mode` over `indices` whose elements are all below `n`, as
-/// `(mode, indices)` draws, in GL's vertex order (as the Mesa backend draws them).
-fn filter_primitives(mode: u32, indices: &[u32], n: usize) -> Vec<(u32, Vec<u32>)> {
-    let ok = |i: &u32| (*i as usize) < n;
-    if indices.iter().all(ok) {
-        return vec![(mode, indices.to_vec())];
-    }
-    let groups = |k: usize| -> Vec<u32> {
-        indices
-            .chunks_exact(k)
-            .filter(|c| c.iter().all(ok))
-            .flatten()
-            .copied()
-            .collect()
-    };
-    let mut out = Vec::new();
-    match mode {
-        POINTS => return vec![(POINTS, groups(1))],
-        LINES => return vec![(LINES, groups(2))],
-        TRIANGLES => return vec![(TRIANGLES, groups(3))],
-        QUADS => return vec![(QUADS, groups(4))],
-        LINE_STRIP | LINE_LOOP => {
-            let mut segments: Vec<[u32; 2]> = indices.windows(2).map(|w| [w[0], w[1]]).collect();
-            if mode == LINE_LOOP && indices.len() >= 2 {
-                segments.push([indices[indices.len() - 1], indices[0]]);
-            }
-            for s in segments.iter().filter(|s| s.iter().all(ok)) {
-                out.extend_from_slice(s);
-            }
-            return vec![(LINES, out)];
-        }
-        TRIANGLE_STRIP => {
-            for (i, w) in indices.windows(3).enumerate() {
-                if w.iter().all(ok) {
-                    // GL's order for odd triangles: i + 1, i, i + 2.
-                    if i % 2 == 0 {
-                        out.extend_from_slice(&[w[0], w[1], w[2]]);
-                    } else {
-                        out.extend_from_slice(&[w[1], w[0], w[2]]);
-                    }
-                }
-            }
-            return vec![(TRIANGLES, out)];
-        }
-        TRIANGLE_FAN => {
-            if let Some(&first) = indices.first().filter(|i| ok(i)) {
-                for w in indices[1..].windows(2) {
-                    if w.iter().all(ok) {
-                        out.extend_from_slice(&[first, w[0], w[1]]);
-                    }
-                }
-            }
-            return vec![(TRIANGLES, out)];
-        }
-        QUAD_STRIP => {
-            // Quad j is 2j, 2j+1, 2j+3, 2j+2: runs of whole quads stay a strip.
-            let quads = indices.len().saturating_sub(2) / 2;
-            let good = |j: usize| indices[2 * j..2 * j + 4].iter().all(ok);
-            let mut draws = Vec::new();
-            let mut j = 0;
-            while j < quads {
-                if !good(j) {
-                    j += 1;
-                    continue;
-                }
-                let start = j;
-                while j < quads && good(j) {
-                    j += 1;
-                }
-                draws.push((QUAD_STRIP, indices[2 * start..2 * j + 2].to_vec()));
-            }
-            return draws;
-        }
-        // POLYGON is one primitive: dropped whole.
-        _ => {}
-    }
-    Vec::new()
 }
 
 impl Recorder {
@@ -719,7 +598,7 @@ impl Recorder {
         } else {
             stride as usize / 4
         };
-        self.client[which].1 = elements(pointer.len(), size as usize, step);
+        self.client[which].1 = crate::arrays::element_count(pointer.len(), size as usize, step);
         let items = pointer.iter().map(|&x| Self::float_literal(x)).collect();
         let bits = pointer.iter().map(|x| x.to_bits()).collect();
         let name = self.static_array("GLfloat", bits, items);
@@ -947,7 +826,7 @@ impl Gl for Recorder {
         self.line(&s);
     }
     fn lightfv(&mut self, light: u32, pname: u32, params: &[f32]) {
-        let n = light_count(pname);
+        let n = crate::arrays::light_param_count(pname);
         if params.len() < n {
             return self.refuse("glLightfv", "too few values", INVALID_VALUE);
         }
@@ -969,7 +848,7 @@ impl Gl for Recorder {
         self.line(&s);
     }
     fn lightiv(&mut self, light: u32, pname: u32, params: &[i32]) {
-        let n = light_count(pname);
+        let n = crate::arrays::light_param_count(pname);
         if params.len() < n {
             return self.refuse("glLightiv", "too few values", INVALID_VALUE);
         }
@@ -997,7 +876,7 @@ impl Gl for Recorder {
         if pname == ILLUME_SPECULAR_MODEL {
             return self.specular_model(params.first().map_or(-1, |&v| v as i64));
         }
-        let n = light_model_count(pname);
+        let n = crate::arrays::light_model_param_count(pname);
         if params.len() < n {
             return self.refuse("glLightModelfv", "too few values", INVALID_VALUE);
         }
@@ -1024,7 +903,7 @@ impl Gl for Recorder {
         if pname == ILLUME_SPECULAR_MODEL {
             return self.specular_model(params.first().map_or(-1, |&v| i64::from(v as u32)));
         }
-        let n = light_model_count(pname);
+        let n = crate::arrays::light_model_param_count(pname);
         if params.len() < n {
             return self.refuse("glLightModeliv", "too few values", INVALID_VALUE);
         }
@@ -1046,7 +925,7 @@ impl Gl for Recorder {
         self.line(&s);
     }
     fn materialfv(&mut self, face: u32, pname: u32, params: &[f32]) {
-        let n = material_count(pname);
+        let n = crate::arrays::material_param_count(pname);
         if params.len() < n {
             return self.refuse("glMaterialfv", "too few values", INVALID_VALUE);
         }
@@ -1068,7 +947,7 @@ impl Gl for Recorder {
         self.line(&s);
     }
     fn materialiv(&mut self, face: u32, pname: u32, params: &[i32]) {
-        let n = material_count(pname);
+        let n = crate::arrays::material_param_count(pname);
         if params.len() < n {
             return self.refuse("glMaterialiv", "too few values", INVALID_VALUE);
         }
@@ -1307,7 +1186,7 @@ impl Gl for Recorder {
         self.query("GLboolean", "glGetBooleanv", &args, n);
     }
     fn get_lightfv(&mut self, light: u32, pname: u32, params: &mut [f32]) {
-        let n = light_count(pname);
+        let n = crate::arrays::light_param_count(pname);
         if params.len() < n {
             return self.refuse("glGetLightfv", "too small an array", INVALID_VALUE);
         }
@@ -1319,7 +1198,7 @@ impl Gl for Recorder {
         self.query("GLfloat", "glGetLightfv", &args, n.max(1));
     }
     fn get_materialfv(&mut self, face: u32, pname: u32, params: &mut [f32]) {
-        let n = material_count(pname);
+        let n = crate::arrays::material_param_count(pname);
         if params.len() < n {
             return self.refuse("glGetMaterialfv", "too small an array", INVALID_VALUE);
         }
@@ -1594,7 +1473,7 @@ impl Gl for Recorder {
             return self.line(&s);
         }
         let indices: Vec<u32> = (first as u32..end as u32).collect();
-        for (mode, indices) in filter_primitives(mode, &indices, self.readable()) {
+        for (mode, indices) in crate::arrays::primitives_within(mode, &indices, self.readable()) {
             self.draw_indices(mode, &indices);
         }
     }
@@ -1619,7 +1498,7 @@ impl Gl for Recorder {
         let Some(indices) = indices.get(..count as usize) else {
             return self.refuse("glDrawElements", "fewer indices than count", INVALID_VALUE);
         };
-        for (mode, indices) in filter_primitives(mode, indices, self.readable()) {
+        for (mode, indices) in crate::arrays::primitives_within(mode, indices, self.readable()) {
             self.draw_indices(mode, &indices);
         }
     }
@@ -1775,20 +1654,20 @@ mod tests {
     #[test]
     fn primitives_past_the_arrays_are_dropped_in_gl_order() {
         assert_eq!(
-            filter_primitives(TRIANGLES, &[0, 1, 2, 3, 9, 4], 5),
+            crate::arrays::primitives_within(TRIANGLES, &[0, 1, 2, 3, 9, 4], 5),
             [(TRIANGLES, vec![0, 1, 2])]
         );
         assert_eq!(
-            filter_primitives(TRIANGLE_STRIP, &[0, 1, 2, 3, 9], 5),
+            crate::arrays::primitives_within(TRIANGLE_STRIP, &[0, 1, 2, 3, 9], 5),
             [(TRIANGLES, vec![0, 1, 2, 2, 1, 3])]
         );
         assert_eq!(
-            filter_primitives(LINE_LOOP, &[0, 1, 9], 5),
+            crate::arrays::primitives_within(LINE_LOOP, &[0, 1, 9], 5),
             [(LINES, vec![0, 1])]
         );
-        assert_eq!(filter_primitives(POLYGON, &[0, 1, 9], 5), []);
+        assert_eq!(crate::arrays::primitives_within(POLYGON, &[0, 1, 9], 5), []);
         assert_eq!(
-            filter_primitives(QUADS, &[0, 1, 2, 3], 5),
+            crate::arrays::primitives_within(QUADS, &[0, 1, 2, 3], 5),
             [(QUADS, vec![0, 1, 2, 3])]
         );
     }

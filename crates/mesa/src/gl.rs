@@ -23,17 +23,6 @@ struct ClientArray {
     enabled: bool,
 }
 
-impl ClientArray {
-    /// Elements readable from `len` floats of `size` components every `stride` floats.
-    fn elements(len: usize, size: usize, stride: usize) -> usize {
-        if len < size {
-            0
-        } else {
-            (len - size) / stride + 1
-        }
-    }
-}
-
 /// Mesa's OpenGL (llvmpipe) behind [`illume_gl::Gl`]: each call goes to Mesa's entry
 /// point of the same name.
 ///
@@ -121,39 +110,6 @@ fn get_count(pname: u32) -> Option<usize> {
         p if (LIGHT0..LIGHT0 + 8).contains(&p) => 1,
         _ => return None,
     })
-}
-
-/// Values `glLight*v(pname)` reads or `glGetLightfv` writes (0: not a light pname).
-fn light_count(pname: u32) -> usize {
-    match pname {
-        AMBIENT | DIFFUSE | SPECULAR | POSITION => 4,
-        SPOT_DIRECTION => 3,
-        SPOT_EXPONENT
-        | SPOT_CUTOFF
-        | CONSTANT_ATTENUATION
-        | LINEAR_ATTENUATION
-        | QUADRATIC_ATTENUATION => 1,
-        _ => 0,
-    }
-}
-
-/// Values `glMaterial*v(pname)` reads or `glGetMaterialfv` writes (0: not a material pname).
-fn material_count(pname: u32) -> usize {
-    match pname {
-        AMBIENT | DIFFUSE | SPECULAR | EMISSION | AMBIENT_AND_DIFFUSE => 4,
-        0x1603 /* COLOR_INDEXES */ => 3,
-        SHININESS => 1,
-        _ => 0,
-    }
-}
-
-/// Values `glLightModel*v(pname)` reads (0: not a light-model pname).
-fn light_model_count(pname: u32) -> usize {
-    match pname {
-        LIGHT_MODEL_AMBIENT => 4,
-        LIGHT_MODEL_LOCAL_VIEWER | LIGHT_MODEL_TWO_SIDE | LIGHT_MODEL_COLOR_CONTROL => 1,
-        _ => 0,
-    }
 }
 
 fn is_light(light: u32) -> bool {
@@ -359,7 +315,7 @@ impl MesaGl {
         };
         let array = &mut self.arrays[which];
         array.data = pointer.to_vec();
-        array.elements = ClientArray::elements(pointer.len(), size, step);
+        array.elements = arrays::element_count(pointer.len(), size, step);
         let ptr = array.data.as_ptr().cast::<c_void>();
         let f = self.f();
         // SAFETY: `ptr` points into `self.arrays[which].data`, which stays alive and
@@ -416,80 +372,9 @@ impl MesaGl {
     /// Draws the primitives of `mode` over `indices` whose elements are all below
     /// `n`, skipping the others (GL's vertex order within each kept primitive).
     fn draw_filtered(&mut self, mode: u32, indices: &[u32], n: usize) {
-        let ok = |i: &u32| (*i as usize) < n;
-        if indices.iter().all(ok) {
-            return self.draw_indices(mode, indices);
+        for (mode, indices) in arrays::primitives_within(mode, indices, n) {
+            self.draw_indices(mode, &indices);
         }
-        let group = |k: usize, out: &mut Vec<u32>| {
-            for chunk in indices.chunks_exact(k) {
-                if chunk.iter().all(ok) {
-                    out.extend_from_slice(chunk);
-                }
-            }
-        };
-        let mut out = Vec::new();
-        match mode {
-            POINTS => group(1, &mut out),
-            LINES => group(2, &mut out),
-            TRIANGLES => group(3, &mut out),
-            QUADS => group(4, &mut out),
-            LINE_STRIP | LINE_LOOP => {
-                let mut segments: Vec<[u32; 2]> =
-                    indices.windows(2).map(|w| [w[0], w[1]]).collect();
-                if mode == LINE_LOOP && indices.len() >= 2 {
-                    segments.push([indices[indices.len() - 1], indices[0]]);
-                }
-                for s in segments.iter().filter(|s| s.iter().all(ok)) {
-                    out.extend_from_slice(s);
-                }
-                return self.draw_indices(LINES, &out);
-            }
-            TRIANGLE_STRIP => {
-                for (i, w) in indices.windows(3).enumerate() {
-                    if w.iter().all(ok) {
-                        // GL's order for odd triangles: i + 1, i, i + 2.
-                        let t = if i % 2 == 0 {
-                            [w[0], w[1], w[2]]
-                        } else {
-                            [w[1], w[0], w[2]]
-                        };
-                        out.extend_from_slice(&t);
-                    }
-                }
-                return self.draw_indices(TRIANGLES, &out);
-            }
-            TRIANGLE_FAN => {
-                if let Some(&first) = indices.first().filter(|i| ok(i)) {
-                    for w in indices[1..].windows(2) {
-                        if w.iter().all(ok) {
-                            out.extend_from_slice(&[first, w[0], w[1]]);
-                        }
-                    }
-                }
-                return self.draw_indices(TRIANGLES, &out);
-            }
-            QUAD_STRIP => {
-                // Quad j is 2j, 2j+1, 2j+3, 2j+2: runs of whole quads stay a strip.
-                let quads = indices.len().saturating_sub(2) / 2;
-                let mut j = 0;
-                while j < quads {
-                    let good = |j: usize| indices[2 * j..2 * j + 4].iter().all(ok);
-                    if !good(j) {
-                        j += 1;
-                        continue;
-                    }
-                    let start = j;
-                    while j < quads && good(j) {
-                        j += 1;
-                    }
-                    self.draw_indices(QUAD_STRIP, &indices[2 * start..2 * j + 2]);
-                }
-                return;
-            }
-            // POLYGON is one primitive: skipped whole.
-            _ => {}
-        }
-        self.draw_indices(mode, &out);
     }
 
     /// Makes Mesa itself record `error` between `begin` and `end` (where `glGetError` is
@@ -559,7 +444,7 @@ impl Gl for MesaGl {
         self.f().glLightf(light, pname, param);
     }
     fn lightfv(&mut self, light: u32, pname: u32, params: &[f32]) {
-        let n = light_count(pname);
+        let n = arrays::light_param_count(pname);
         if !self.in_begin && is_light(light) && params.len() < n {
             return self.record_error(INVALID_VALUE);
         }
@@ -572,7 +457,7 @@ impl Gl for MesaGl {
         self.f().glLighti(light, pname, param);
     }
     fn lightiv(&mut self, light: u32, pname: u32, params: &[i32]) {
-        let n = light_count(pname);
+        let n = arrays::light_param_count(pname);
         if !self.in_begin && is_light(light) && params.len() < n {
             return self.record_error(INVALID_VALUE);
         }
@@ -586,7 +471,7 @@ impl Gl for MesaGl {
         self.f().glLightModelf(pname, param);
     }
     fn light_modelfv(&mut self, pname: u32, params: &[f32]) {
-        if !self.in_begin && params.len() < light_model_count(pname) {
+        if !self.in_begin && params.len() < arrays::light_model_param_count(pname) {
             return self.record_error(INVALID_VALUE);
         }
         let p: [f32; 4] = padded(params);
@@ -598,7 +483,7 @@ impl Gl for MesaGl {
         self.f().glLightModeli(pname, param);
     }
     fn light_modeliv(&mut self, pname: u32, params: &[i32]) {
-        if !self.in_begin && params.len() < light_model_count(pname) {
+        if !self.in_begin && params.len() < arrays::light_model_param_count(pname) {
             return self.record_error(INVALID_VALUE);
         }
         let p: [i32; 4] = padded(params);
@@ -612,7 +497,7 @@ impl Gl for MesaGl {
     }
     fn materialfv(&mut self, face: u32, pname: u32, params: &[f32]) {
         // Allowed between begin and end: a short slice is INVALID_VALUE there too.
-        if is_face(face) && params.len() < material_count(pname) {
+        if is_face(face) && params.len() < arrays::material_param_count(pname) {
             return self.record_error(INVALID_VALUE);
         }
         let p: [f32; 4] = padded(params);
@@ -624,7 +509,7 @@ impl Gl for MesaGl {
         self.f().glMateriali(face, pname, param);
     }
     fn materialiv(&mut self, face: u32, pname: u32, params: &[i32]) {
-        if is_face(face) && params.len() < material_count(pname) {
+        if is_face(face) && params.len() < arrays::material_param_count(pname) {
             return self.record_error(INVALID_VALUE);
         }
         let p: [i32; 4] = padded(params);
@@ -810,15 +695,16 @@ impl Gl for MesaGl {
         }
     }
     fn get_lightfv(&mut self, light: u32, pname: u32, params: &mut [f32]) {
-        let n = (is_light(light) && light_count(pname) > 0).then(|| light_count(pname));
+        let n = (is_light(light) && arrays::light_param_count(pname) > 0)
+            .then(|| arrays::light_param_count(pname));
         self.get_through(params, n, |f, p| {
             // SAFETY: `p` points to at least 1024 floats; glGetLightfv writes at most 4.
             unsafe { (f.glGetLightfv)(light, pname, p) }
         });
     }
     fn get_materialfv(&mut self, face: u32, pname: u32, params: &mut [f32]) {
-        let n = (matches!(face, FRONT | BACK) && material_count(pname) > 0)
-            .then(|| material_count(pname));
+        let n = (matches!(face, FRONT | BACK) && arrays::material_param_count(pname) > 0)
+            .then(|| arrays::material_param_count(pname));
         self.get_through(params, n, |f, p| {
             // SAFETY: `p` points to at least 1024 floats; glGetMaterialfv writes at most 4.
             unsafe { (f.glGetMaterialfv)(face, pname, p) }
