@@ -24,6 +24,8 @@ use illume::scene::Scene;
 
 use crate::mesa::MesaTimer;
 
+mod limit;
+
 /// Frames of one scene drawn by illume the way [`MesaTimer`] draws them with Mesa.
 ///
 /// Like Mesa's timing (one context, its buffers allocated once), every frame is
@@ -166,6 +168,8 @@ pub struct Options {
     pub only: Option<String>,
     /// Time Mesa beside illume.
     pub mesa: bool,
+    /// Also time the floors of each scene ([`limit`]).
+    pub limit: bool,
 }
 
 /// The `bench` task.
@@ -268,8 +272,41 @@ pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
             println!("| {name} | {w}x{h} | {t} | {fast:.1} | {through_gl:.1} | {general:.1} |");
         }
     }
+    if opts.limit {
+        limit_table(&paths, frames)?;
+    }
     if scaling {
         scaling_tables(&dir, frames)?;
+    }
+    Ok(())
+}
+
+/// The `--limit` table: each scene's frame (the first column's timing) against its floors.
+fn limit_table(paths: &[std::path::PathBuf], frames: u32) -> anyhow::Result<()> {
+    println!(
+        "\nFloors (`--limit`, ms/frame on all cores; see xtask/src/bench/limit.rs): memory = clear, one colour and depth\n\
+         write per pixel, copy-out; arithmetic = the lane lighting kernel over the points the frame shades;\n\
+         set-up = vertex transform and triangle set-up of every draw, no rasterization.\n\n\
+         | scene | illume ms/frame | memory | arithmetic | points shaded | set-up | floor | frame / floor |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|"
+    );
+    for path in paths {
+        let scene = crate::render::load_scene(path, None, None)?;
+        let name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let f = limit::floors(&scene, frames);
+        let frame = time_illume(&scene, &RenderOptions::default(), frames);
+        println!(
+            "| {name} | {frame:.1} | {:.2} | {:.2} | {} | {:.2} | {:.2} | {:.1}x |",
+            f.memory,
+            f.arithmetic,
+            f.points,
+            f.setup,
+            f.sum(),
+            frame / f.sum()
+        );
     }
     Ok(())
 }

@@ -97,6 +97,10 @@ enum Task {
         /// Time illume alone (no Mesa column; for profiling illume).
         #[arg(long)]
         no_mesa: bool,
+        /// Also time each scene's floors (memory, lighting arithmetic, set-up) and print its
+        /// frame time as a multiple of their sum.
+        #[arg(long)]
+        limit: bool,
     },
     /// Regenerate the reference images in tests/reference/ through Mesa.
     Bless {
@@ -134,6 +138,10 @@ enum Task {
         /// Override `[output] height`.
         #[arg(long)]
         height: Option<u32>,
+        /// Draw N more frames on the same context and print the time per frame (read-back
+        /// included, as `render --time`); at most 10000.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(0..=10_000))]
+        time: Option<u32>,
     },
     /// Write the table of Mesa's per-vertex lit colours that illume-material's tests compare against.
     MesaLit {
@@ -236,6 +244,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             memory,
             only,
             no_mesa,
+            limit,
         } => bench::run(
             &workspace_root(),
             &bench::Options {
@@ -244,6 +253,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 memory,
                 only,
                 mesa: !no_mesa,
+                limit,
             },
         ),
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
@@ -258,9 +268,19 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             output,
             width,
             height,
+            time,
         } => {
             let s = render::load_scene(&scene, width, height)?;
             let img = mesa::render_scene(&s)?;
+            if let Some(n) = time.filter(|&n| n > 0) {
+                let ms = mesa::time_scene(&s, n)?;
+                println!(
+                    "{}: {}x{}, {n} frames through Mesa's GL context: {ms:.3} ms/frame",
+                    scene.display(),
+                    img.width(),
+                    img.height()
+                );
+            }
             let pixels: Vec<[u8; 4]> = img.pixels().map(|p| p.0).collect();
             render::write_png(&output, img.width(), img.height(), &pixels)
         }

@@ -42,6 +42,39 @@ pub fn render_scene(scene: &illume::scene::Scene) -> anyhow::Result<image::RgbaI
         .ok_or_else(|| anyhow::anyhow!("Mesa's frame is not {w}x{h}"))
 }
 
+/// The ms per frame of `frames` frames of `scene` on one Mesa context, as a program
+/// drawing frame after frame sees them: `draw_scene` on one `MesaGl` (made, and one
+/// untimed frame drawn, before the clock starts), then the frame read back with
+/// `glReadPixels` (RGBA, which waits for llvmpipe) into one reused buffer. The mirror of
+/// `cargo xtask render --time` on illume's context.
+pub fn time_scene(scene: &illume::scene::Scene, frames: u32) -> anyhow::Result<f64> {
+    use illume::gl::Gl;
+    let (w, h) = (scene.output.width, scene.output.height);
+    let mut gl = illume_mesa::MesaGl::new(w, h)?;
+    let mut pixels = vec![0u8; w as usize * h as usize * 4];
+    let mut frame = |gl: &mut illume_mesa::MesaGl| {
+        illume::render::draw_scene(gl, std::hint::black_box(scene));
+        gl.read_pixels(
+            0,
+            0,
+            w as i32,
+            h as i32,
+            c::RGBA,
+            c::UNSIGNED_BYTE,
+            &mut pixels,
+        );
+        std::hint::black_box(&pixels);
+    };
+    frame(&mut gl);
+    let e = gl.get_error();
+    anyhow::ensure!(e == c::NO_ERROR, "GL error 0x{e:04X} drawing the scene");
+    let start = std::time::Instant::now();
+    for _ in 0..frames {
+        frame(&mut gl);
+    }
+    Ok(start.elapsed().as_secs_f64() * 1e3 / f64::from(frames.max(1)))
+}
+
 /// GL's enumerants: illume-gl's and the raw extras of illume-mesa.
 pub(crate) mod c {
     pub(crate) use illume_gl::*;
