@@ -82,6 +82,9 @@ pub enum RsqrtApprox {
     /// [`rsqrt_newton`]: the bit-trick estimate `0x5f3759df - (bits >> 1)` and one Newton
     /// step; relative error below 1.76e-3.
     NewtonOnce,
+    /// [`rsqrt_newton3`]: the lane kernel's reciprocal square root (Lomont's constant
+    /// `0x5f375a86` and three Newton steps); within a few ulps of `1/sqrt(x)`.
+    NewtonThrice,
 }
 
 /// The bit-trick reciprocal square root: `y0 = from_bits(0x5f3759df - (bits(x) >> 1))`,
@@ -100,6 +103,30 @@ pub enum RsqrtApprox {
 pub fn rsqrt_newton(x: f32) -> f32 {
     let y0 = f32::from_bits(0x5f37_59df_u32.wrapping_sub(x.to_bits() >> 1));
     y0 * (1.5 - 0.5 * x * y0 * y0)
+}
+
+/// The lane kernel's reciprocal square root, one point at a time:
+/// `y0 = from_bits(0x5f375a86 - (bits(x) >> 1))` (Lomont's constant: relative error below
+/// 1.8e-3), then three Newton steps `y = y (1.5 - (0.5 x) y^2)`, each squaring the
+/// relative error until f32 rounding dominates (a few ulps; tested over every binade).
+/// The same operations in the same order as [`crate::rsqrt_lanes`] on each lane, so the
+/// same bits (tested).
+///
+/// Precondition: `x` is a positive, normal, finite float (the lane kernel takes
+/// `1 / x.sqrt()` for a group with a denormal lane).
+///
+/// ```
+/// let y = illume_material::approx::rsqrt_newton3(4.0);
+/// assert!((y - 0.5).abs() < 1e-6);
+/// ```
+#[inline]
+pub fn rsqrt_newton3(x: f32) -> f32 {
+    let half = x * 0.5;
+    let mut y = f32::from_bits(0x5f37_5a86_u32.wrapping_sub(x.to_bits() >> 1));
+    for _ in 0..3 {
+        y = y * (1.5 - half * y * y);
+    }
+    y
 }
 
 /// Schlick's rational `x^s ~ x / (s - s x + x)` (`x` in [0, 1]; see [`PowApprox::Schlick`]).
@@ -342,12 +369,13 @@ impl Approximations {
         }
     }
 
-    /// `1/sqrt(x)` the chosen way (precondition for [`RsqrtApprox::NewtonOnce`]: `x` positive normal finite).
+    /// `1/sqrt(x)` the chosen way (precondition for the Newton variants: `x` positive normal finite).
     #[inline]
     pub fn rsqrt(&self, x: f32) -> f32 {
         match self.rsqrt {
             RsqrtApprox::Exact => 1.0 / x.sqrt(),
             RsqrtApprox::NewtonOnce => rsqrt_newton(x),
+            RsqrtApprox::NewtonThrice => rsqrt_newton3(x),
         }
     }
 
@@ -358,10 +386,10 @@ impl Approximations {
     pub fn normalize_or_zero(&self, v: Vec3) -> Vec3 {
         match self.rsqrt {
             RsqrtApprox::Exact => illume_math::normalize_or_zero(v),
-            RsqrtApprox::NewtonOnce => {
+            RsqrtApprox::NewtonOnce | RsqrtApprox::NewtonThrice => {
                 let len2 = v.dot(v);
                 if len2 >= f32::MIN_POSITIVE && len2.is_finite() {
-                    v * rsqrt_newton(len2)
+                    v * self.rsqrt(len2)
                 } else {
                     illume_math::normalize_or_zero(v)
                 }
@@ -385,11 +413,11 @@ impl Approximations {
                 light.direction_to_light_or_zero(point),
                 light.distance(point),
             ),
-            RsqrtApprox::NewtonOnce if light.is_positional() => {
+            RsqrtApprox::NewtonOnce | RsqrtApprox::NewtonThrice if light.is_positional() => {
                 let d = light.position().truncate() - point;
                 let len2 = d.dot(d);
                 if len2 >= f32::MIN_POSITIVE && len2.is_finite() {
-                    let r = rsqrt_newton(len2);
+                    let r = self.rsqrt(len2);
                     (d * r, len2 * r)
                 } else {
                     (
@@ -398,7 +426,7 @@ impl Approximations {
                     )
                 }
             }
-            RsqrtApprox::NewtonOnce => (
+            RsqrtApprox::NewtonOnce | RsqrtApprox::NewtonThrice => (
                 light.direction_to_light_or_zero(point),
                 light.distance(point),
             ),

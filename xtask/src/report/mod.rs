@@ -313,6 +313,12 @@ pub fn measure(root: &Path, out: &Path, opts: &Options) -> anyhow::Result<Measur
             )?);
             rows.push(bench.run(
                 "rsqrt",
+                "rsqrt: Newton thrice (the lane kernel's)",
+                &approx(PowApprox::Exact, RsqrtApprox::NewtonThrice),
+                opts,
+            )?);
+            rows.push(bench.run(
+                "rsqrt",
                 "table 256 + Newton rsqrt",
                 &approx(PowApprox::Table { size: 256 }, RsqrtApprox::NewtonOnce),
                 opts,
@@ -332,6 +338,7 @@ pub fn measure(root: &Path, out: &Path, opts: &Options) -> anyhow::Result<Measur
             for (name, kernel) in [
                 ("render_with: general kernel", Kernel::General),
                 ("render_with: specialised kernel", Kernel::Specialised),
+                ("render_with: lane kernel", Kernel::Lanes),
             ] {
                 let options = RenderOptions {
                     threads: Some(1),
