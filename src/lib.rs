@@ -38,6 +38,33 @@
 //! let frame = illume::render::render(&scene);
 //! assert_eq!((frame.width, frame.height), (600, 600));
 //! ```
+//!
+//! The same kind of scene built in code, with the format's defaults (`Default` and the
+//! constructors) and no TOML:
+//!
+//! ```
+//! use illume::math::{Vec3, Vec4};
+//! use illume::scene::{Object, Scene, SceneLight, Shape, Transform};
+//!
+//! let mut scene = Scene::default();
+//! scene.output.width = 96;
+//! scene.output.height = 72;
+//! scene.camera.eye = Vec3::new(5.0, 3.0, 2.0);
+//! scene.camera.center = Vec3::ZERO;
+//! let mut light = SceneLight::new(0).expect("GL_LIGHT0");
+//! light.light.position = Vec4::new(0.0, 10.0, 10.0, 1.0);
+//! scene.lights.push(light);
+//! let mut teapot = Object::new(Shape::Teapot { size: 1.0, subdivisions: 10 }.mesh());
+//! teapot.transform.push(Transform::Translate(Vec3::new(0.0, 0.2, 0.0)));
+//! teapot.material.diffuse = Vec4::new(0.1, 0.2, 0.9, 1.0);
+//! teapot.material.specular = Vec4::ONE;
+//! teapot.material.shininess = 50.0;
+//! scene.objects.push(teapot);
+//!
+//! let frame = illume::render::render(&scene);
+//! let centre = frame.pixels[36 * 96 + 48];
+//! assert!(centre[2] > centre[0], "the teapot is blue in the middle: {centre:?}");
+//! ```
 
 pub use illume_gl as gl;
 pub use illume_light as light;

@@ -418,7 +418,7 @@ pub fn inputs(scene: &Scene) -> Vec<PathBuf> {
         .iter()
         .filter_map(|o| match &o.source {
             illume::scene::MeshSource::Obj(path) => Some(path.clone()),
-            illume::scene::MeshSource::Shape(_) => None,
+            illume::scene::MeshSource::Shape(_) | illume::scene::MeshSource::Built => None,
         })
         .collect()
 }

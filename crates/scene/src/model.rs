@@ -11,7 +11,25 @@ use illume_raster::CullFace;
 use illume_shade::{NormalSource, ShadeModel};
 
 /// A whole scene, validated: every default applied, every range checked, every name resolved.
-#[derive(Clone, Debug)]
+///
+/// [`Scene::default`] is the empty file's scene: [`Output::default`], [`Camera::default`],
+/// GL's [`LightModel::default`] and no lights, objects or shadows. A scene can be built in
+/// code from it, with the same defaults the parser applies:
+///
+/// ```
+/// use illume_scene::{Object, Scene, SceneLight, Shape};
+/// use illume_math::Vec3;
+///
+/// let mut scene = Scene::default();
+/// scene.output.width = 64;
+/// scene.output.height = 48;
+/// scene.camera.eye = Vec3::new(0.0, 0.0, 4.0);
+/// scene.camera.center = Vec3::ZERO;
+/// scene.lights.push(SceneLight::new(0).expect("GL_LIGHT0 exists"));
+/// scene.objects.push(Object::new(Shape::Sphere { radius: 1.0, slices: 24, stacks: 12 }.mesh()));
+/// assert_eq!(scene.objects[0].shading, illume_shade::ShadeModel::Smooth);
+/// ```
+#[derive(Clone, Debug, Default)]
 pub struct Scene {
     /// `[output]`.
     pub output: Output,
@@ -108,6 +126,65 @@ pub struct SceneLight {
     pub enabled: bool,
 }
 
+impl Default for Output {
+    /// The format's `[output]` defaults: 640 x 480, cleared to opaque black.
+    fn default() -> Output {
+        Output {
+            width: 640,
+            height: 480,
+            background: Vec4::new(0.0, 0.0, 0.0, 1.0),
+        }
+    }
+}
+
+impl Projection {
+    /// The format's default `fovy` (degrees), also when `perspective` leaves it out.
+    pub const DEFAULT_FOVY: f32 = 60.0;
+    /// The format's default near plane distance of a perspective.
+    pub const DEFAULT_NEAR: f32 = 0.1;
+    /// The format's default far plane distance of a perspective.
+    pub const DEFAULT_FAR: f32 = 100.0;
+}
+
+impl Default for Projection {
+    /// The format's default projection: `gluPerspective(60, aspect, 0.1, 100)`.
+    fn default() -> Projection {
+        Projection::Perspective {
+            fovy: Projection::DEFAULT_FOVY,
+            near: Projection::DEFAULT_NEAR,
+            far: Projection::DEFAULT_FAR,
+        }
+    }
+}
+
+impl Default for Camera {
+    /// The format's `[camera]` defaults: GL's initial view, `gluLookAt((0, 0, 0), (0, 0, -1),
+    /// (0, 1, 0))`, with [`Projection::default`].
+    fn default() -> Camera {
+        Camera {
+            eye: Vec3::ZERO,
+            center: Vec3::NEG_Z,
+            up: Vec3::Y,
+            projection: Projection::default(),
+        }
+    }
+}
+
+impl SceneLight {
+    /// `GL_LIGHT0 + id` with GL's defaults for that light (`Light::gl_default(id)`: light 0
+    /// white, the others black but for ambient), enabled, specified in the
+    /// [`Frame::World`] frame (the format's defaults); `None` when `id > 7`.
+    #[must_use]
+    pub fn new(id: u8) -> Option<SceneLight> {
+        (id <= 7).then(|| SceneLight {
+            id,
+            light: Light::gl_default(id),
+            frame: Frame::World,
+            enabled: true,
+        })
+    }
+}
+
 /// Which modelview a light is specified under (the seed's three cases).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Frame {
@@ -142,6 +219,8 @@ pub enum MeshSource {
     Obj(PathBuf),
     /// `{ shape = "..." , ... }`: the shape's name.
     Shape(String),
+    /// Built in code ([`Object::new`]), not read from a file.
+    Built,
 }
 
 /// One `[[object]]`.
@@ -173,6 +252,53 @@ pub struct Object {
     pub color: Option<Vec4>,
     /// `color_material`: which material colours follow `color` (only when `color` is given).
     pub color_material: ColorMaterial,
+}
+
+impl Object {
+    /// `mesh` with the format's `[[object]]` defaults: no name or transform, smooth
+    /// shading, the mesh's normals, `GL_NORMALIZE` and lighting on, no culling, GL's
+    /// default material front and back, no `color` (so `color_material` has no effect; it
+    /// is `ambient_and_diffuse`, GL's default).
+    #[must_use]
+    pub fn new(mesh: impl Into<Arc<Mesh>>) -> Object {
+        Object {
+            name: None,
+            mesh: mesh.into(),
+            source: MeshSource::Built,
+            transform: Vec::new(),
+            shading: ShadeModel::Smooth,
+            normals: NormalSource::Mesh,
+            normalize: true,
+            lighting: true,
+            cull: CullFace::None,
+            material: Material::default(),
+            back_material: Material::default(),
+            color: None,
+            color_material: ColorMaterial::AmbientAndDiffuse,
+        }
+    }
+}
+
+impl Shadow {
+    /// The format's default plane `y = 0`.
+    pub const DEFAULT_PLANE: Vec4 = Vec4::new(0.0, 1.0, 0.0, 0.0);
+    /// The format's default shadow colour, opaque dark grey.
+    pub const DEFAULT_COLOR: Vec4 = Vec4::new(0.2, 0.2, 0.2, 1.0);
+
+    /// The shadow of `casters` cast by light `light` onto object `receiver`, on the
+    /// default plane (`y = 0`) in the default colour (the format's defaults; the format's
+    /// default casters, every object but the receiver, depend on the scene and are the
+    /// caller's to list).
+    #[must_use]
+    pub fn new(receiver: usize, light: u8, casters: Vec<usize>) -> Shadow {
+        Shadow {
+            receiver,
+            light,
+            plane: Shadow::DEFAULT_PLANE,
+            color: Shadow::DEFAULT_COLOR,
+            casters,
+        }
+    }
 }
 
 /// One `[[shadow]]`: a planar projected shadow.

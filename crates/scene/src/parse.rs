@@ -498,11 +498,7 @@ pub(crate) fn parse_scene(text: &str, file: &Path, options: &LoadOptions) -> Res
     )?;
 
     let output = match root.get("output") {
-        None => Output {
-            width: 640,
-            height: 480,
-            background: Vec4::new(0.0, 0.0, 0.0, 1.0),
-        },
+        None => Output::default(),
         Some(v) => parse_output(&ctx, v)?,
     };
     let camera = match root.get("camera") {
@@ -919,12 +915,13 @@ fn parse_output(ctx: &Ctx<'_>, v: &Value<'_>) -> Result<Output> {
             Some(v) => Ok(integer(ctx, v, &t.path(key), 1, 16384)? as u32),
         }
     };
+    let d = Output::default();
     Ok(Output {
-        width: size("width", 640)?,
-        height: size("height", 480)?,
+        width: size("width", d.width)?,
+        height: size("height", d.height)?,
         background: t.rgba(
             "background",
-            Vec4::new(0.0, 0.0, 0.0, 1.0),
+            d.background,
             unit_interval,
             "each component in 0..=1",
         )?,
@@ -933,9 +930,10 @@ fn parse_output(ctx: &Ctx<'_>, v: &Value<'_>) -> Result<Output> {
 
 fn parse_camera(t: &Table<'_, '_, '_>) -> Result<Camera> {
     let ctx = t.ctx;
-    let eye = Vec3::from_array(t.vector("eye", [0.0, 0.0, 0.0], "a point")?);
-    let center = Vec3::from_array(t.vector("center", [0.0, 0.0, -1.0], "a point")?);
-    let up = Vec3::from_array(t.vector("up", [0.0, 1.0, 0.0], "a vector")?);
+    let d = Camera::default();
+    let eye = Vec3::from_array(t.vector("eye", d.eye.to_array(), "a point")?);
+    let center = Vec3::from_array(t.vector("center", d.center.to_array(), "a point")?);
+    let up = Vec3::from_array(t.vector("up", d.up.to_array(), "a vector")?);
 
     let mut given: Vec<(&str, &Value<'_>)> = Vec::new();
     for (key, v) in t.sorted() {
@@ -955,21 +953,22 @@ fn parse_camera(t: &Table<'_, '_, '_>) -> Result<Camera> {
         }
     }
     let projection = match given.first() {
-        None => Projection::Perspective {
-            fovy: 60.0,
-            near: 0.1,
-            far: 100.0,
-        },
+        None => Projection::default(),
         Some(&("perspective", v)) => {
             let p = Table::open(ctx, v, t.path("perspective"), &["fovy", "near", "far"])?;
             let fovy = p.number(
                 "fovy",
-                60.0,
+                Projection::DEFAULT_FOVY,
                 |f| f > 0.0 && f < 180.0,
                 "0 < fovy < 180 (degrees)",
             )?;
-            let near = p.number("near", 0.1, |n| n > 0.0, "near > 0")?;
-            let far = p.number("far", 100.0, |f| f > near, &format!("far > near ({near})"))?;
+            let near = p.number("near", Projection::DEFAULT_NEAR, |n| n > 0.0, "near > 0")?;
+            let far = p.number(
+                "far",
+                Projection::DEFAULT_FAR,
+                |f| f > near,
+                &format!("far > near ({near})"),
+            )?;
             if far <= near {
                 // `far` was left out and the given `near` is beyond the default far plane.
                 return Err(ctx.err(
@@ -1323,14 +1322,16 @@ fn parse_object<'t>(
         MeshSpec::Shape(shape, _) => MeshSource::Shape(shape.name().to_owned()),
         MeshSpec::Obj { written, .. } => MeshSource::Obj(PathBuf::from(written)),
     };
+    // The format's defaults, from one place (`Object::new`); the mesh is loaded later.
+    let d = Object::new(Mesh::default());
     let object = Object {
         name: name.as_ref().map(|(n, _)| (*n).to_owned()),
-        mesh: Arc::new(Mesh::default()),
+        mesh: d.mesh.clone(),
         source,
         transform,
         shading: t.choice(
             "shading",
-            ShadeModel::Smooth,
+            d.shading,
             &[
                 ("flat", ShadeModel::Flat),
                 ("smooth", ShadeModel::Smooth),
@@ -1339,14 +1340,14 @@ fn parse_object<'t>(
         )?,
         normals: t.choice(
             "normals",
-            NormalSource::Mesh,
+            d.normals,
             &[("mesh", NormalSource::Mesh), ("face", NormalSource::Face)],
         )?,
-        normalize: t.boolean("normalize", true)?,
-        lighting: t.boolean("lighting", true)?,
+        normalize: t.boolean("normalize", d.normalize)?,
+        lighting: t.boolean("lighting", d.lighting)?,
         cull: t.choice(
             "cull",
-            CullFace::None,
+            d.cull,
             &[
                 ("none", CullFace::None),
                 ("back", CullFace::Back),
@@ -1358,7 +1359,7 @@ fn parse_object<'t>(
         color,
         color_material: t.choice(
             "color_material",
-            ColorMaterial::AmbientAndDiffuse,
+            d.color_material,
             &[
                 ("ambient", ColorMaterial::Ambient),
                 ("diffuse", ColorMaterial::Diffuse),
@@ -1594,7 +1595,11 @@ fn parse_shadow<'t>(ctx: &Ctx<'_>, v: &'t Value<'_>, path: String) -> Result<Pen
         integer(ctx, light_value, &t.path("light"), 0, 7)? as u8,
         light_value.span(),
     );
-    let plane = t.vector("plane", [0.0, 1.0, 0.0, 0.0], "a plane (a, b, c, d)")?;
+    let plane = t.vector(
+        "plane",
+        Shadow::DEFAULT_PLANE.to_array(),
+        "a plane (a, b, c, d)",
+    )?;
     if plane[..3] == [0.0; 3] {
         return Err(ctx.err(
             ErrorKind::OutOfRange,
@@ -1608,7 +1613,7 @@ fn parse_shadow<'t>(ctx: &Ctx<'_>, v: &'t Value<'_>, path: String) -> Result<Pen
     }
     let color = t.rgba(
         "color",
-        Vec4::new(0.2, 0.2, 0.2, 1.0),
+        Shadow::DEFAULT_COLOR,
         non_negative,
         "components >= 0",
     )?;

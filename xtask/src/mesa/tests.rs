@@ -1,17 +1,14 @@
 //! Tests of the Mesa backend. They need Mesa (libosmesa6); without it each one
 //! checks that the failure is the documented message.
 
-use std::sync::Arc;
-
 use illume::light::Light;
 use illume::material::{ColorMaterial, LightModel, Material};
 use illume::math::{DVec4, Vec3, Vec4};
 use illume::mesh::Mesh;
-use illume::raster::CullFace;
 use illume::scene::{
     Camera, Frame, MeshSource, Object, Output, Projection, Scene, SceneLight, Shadow, Transform,
 };
-use illume::shade::{NormalSource, ShadeModel};
+use illume::shade::ShadeModel;
 
 use super::draw::shadow_matrix;
 use illume_mesa::{ColorFormat, GluPath, MesaContext as Mesa, OSMESA_MISSING as MISSING};
@@ -37,18 +34,10 @@ fn mesa(w: u32, h: u32) -> Option<Mesa> {
 fn object(name: &str, mesh: Mesh, material: Material) -> Object {
     Object {
         name: Some(name.to_string()),
-        mesh: Arc::new(mesh),
         source: MeshSource::Shape(name.to_string()),
-        transform: Vec::new(),
-        shading: ShadeModel::Smooth,
-        normals: NormalSource::Mesh,
-        normalize: true,
-        lighting: true,
-        cull: CullFace::None,
         material,
         back_material: material,
-        color: None,
-        color_material: ColorMaterial::AmbientAndDiffuse,
+        ..Object::new(mesh)
     }
 }
 
