@@ -297,6 +297,17 @@ pub trait Gl {
         draw_mesh_arrays(self, mesh, normals, color);
     }
 
+    /// illume's extension, not a GL call: [`Gl::illume_draw_mesh`] of `mesh` with face
+    /// normals, that is of its unshared copy [`illume_mesh::Mesh::with_face_normals`]
+    /// (each triangle's three corners with its geometric normal), normals on.
+    ///
+    /// The provided method makes that copy and draws it with `illume_draw_mesh`;
+    /// illume's [`crate::Context`] builds it in memory it keeps between draws (drawing
+    /// it again allocates nothing) and gives the same pixels.
+    fn illume_draw_mesh_face_normals(&mut self, mesh: &illume_mesh::Mesh, color: Option<[f32; 4]>) {
+        self.illume_draw_mesh(&mesh.with_face_normals(), true, color);
+    }
+
     // ---- GLU --------------------------------------------------------------------------
 
     /// `gluLookAt(eye, center, up)`, as SGI GLU 9.0 computes it: the rotation in `float`

@@ -93,19 +93,59 @@ struct Stencil {
     write_mask: u32,
 }
 
+/// Up to 16 values (a query's answer) without allocating.
+#[derive(Clone, Copy, Debug)]
+struct Vals<T> {
+    buf: [T; 16],
+    len: usize,
+}
+
+impl<T: Copy + Default> Vals<T> {
+    /// The first 16 of `v`.
+    fn of(v: &[T]) -> Self {
+        v.iter().copied().collect()
+    }
+
+    fn len(&self) -> usize {
+        self.len
+    }
+}
+
+impl<T: Copy + Default> FromIterator<T> for Vals<T> {
+    fn from_iter<I: IntoIterator<Item = T>>(iter: I) -> Self {
+        let mut out = Vals {
+            buf: [T::default(); 16],
+            len: 0,
+        };
+        for (slot, v) in out.buf.iter_mut().zip(iter) {
+            *slot = v;
+            out.len += 1;
+        }
+        out
+    }
+}
+
+impl<T> IntoIterator for Vals<T> {
+    type Item = T;
+    type IntoIter = std::iter::Take<std::array::IntoIter<T, 16>>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.buf.into_iter().take(self.len)
+    }
+}
+
 /// A query's value and how GL converts it between `glGetFloatv`, `glGetIntegerv` and
 /// `glGetBooleanv`.
 enum Value {
     /// Integers and enums.
-    Int(Vec<i64>),
+    Int(Vals<i64>),
     /// Floats (matrices, normals, depths).
-    Float(Vec<f64>),
+    Float(Vals<f64>),
     /// Colours: to integers as Mesa converts them, `trunc((2^31 - 1) c)` (GL 4's
     /// `c (2^31 - 1)` truncated; GL 2.1's `((2^32 - 1) c - 1) / 2` differs at 0, where it
     /// is -1/2, and by rounding).
-    Color(Vec<f64>),
+    Color(Vals<f64>),
     /// Booleans.
-    Bool(Vec<bool>),
+    Bool(Vals<bool>),
 }
 
 /// An OpenGL 1.x context drawn by illume: an RGBA8 colour buffer, a 24-bit depth buffer,
@@ -181,6 +221,10 @@ pub struct Context {
     color_array: Array,
     /// A full `glClear` not done yet: the colour; depth 1.0, stencil 0.
     pending_clear: Option<[u8; 4]>,
+    /// The lighting of the last draw, rebuilt in place by [`Self::update_lighting`].
+    lit: Lighting,
+    /// The memory illume-shade draws in, kept between draws.
+    scratch: illume_shade::Scratch,
 }
 
 impl Context {
@@ -215,9 +259,16 @@ impl Context {
             depth_pass: KEEP,
             write_mask: 0xFF,
         };
+        let pool = builder.build().ok();
+        if let Some(p) = &pool {
+            // Every thread started and past its first look for work (which registers it
+            // with crossbeam's epoch collector) before the context is used, so that this
+            // one-time set-up never falls in a later frame.
+            p.broadcast(|_| ());
+        }
         Context {
             fb: Framebuffer::new(w, h),
-            pool: builder.build().ok(),
+            pool,
             kernel: Kernel::default(),
             error: NO_ERROR,
             matrix_mode: MatrixMode::Modelview,
@@ -258,6 +309,12 @@ impl Context {
             normal_array: Array::default(),
             color_array: Array::default(),
             pending_clear: None,
+            lit: Lighting::new(
+                LightModel::default(),
+                Material::default(),
+                Material::default(),
+            ),
+            scratch: illume_shade::Scratch::default(),
         }
     }
 
@@ -289,7 +346,8 @@ impl Context {
     /// (resized; no allocation once it has the size).
     pub fn read_top_down(&mut self, out: &mut Vec<[u8; 4]>) {
         self.resolve_clear();
-        self.fb.read_top_down(out);
+        let fb = &self.fb;
+        install(self.pool.as_ref(), || fb.read_top_down(out));
     }
 
     // ---- helpers ----------------------------------------------------------------------
@@ -699,8 +757,33 @@ impl Context {
     }
 
     fn lighting(&self) -> Lighting {
-        let mut lighting = Lighting::new(self.model, self.material[0], self.material[1])
-            .with_specular_model(self.specular_model);
+        let mut lighting = Lighting::new(self.model, self.material[0], self.material[1]);
+        self.fill_lighting(&mut lighting);
+        lighting
+    }
+
+    /// [`Self::lighting`] into `self.lit`, in its own memory.
+    fn update_lighting(&mut self) {
+        let mut lit = std::mem::replace(
+            &mut self.lit,
+            Lighting::new(
+                LightModel::default(),
+                Material::default(),
+                Material::default(),
+            ),
+        );
+        self.fill_lighting(&mut lit);
+        self.lit = lit;
+    }
+
+    /// Sets `lighting` to the current light model, materials, specular model and enabled
+    /// lights (eye space, in index order).
+    fn fill_lighting(&self, lighting: &mut Lighting) {
+        lighting.model = self.model;
+        lighting.front = self.material[0];
+        lighting.back = self.material[1];
+        lighting.specular_model = self.specular_model;
+        lighting.clear_lights();
         for (l, _) in self
             .lights
             .iter()
@@ -709,7 +792,6 @@ impl Context {
         {
             lighting.add_light(l, Mat4::IDENTITY);
         }
-        lighting
     }
 
     /// Whether a vertex of `tris` lies outside GL's view volume (`|x|, |y|, |z| <= w`
@@ -786,7 +868,13 @@ impl Context {
                 .and_then(|v| materials.get(v.material as usize))
                 .copied()
                 .unwrap_or(self.material);
-            self.shade_mesh(&mesh, state, material, verts[0].color);
+            self.shade_mesh(
+                &mesh,
+                illume_shade::NormalSource::Mesh,
+                state,
+                material,
+                verts[0].color,
+            );
             return;
         }
         let projection = self.viewport_matrix() * self.projection_top();
@@ -1004,7 +1092,7 @@ impl Context {
 
     fn state_value(&mut self, pname: u32) -> Option<Value> {
         let m = |m: Mat4| Value::Float(m.to_cols_array().iter().map(|&v| f64::from(v)).collect());
-        let i = |v: &[i64]| Value::Int(v.to_vec());
+        let i = |v: &[i64]| Value::Int(Vals::of(v));
         let s = self.stencil;
         Some(match pname {
             MODELVIEW_MATRIX => m(self.modelview_top()),
@@ -1022,8 +1110,12 @@ impl Context {
             MAX_VIEWPORT_DIMS => i(&[i64::from(MAX_VIEWPORT), i64::from(MAX_VIEWPORT)]),
             RED_BITS | GREEN_BITS | BLUE_BITS | ALPHA_BITS | STENCIL_BITS => i(&[8]),
             DEPTH_BITS => i(&[24]),
-            CURRENT_COLOR => Value::Color(self.color.to_array().map(f64::from).to_vec()),
-            CURRENT_NORMAL => Value::Float(self.normal.to_array().map(f64::from).to_vec()),
+            CURRENT_COLOR => {
+                Value::Color(self.color.to_array().map(f64::from).into_iter().collect())
+            }
+            CURRENT_NORMAL => {
+                Value::Float(self.normal.to_array().map(f64::from).into_iter().collect())
+            }
             SHADE_MODEL => i(&[i64::from(match self.shading {
                 Shading::Flat => FLAT,
                 Shading::Smooth => SMOOTH,
@@ -1034,10 +1126,16 @@ impl Context {
             CULL_FACE_MODE => i(&[i64::from(self.cull_mode)]),
             FRONT_FACE => i(&[i64::from(if self.front_ccw { CCW } else { CW })]),
             DEPTH_FUNC => i(&[i64::from(self.depth_func)]),
-            DEPTH_WRITEMASK => Value::Bool(vec![self.depth_mask]),
-            COLOR_WRITEMASK => Value::Bool(self.color_mask.to_vec()),
-            COLOR_CLEAR_VALUE => Value::Color(self.clear_color.to_array().map(f64::from).to_vec()),
-            DEPTH_CLEAR_VALUE => Value::Float(vec![self.clear_depth]),
+            DEPTH_WRITEMASK => Value::Bool(Vals::of(&[self.depth_mask])),
+            COLOR_WRITEMASK => Value::Bool(self.color_mask.into_iter().collect()),
+            COLOR_CLEAR_VALUE => Value::Color(
+                self.clear_color
+                    .to_array()
+                    .map(f64::from)
+                    .into_iter()
+                    .collect(),
+            ),
+            DEPTH_CLEAR_VALUE => Value::Float(Vals::of(&[self.clear_depth])),
             STENCIL_CLEAR_VALUE => i(&[i64::from(self.clear_stencil)]),
             STENCIL_FUNC => i(&[i64::from(s.func)]),
             STENCIL_REF => i(&[i64::from(s.reference)]),
@@ -1048,11 +1146,16 @@ impl Context {
             STENCIL_PASS_DEPTH_PASS => i(&[i64::from(s.depth_pass)]),
             BLEND_SRC => i(&[i64::from(self.blend_src)]),
             BLEND_DST => i(&[i64::from(self.blend_dst)]),
-            LIGHT_MODEL_AMBIENT => {
-                Value::Color(self.model.ambient.to_array().map(f64::from).to_vec())
-            }
-            LIGHT_MODEL_LOCAL_VIEWER => Value::Bool(vec![self.model.local_viewer]),
-            LIGHT_MODEL_TWO_SIDE => Value::Bool(vec![self.model.two_side]),
+            LIGHT_MODEL_AMBIENT => Value::Color(
+                self.model
+                    .ambient
+                    .to_array()
+                    .map(f64::from)
+                    .into_iter()
+                    .collect(),
+            ),
+            LIGHT_MODEL_LOCAL_VIEWER => Value::Bool(Vals::of(&[self.model.local_viewer])),
+            LIGHT_MODEL_TWO_SIDE => Value::Bool(Vals::of(&[self.model.two_side])),
             LIGHT_MODEL_COLOR_CONTROL => i(&[i64::from(if self.model.separate_specular {
                 SEPARATE_SPECULAR_COLOR
             } else {
@@ -1060,7 +1163,7 @@ impl Context {
             })]),
             PACK_ALIGNMENT => i(&[i64::from(self.pack_alignment)]),
             UNPACK_ALIGNMENT => i(&[i64::from(self.unpack_alignment)]),
-            cap => Value::Bool(vec![self.cap(cap)?]),
+            cap => Value::Bool(Vals::of(&[self.cap(cap)?])),
         })
     }
 
@@ -1085,6 +1188,15 @@ impl Context {
         }
         Some(v)
     }
+}
+
+/// The first 16 values of `m` rounded to f32, and how many there are.
+fn matrix_f32(m: &[f64]) -> ([f32; 16], usize) {
+    let mut f = [0.0f32; 16];
+    for (f, &v) in f.iter_mut().zip(m) {
+        *f = v as f32;
+    }
+    (f, m.len().min(16))
 }
 
 fn install<R: Send>(pool: Option<&rayon::ThreadPool>, f: impl FnOnce() -> R + Send) -> R {
@@ -1903,23 +2015,23 @@ impl Gl for Context {
             return;
         };
         let l = self.lights[i];
-        let v: Vec<f32> = match pname {
-            AMBIENT => l.ambient.to_array().to_vec(),
-            DIFFUSE => l.diffuse.to_array().to_vec(),
-            SPECULAR => l.specular.to_array().to_vec(),
-            POSITION => l.position.to_array().to_vec(),
-            SPOT_DIRECTION => l.spot_direction.to_array().to_vec(),
-            SPOT_EXPONENT => vec![l.spot_exponent],
-            SPOT_CUTOFF => vec![l.spot_cutoff],
-            CONSTANT_ATTENUATION => vec![l.constant_attenuation],
-            LINEAR_ATTENUATION => vec![l.linear_attenuation],
-            QUADRATIC_ATTENUATION => vec![l.quadratic_attenuation],
+        let v: Vals<f32> = match pname {
+            AMBIENT => Vals::of(&l.ambient.to_array()),
+            DIFFUSE => Vals::of(&l.diffuse.to_array()),
+            SPECULAR => Vals::of(&l.specular.to_array()),
+            POSITION => Vals::of(&l.position.to_array()),
+            SPOT_DIRECTION => Vals::of(&l.spot_direction.to_array()),
+            SPOT_EXPONENT => Vals::of(&[l.spot_exponent]),
+            SPOT_CUTOFF => Vals::of(&[l.spot_cutoff]),
+            CONSTANT_ATTENUATION => Vals::of(&[l.constant_attenuation]),
+            LINEAR_ATTENUATION => Vals::of(&[l.linear_attenuation]),
+            QUADRATIC_ATTENUATION => Vals::of(&[l.quadratic_attenuation]),
             _ => return self.error(INVALID_ENUM),
         };
         if params.len() < v.len() {
             return self.error(INVALID_VALUE);
         }
-        params[..v.len()].copy_from_slice(&v);
+        params[..v.len()].copy_from_slice(&v.buf[..v.len()]);
     }
 
     fn get_materialfv(&mut self, face: u32, pname: u32, params: &mut [f32]) {
@@ -1931,18 +2043,18 @@ impl Gl for Context {
             BACK => self.material[1],
             _ => return self.error(INVALID_ENUM),
         };
-        let v: Vec<f32> = match pname {
-            AMBIENT => m.ambient.to_array().to_vec(),
-            DIFFUSE => m.diffuse.to_array().to_vec(),
-            SPECULAR => m.specular.to_array().to_vec(),
-            EMISSION => m.emission.to_array().to_vec(),
-            SHININESS => vec![m.shininess],
+        let v: Vals<f32> = match pname {
+            AMBIENT => Vals::of(&m.ambient.to_array()),
+            DIFFUSE => Vals::of(&m.diffuse.to_array()),
+            SPECULAR => Vals::of(&m.specular.to_array()),
+            EMISSION => Vals::of(&m.emission.to_array()),
+            SHININESS => Vals::of(&[m.shininess]),
             _ => return self.error(INVALID_ENUM),
         };
         if params.len() < v.len() {
             return self.error(INVALID_VALUE);
         }
-        params[..v.len()].copy_from_slice(&v);
+        params[..v.len()].copy_from_slice(&v.buf[..v.len()]);
     }
 
     fn matrix_mode(&mut self, mode: u32) {
@@ -1973,8 +2085,8 @@ impl Gl for Context {
     }
 
     fn load_matrixd(&mut self, m: &[f64]) {
-        let f: Vec<f32> = m.iter().map(|&v| v as f32).collect();
-        self.load_matrixf(&f);
+        let (f, n) = matrix_f32(m);
+        self.load_matrixf(&f[..n]);
     }
 
     fn mult_matrixf(&mut self, m: &[f32]) {
@@ -1989,8 +2101,8 @@ impl Gl for Context {
     }
 
     fn mult_matrixd(&mut self, m: &[f64]) {
-        let f: Vec<f32> = m.iter().map(|&v| v as f32).collect();
-        self.mult_matrixf(&f);
+        let (f, n) = matrix_f32(m);
+        self.mult_matrixf(&f[..n]);
     }
 
     fn push_matrix(&mut self) {
@@ -2169,7 +2281,11 @@ impl Gl for Context {
     }
 
     fn illume_draw_mesh(&mut self, mesh: &Mesh, normals: bool, color: Option<[f32; 4]>) {
-        self.draw_borrowed_mesh(mesh, normals, color);
+        self.draw_borrowed_mesh(mesh, normals, false, color);
+    }
+
+    fn illume_draw_mesh_face_normals(&mut self, mesh: &Mesh, color: Option<[f32; 4]>) {
+        self.draw_borrowed_mesh(mesh, true, true, color);
     }
 }
 

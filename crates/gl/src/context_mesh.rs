@@ -14,10 +14,15 @@ impl Context {
     /// or unlit as the colour of every vertex), drawn from the borrowed mesh. What the
     /// shade path does not cover (no normals while lit, `GL_RESCALE_NORMAL`, two-sided
     /// lighting with `GL_CW` fronts) goes through the client arrays.
+    ///
+    /// With `face`, the mesh is drawn with face normals
+    /// ([`crate::Gl::illume_draw_mesh_face_normals`]): illume-shade builds the unshared copy
+    /// in the context's memory.
     pub(super) fn draw_borrowed_mesh(
         &mut self,
         mesh: &Mesh,
         normals: bool,
+        face: bool,
         color: Option<[f32; 4]>,
     ) {
         if self.begin.is_some() {
@@ -27,11 +32,15 @@ impl Context {
         let lit = self.caps.lighting;
         let two_side = lit && self.model.two_side;
         let covered = (normals || !lit)
-            && mesh.normals.len() == mesh.positions.len()
+            && (face || mesh.normals.len() == mesh.positions.len())
             && (!self.caps.rescale_normal || self.caps.normalize)
             && (!two_side || self.front_ccw);
         if !covered {
-            crate::api::draw_mesh_arrays(self, mesh, normals, color);
+            if face {
+                crate::api::draw_mesh_arrays(self, &mesh.with_face_normals(), true, color);
+            } else {
+                crate::api::draw_mesh_arrays(self, mesh, normals, color);
+            }
             return;
         }
         if mesh.triangles.is_empty() {
@@ -49,7 +58,12 @@ impl Context {
             cull,
             ..self.draw_state()
         };
-        self.shade_mesh(mesh, state, materials, color.unwrap_or(self.color));
+        let source = if face {
+            NormalSource::Face
+        } else {
+            NormalSource::Mesh
+        };
+        self.shade_mesh(mesh, source, state, materials, color.unwrap_or(self.color));
     }
 }
 
@@ -70,6 +84,7 @@ impl Context {
     pub(super) fn shade_mesh(
         &mut self,
         mesh: &Mesh,
+        normals: NormalSource,
         state: illume_raster::DrawState,
         material: [Material; 2],
         unlit: illume_math::Vec4,
@@ -77,24 +92,24 @@ impl Context {
         let projection = self.viewport_matrix() * self.projection_top();
         let surface = Surface {
             mesh,
-            normals: NormalSource::Mesh,
+            normals,
             normalize: self.caps.normalize,
             shading: self.shade_model_of_draw(),
             modelview: self.modelview_top(),
             projection,
         };
-        let mut lighting = self.lighting();
-        lighting.front = material[0];
-        lighting.back = material[1];
+        self.update_lighting();
+        self.lit.front = material[0];
+        self.lit.back = material[1];
         let coloring = if self.caps.lighting {
-            Coloring::Lit(&lighting)
+            Coloring::Lit(&self.lit)
         } else {
             Coloring::Unlit(clamp4(unlit))
         };
         let kernel = self.kernel;
-        let fb = &mut self.fb;
+        let (fb, scratch) = (&mut self.fb, &mut self.scratch);
         install(self.pool.as_ref(), || {
-            illume_shade::draw_with(fb, &state, &surface, &coloring, kernel);
+            illume_shade::draw_in(fb, &state, &surface, &coloring, kernel, scratch);
         });
     }
 }

@@ -57,7 +57,7 @@ enum Kind {
 }
 
 /// One face's plan: its material's constants and its lights.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 struct FacePlan {
     /// `e_cm + a_cm a_cs`.
     base: Vec3,
@@ -84,8 +84,9 @@ struct FacePlan {
 #[derive(Clone, Debug)]
 pub struct Specialised {
     front: FacePlan,
-    /// The back plan under `two_side`.
-    back: Option<FacePlan>,
+    /// The back plan, used under `two_side` only (kept otherwise, for its memory).
+    back: FacePlan,
+    two_side: bool,
     local_viewer: bool,
     separate: bool,
     reflection: bool,
@@ -95,53 +96,73 @@ impl Specialised {
     /// Analyses `lighting` (lights, model, both materials, specular model).
     #[must_use]
     pub fn new(lighting: &Lighting) -> Self {
+        let mut s = Specialised {
+            front: FacePlan::default(),
+            back: FacePlan::default(),
+            two_side: false,
+            local_viewer: false,
+            separate: false,
+            reflection: false,
+        };
+        s.replan(lighting);
+        s
+    }
+
+    /// Analyses `lighting` again in this plan's memory: the same as `*self =
+    /// Specialised::new(lighting)`, without allocating once the plan has held as many
+    /// lights.
+    pub fn replan(&mut self, lighting: &Lighting) {
         let model = &lighting.model;
         let infinite_h =
             !model.local_viewer && lighting.specular_model == SpecularModel::HalfVector;
-        let plan = |face: Face| {
+        let plan = |face: Face, out: &mut FacePlan| {
             let (m, flip) = lighting.material(face);
             let a_cm = m.ambient.truncate();
             let d_cm = m.diffuse.truncate();
             let s_cm = m.specular.truncate();
-            let lights = lighting
-                .lights()
-                .iter()
-                .map(|l| {
-                    let specular = s_cm * l.specular().truncate();
-                    let has_spec = specular != Vec3::ZERO;
-                    let vp = l.direction_to_light_or_zero(Vec3::ZERO);
-                    let kind = if l.is_positional() {
-                        Kind::Positional(l.is_spot(), l.is_attenuated(), has_spec)
-                    } else {
-                        Kind::Directional(l.is_spot(), has_spec, infinite_h)
-                    };
-                    LightPlan {
-                        light: *l,
-                        kind,
-                        ambient: a_cm * l.ambient().truncate(),
-                        diffuse: d_cm * l.diffuse().truncate(),
-                        specular,
-                        vp,
-                        h: illume_math::half_vector_or_zero(vp, Vec3::Z),
-                        att: l.attenuation(0.0),
-                    }
-                })
-                .collect();
+            out.lights.clear();
+            out.lights.extend(lighting.lights().iter().map(|l| {
+                let specular = s_cm * l.specular().truncate();
+                let has_spec = specular != Vec3::ZERO;
+                let vp = l.direction_to_light_or_zero(Vec3::ZERO);
+                let kind = if l.is_positional() {
+                    Kind::Positional(l.is_spot(), l.is_attenuated(), has_spec)
+                } else {
+                    Kind::Directional(l.is_spot(), has_spec, infinite_h)
+                };
+                LightPlan {
+                    light: *l,
+                    kind,
+                    ambient: a_cm * l.ambient().truncate(),
+                    diffuse: d_cm * l.diffuse().truncate(),
+                    specular,
+                    vp,
+                    h: illume_math::half_vector_or_zero(vp, Vec3::Z),
+                    att: l.attenuation(0.0),
+                }
+            }));
             let dw = m.diffuse.w;
-            FacePlan {
-                base: m.emission.truncate() + a_cm * model.ambient.truncate(),
-                alpha: if dw > 0.0 { dw.min(1.0) } else { 0.0 },
-                shininess: m.shininess,
-                flip,
-                lights,
-            }
+            out.base = m.emission.truncate() + a_cm * model.ambient.truncate();
+            out.alpha = if dw > 0.0 { dw.min(1.0) } else { 0.0 };
+            out.shininess = m.shininess;
+            out.flip = flip;
         };
-        Specialised {
-            front: plan(Face::Front),
-            back: model.two_side.then(|| plan(Face::Back)),
-            local_viewer: model.local_viewer,
-            separate: model.separate_specular,
-            reflection: lighting.specular_model == SpecularModel::Reflection,
+        plan(Face::Front, &mut self.front);
+        self.two_side = model.two_side;
+        if model.two_side {
+            plan(Face::Back, &mut self.back);
+        }
+        self.local_viewer = model.local_viewer;
+        self.separate = model.separate_specular;
+        self.reflection = lighting.specular_model == SpecularModel::Reflection;
+    }
+
+    /// The plan of `face`: the back one only under two-sided lighting.
+    #[inline(always)]
+    fn plan(&self, face: Face) -> &FacePlan {
+        match face {
+            Face::Back if self.two_side => &self.back,
+            _ => &self.front,
         }
     }
 
@@ -149,10 +170,7 @@ impl Specialised {
     #[inline]
     #[must_use]
     pub fn eval(&self, position: Vec3, normal: Vec3, face: Face) -> LitColor {
-        let plan = match (face, &self.back) {
-            (Face::Back, Some(b)) => b,
-            _ => &self.front,
-        };
+        let plan = self.plan(face);
         let n = if plan.flip { -normal } else { normal };
         match (self.local_viewer, self.separate, self.reflection) {
             (false, false, false) => eval_plan::<false, false, false>(plan, position, n),

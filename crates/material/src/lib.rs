@@ -419,6 +419,12 @@ impl Lighting {
         self.lights64.push(light.to_eye_f64(modelview.as_dmat4()));
     }
 
+    /// Removes every light (keeping the memory, so adding as many again allocates nothing).
+    pub fn clear_lights(&mut self) {
+        self.lights.clear();
+        self.lights64.clear();
+    }
+
     /// Adds (enables) a light already placed in eye space; its f64 twin is [`EyeLight::to_f64`].
     pub fn add_eye_light(&mut self, light: EyeLight) {
         self.lights64.push(light.to_f64());

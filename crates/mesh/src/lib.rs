@@ -207,6 +207,23 @@ impl Mesh {
             normals: Vec::with_capacity(self.triangles.len() * 3),
             triangles: Vec::with_capacity(self.triangles.len()),
         };
+        self.face_normals_into(&mut out);
+        out
+    }
+
+    /// [`Self::with_face_normals`] into `out`, replacing its contents and reusing its
+    /// memory (no allocation once `out` has held a copy as large).
+    ///
+    /// ```
+    /// let cube = illume_mesh::cube(1.0);
+    /// let mut out = illume_mesh::Mesh::default();
+    /// cube.face_normals_into(&mut out);
+    /// assert_eq!(out, cube.with_face_normals());
+    /// ```
+    pub fn face_normals_into(&self, out: &mut Mesh) {
+        out.positions.clear();
+        out.normals.clear();
+        out.triangles.clear();
         for t in 0..self.triangles.len() {
             let Some(ps) = self.triangle_positions(t) else {
                 continue;
@@ -222,7 +239,6 @@ impl Mesh {
             out.normals.extend_from_slice(&[n, n, n]);
             out.triangles.push([base, base + 1, last]);
         }
-        out
     }
 
     /// Checks that the mesh is well formed: as many normals as positions,

@@ -484,6 +484,38 @@ impl Framebuffer {
         self.stencil_zero = true;
     }
 
+    /// [`Self::bands_writing`] as a parallel iterator (band index, band), allocating nothing.
+    pub(crate) fn par_bands_writing(
+        &mut self,
+        rows: u32,
+        stencil: bool,
+    ) -> impl rayon::iter::IndexedParallelIterator<Item = (usize, Target<'_>)> {
+        use rayon::prelude::*;
+        self.stencil_zero &= !stencil;
+        let rows = rows.max(1);
+        let width = self.width;
+        let w = (self.width as usize).max(1);
+        let chunk = w * rows as usize;
+        self.color
+            .par_chunks_mut(chunk)
+            .zip(self.depth.par_chunks_mut(chunk))
+            .zip(self.stencil.par_chunks_mut(chunk))
+            .enumerate()
+            .map(move |(i, ((color, depth), stencil))| {
+                (
+                    i,
+                    Target {
+                        width,
+                        y0: i as u32 * rows,
+                        rows: (color.len() / w) as u32,
+                        color,
+                        depth,
+                        stencil,
+                    },
+                )
+            })
+    }
+
     /// [`Self::bands`] for a draw that writes the stencil buffer only if `stencil`.
     pub(crate) fn bands_writing(&mut self, rows: u32, stencil: bool) -> Vec<Target<'_>> {
         self.stencil_zero &= !stencil;

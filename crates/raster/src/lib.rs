@@ -90,7 +90,10 @@ pub use state::{
     BlendFactor, BlendFunc, DepthFunc, DrawState, StencilFunc, StencilOp, StencilState,
     blend_src_alpha,
 };
-pub use tiled::{BATCH, SETUP_CHUNK, TILE_ROWS, draw_tiled, draw_tiled_spans};
+pub use tiled::{
+    BATCH, Bins, SETUP_CHUNK, TILE_ROWS, draw_tiled, draw_tiled_in, draw_tiled_spans,
+    draw_tiled_spans_in,
+};
 pub use varying::Varying;
 
 /// Which faces `glCullFace` discards (front faces wind counter-clockwise in window coordinates).

@@ -601,6 +601,37 @@ impl VertexTable {
         VertexTable { vp, width, info }
     }
 
+    /// [`Self::new_par`] into the memory of `info` (a table of an earlier draw, or an
+    /// empty one): the same table, without allocating once `info` has held as many
+    /// vertices.
+    #[must_use]
+    pub fn new_par_in<V: Sync>(
+        width: u32,
+        height: u32,
+        vertices: &[Vertex<V>],
+        info: VertexTable,
+    ) -> Self {
+        use rayon::prelude::*;
+        let vp = Viewport::new(width, height);
+        let mut info = info.info;
+        vertices
+            .par_iter()
+            .with_min_len(4096)
+            .map(|v| vertex_info(&vp, v.clip))
+            .collect_into_vec(&mut info);
+        VertexTable { vp, width, info }
+    }
+
+    /// A table of no vertices, holding no memory (for [`Self::new_par_in`]).
+    #[must_use]
+    pub fn empty() -> Self {
+        VertexTable {
+            vp: Viewport::new(0, 0),
+            width: 0,
+            info: Vec::new(),
+        }
+    }
+
     /// Rules 1-5 of [`setup_each`] for `triangles` (indices into the `vertices` this table was made from).
     pub fn setup_triangles<V: Varying>(
         &self,

@@ -63,10 +63,7 @@ pub fn draw_tiled<V, F>(
     V: Varying + Send + Sync,
     F: Fn(&Fragment<V>) -> Vec4 + Sync,
 {
-    draw_bins(fb, state, vertices, triangles, &|band, rect, t| {
-        let mut sh = |f: &Fragment<V>| shader(f);
-        rasterize(band, rect, t, state, &mut sh);
-    });
+    draw_tiled_in(fb, state, vertices, triangles, shader, &mut Bins::default());
 }
 
 /// [`draw_tiled`] with a [`SpanShader`]: each triangle goes through [`rasterize_spans`],
@@ -101,7 +98,71 @@ pub fn draw_tiled_spans<V, S>(
     V: Varying + Send + Sync,
     S: SpanShader<V>,
 {
-    draw_bins(fb, state, vertices, triangles, &|band, rect, t| {
+    draw_tiled_spans_in(fb, state, vertices, triangles, shader, &mut Bins::default());
+}
+
+/// The memory a tiled draw works in: the vertex table, and the set-up triangles of two
+/// batches with their band lists (one batch drawn while the next is set up).
+///
+/// [`draw_tiled_in`] and [`draw_tiled_spans_in`] keep it between draws, so a draw
+/// allocates nothing once the memory has grown to the size of the largest draw so far
+/// (a program drawing the same frame again allocates nothing here). A `Bins` holds no
+/// pixels: one can serve draws into any framebuffer, of any size.
+pub struct Bins<V> {
+    table: VertexTable,
+    current: Vec<Binned<V>>,
+    next: Vec<Binned<V>>,
+}
+
+impl<V> Default for Bins<V> {
+    fn default() -> Self {
+        Bins {
+            table: VertexTable::empty(),
+            current: Vec::new(),
+            next: Vec::new(),
+        }
+    }
+}
+
+impl<V> std::fmt::Debug for Bins<V> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Bins")
+            .field("chunks", &(self.current.len(), self.next.len()))
+            .finish_non_exhaustive()
+    }
+}
+
+/// [`draw_tiled`] in the memory of `bins` (see [`Bins`]): the same bytes.
+pub fn draw_tiled_in<V, F>(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    vertices: &[Vertex<V>],
+    triangles: &[[u32; 3]],
+    shader: &F,
+    bins: &mut Bins<V>,
+) where
+    V: Varying + Send + Sync,
+    F: Fn(&Fragment<V>) -> Vec4 + Sync,
+{
+    draw_bins(fb, state, vertices, triangles, bins, &|band, rect, t| {
+        let mut sh = |f: &Fragment<V>| shader(f);
+        rasterize(band, rect, t, state, &mut sh);
+    });
+}
+
+/// [`draw_tiled_spans`] in the memory of `bins` (see [`Bins`]): the same bytes.
+pub fn draw_tiled_spans_in<V, S>(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    vertices: &[Vertex<V>],
+    triangles: &[[u32; 3]],
+    shader: &S,
+    bins: &mut Bins<V>,
+) where
+    V: Varying + Send + Sync,
+    S: SpanShader<V>,
+{
+    draw_bins(fb, state, vertices, triangles, bins, &|band, rect, t| {
         rasterize_spans(band, rect, t, state, shader);
     });
 }
@@ -112,6 +173,7 @@ fn draw_bins<V, R>(
     state: &DrawState,
     vertices: &[Vertex<V>],
     triangles: &[[u32; 3]],
+    bins: &mut Bins<V>,
     raster: &R,
 ) where
     V: Varying + Send + Sync,
@@ -128,36 +190,41 @@ fn draw_bins<V, R>(
         }
         return;
     }
-    let table = VertexTable::new_par(w, h, vertices);
+    let table = std::mem::replace(&mut bins.table, VertexTable::empty());
+    let table = VertexTable::new_par_in(w, h, vertices, table);
     let nbands = h.div_ceil(TILE_ROWS) as usize;
     // Set up and binned chunk by chunk on all threads; the bands then walk the chunks in
     // order, so every band sees its triangles in draw order. A set-up triangle is a few
     // hundred bytes: it is written once, in the thread that binned it, never copied.
-    let setup = |batch: &[[u32; 3]]| -> Vec<Binned<V>> {
+    // Returns how many chunks of `out` the batch filled.
+    let setup = |batch: &[[u32; 3]], out: &mut Vec<Binned<V>>| -> usize {
+        let n = batch.len().div_ceil(SETUP_CHUNK);
+        if out.len() < n {
+            out.resize_with(n, Binned::default);
+        }
         batch
             .par_chunks(SETUP_CHUNK)
-            .map(|chunk| {
-                let mut setups = Vec::with_capacity(chunk.len());
-                table.setup_triangles(state.cull, vertices, chunk, |t| setups.push(t));
-                Binned::new(setups, rect, nbands)
-            })
-            .collect()
+            .zip(out[..n].par_iter_mut())
+            .for_each(|(chunk, binned)| {
+                binned.setups.clear();
+                table.setup_triangles(state.cull, vertices, chunk, |t| binned.setups.push(t));
+                binned.bin(rect, nbands);
+            });
+        n
     };
     // Stencil rows are cleared only if something may have written them since the last
     // clear; a draw without a stencil test never writes them.
     let writes_stencil = state.stencil.is_some();
     let stencil_dirty = !fb.stencil_zero();
     let draw = |fb: &mut Framebuffer, chunks: &[Binned<V>], clear: Option<[u8; 4]>| {
-        fb.bands_writing(TILE_ROWS, writes_stencil)
-            .into_par_iter()
-            .enumerate()
+        fb.par_bands_writing(TILE_ROWS, writes_stencil)
             .with_max_len(1)
             .for_each(|(b, mut band)| {
                 if let Some(c) = clear {
                     band.clear_rgba8(c, stencil_dirty);
                 }
                 for chunk in chunks {
-                    for &i in chunk.bin(b) {
+                    for &i in chunk.band(b) {
                         raster(&mut band, rect, &chunk.setups[i as usize]);
                     }
                 }
@@ -167,18 +234,38 @@ fn draw_bins<V, R>(
     // While the bands draw one batch, the next is set up (`rayon::join`): a batch often
     // falls on a few bands only (a mesh's triangles are near their neighbours in draw
     // order), and the threads those leave idle set up the next one instead of waiting.
+    let (mut current, mut next) = (
+        std::mem::take(&mut bins.current),
+        std::mem::take(&mut bins.next),
+    );
     let mut batches = triangles.chunks(BATCH);
-    let mut current = setup(batches.next().unwrap_or(&[]));
+    let mut n = setup(batches.next().unwrap_or(&[]), &mut current);
     let mut clear = state.clear_first;
+    let mut swapped = false;
     for batch in batches {
-        let (next, ()) = rayon::join(|| setup(batch), || draw(fb, &current, clear));
-        current = next;
+        let (m, ()) = rayon::join(
+            || setup(batch, &mut next),
+            || draw(fb, &current[..n], clear),
+        );
+        std::mem::swap(&mut current, &mut next);
+        swapped = !swapped;
+        n = m;
         clear = None;
     }
-    draw(fb, &current, clear);
+    draw(fb, &current[..n], clear);
     if state.clear_first.is_some() && !writes_stencil {
         fb.mark_stencil_zero();
     }
+    // Each draw starts in the same one of the two lists, so that the same draws again
+    // find the memory they had (and allocate nothing).
+    if swapped {
+        std::mem::swap(&mut current, &mut next);
+    }
+    *bins = Bins {
+        table,
+        current,
+        next,
+    };
 }
 
 /// The set-up triangles of one chunk, with the index lists of the bands each touches.
@@ -186,13 +273,26 @@ struct Binned<V> {
     setups: Vec<SetupTriangle<V>>,
     /// Band `b`'s indices into `setups` are `items[starts[b]..starts[b + 1]]`, ascending.
     starts: Vec<u32>,
+    /// Scratch of [`Self::bin`]: the next free slot of each band.
+    next: Vec<u32>,
     items: Vec<u32>,
+}
+
+impl<V> Default for Binned<V> {
+    fn default() -> Self {
+        Binned {
+            setups: Vec::new(),
+            starts: Vec::new(),
+            next: Vec::new(),
+            items: Vec::new(),
+        }
+    }
 }
 
 impl<V> Binned<V> {
     /// Bins `setups` into `nbands` bands of [`TILE_ROWS`] rows, by bounding box within `rect`
-    /// (a counting sort: each band's list in the order of `setups`).
-    fn new(setups: Vec<SetupTriangle<V>>, rect: Rect, nbands: usize) -> Self {
+    /// (a counting sort: each band's list in the order of `setups`), reusing the lists' memory.
+    fn bin(&mut self, rect: Rect, nbands: usize) {
         let bands = |t: &SetupTriangle<V>| {
             let b = t.bounds().intersect(&rect);
             if b.is_empty() {
@@ -201,8 +301,10 @@ impl<V> Binned<V> {
                 (b.y0 / TILE_ROWS) as usize..((b.y1 - 1) / TILE_ROWS) as usize + 1
             }
         };
-        let mut starts = vec![0u32; nbands + 1];
-        for t in &setups {
+        let starts = &mut self.starts;
+        starts.clear();
+        starts.resize(nbands + 1, 0);
+        for t in &self.setups {
             for b in bands(t) {
                 starts[b + 1] += 1;
             }
@@ -210,23 +312,20 @@ impl<V> Binned<V> {
         for b in 0..nbands {
             starts[b + 1] += starts[b];
         }
-        let mut next = starts.clone();
-        let mut items = vec![0u32; starts[nbands] as usize];
-        for (i, t) in setups.iter().enumerate() {
+        self.next.clear();
+        self.next.extend_from_slice(starts);
+        self.items.clear();
+        self.items.resize(starts[nbands] as usize, 0);
+        for (i, t) in self.setups.iter().enumerate() {
             for b in bands(t) {
-                items[next[b] as usize] = i as u32;
-                next[b] += 1;
+                self.items[self.next[b] as usize] = i as u32;
+                self.next[b] += 1;
             }
-        }
-        Binned {
-            setups,
-            starts,
-            items,
         }
     }
 
     /// Band `b`'s triangles, as indices into `setups`.
-    fn bin(&self, b: usize) -> &[u32] {
+    fn band(&self, b: usize) -> &[u32] {
         &self.items[self.starts[b] as usize..self.starts[b + 1] as usize]
     }
 }
@@ -575,6 +674,61 @@ mod tests {
                     assert!(spans == want, "spans, {what}");
                 }
             }
+        }
+    }
+
+    /// One [`Bins`] serving draws of different sizes (one batch, several batches, none)
+    /// and framebuffers of different sizes gives the bytes of a fresh one each time.
+    #[test]
+    fn reused_bins_give_the_bytes_of_new_ones() {
+        let mut seed = 0x5eed_0001u32;
+        let n = 2 * BATCH + 99;
+        let verts: Vec<Vertex<Vec4>> = (0..3 * n)
+            .map(|_| Vertex {
+                clip: Vec4::new(
+                    rng(&mut seed) * 2.4 - 1.2,
+                    rng(&mut seed) * 2.4 - 1.2,
+                    rng(&mut seed) * 1.8 - 0.9,
+                    1.0,
+                ),
+                varying: Vec4::new(rng(&mut seed), rng(&mut seed), rng(&mut seed), 1.0),
+            })
+            .collect();
+        let tris: Vec<[u32; 3]> = (0..n as u32)
+            .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
+            .collect();
+        let mut bins = Bins::default();
+        let state = DrawState {
+            clear_first: Some([1, 2, 3, 4]),
+            ..DrawState::default()
+        };
+        for (k, (w, h, count)) in [
+            (90, 70, n),
+            (90, 70, 5),
+            (40, 130, BATCH + 1),
+            (90, 70, 0),
+            (90, 70, n),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let (mut fresh, mut reused) = (Framebuffer::new(w, h), Framebuffer::new(w, h));
+            draw_tiled_spans(
+                &mut fresh,
+                &state,
+                &verts,
+                &tris[..count],
+                &Colour { lanes: true },
+            );
+            draw_tiled_spans_in(
+                &mut reused,
+                &state,
+                &verts,
+                &tris[..count],
+                &Colour { lanes: true },
+                &mut bins,
+            );
+            assert!(fresh == reused, "draw {k}: {w}x{h}, {count} triangles");
         }
     }
 

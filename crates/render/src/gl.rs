@@ -19,7 +19,7 @@ const DONE_BIT: u32 = 0x80;
 /// (built in f64, then `glMultMatrixd`), then every other object in file order.
 ///
 /// Meshes go through client arrays (`glDrawElements(GL_TRIANGLES)`); face normals
-/// through the mesh's unshared copy ([`illume_mesh::Mesh::with_face_normals`]). Phong objects use
+/// through the mesh's unshared copy ([`Gl::illume_draw_mesh_face_normals`]). Phong objects use
 /// illume's `ILLUME_PHONG` shade model. The calls leave `gl` in a documented state: depth
 /// test and lighting on, every light enabled by the scene, the modelview current.
 ///
@@ -119,9 +119,8 @@ pub fn draw_scene<G: Gl + ?Sized>(gl: &mut G, scene: &Scene) {
     gl.enable(LIGHTING);
 
     // Step 3: receivers, tagged 1, 2, ... in the stencil (the last one over a pixel owns it).
-    let mut receivers: Vec<usize> = scene.shadows.iter().map(|s| s.receiver).collect();
-    receivers.sort_unstable();
-    receivers.dedup();
+    let (mut fixed, mut spill) = ([0usize; FIXED_RECEIVERS], Vec::new());
+    let receivers = receivers_of(scene, &mut fixed, &mut spill);
     if !receivers.is_empty() {
         gl.enable(STENCIL_TEST);
         gl.stencil_op(KEEP, KEEP, REPLACE);
@@ -147,6 +146,33 @@ pub fn draw_scene<G: Gl + ?Sized>(gl: &mut G, scene: &Scene) {
     for i in (0..scene.objects.len()).filter(|i| receivers.binary_search(i).is_err()) {
         draw_object(gl, &view, scene, i);
     }
+}
+
+/// Receivers beyond which [`receivers_of`] allocates (the scene format allows 127).
+const FIXED_RECEIVERS: usize = 127;
+
+/// The objects that receive a shadow, ascending, each once: in `fixed` when there are at
+/// most [`FIXED_RECEIVERS`] (no allocation, as every valid scene), else in `spill`.
+fn receivers_of<'a>(
+    scene: &Scene,
+    fixed: &'a mut [usize; FIXED_RECEIVERS],
+    spill: &'a mut Vec<usize>,
+) -> &'a [usize] {
+    let mut n = 0;
+    for s in &scene.shadows {
+        if let Err(at) = fixed[..n].binary_search(&s.receiver) {
+            if n == FIXED_RECEIVERS {
+                spill.extend(scene.shadows.iter().map(|s| s.receiver));
+                spill.sort_unstable();
+                spill.dedup();
+                return spill;
+            }
+            fixed.copy_within(at..n, at + 1);
+            fixed[at] = s.receiver;
+            n += 1;
+        }
+    }
+    &fixed[..n]
 }
 
 /// Multiplies the transform steps onto the current matrix, first listed outermost.
@@ -220,11 +246,7 @@ fn color_material_mode(mode: ColorMaterial) -> u32 {
 /// outside `glBegin`/`glEnd`; a per-vertex colour it honours).
 fn draw_mesh<G: Gl + ?Sized>(gl: &mut G, object: &Object, normals: bool, color: Option<Vec4>) {
     if normals && object.normals == NormalSource::Face {
-        gl.illume_draw_mesh(
-            &object.mesh.with_face_normals(),
-            true,
-            color.map(|c| c.to_array()),
-        );
+        gl.illume_draw_mesh_face_normals(&object.mesh, color.map(|c| c.to_array()));
     } else {
         gl.illume_draw_mesh(&object.mesh, normals, color.map(|c| c.to_array()));
     }

@@ -51,12 +51,10 @@
 //! assert!(centre[0] > 200, "the sphere faces the default light: {centre:?}");
 //! ```
 
-use std::borrow::Cow;
-
 use illume_material::{Face, Lighting, Specialised};
 use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
-use illume_raster::{DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex};
+use illume_raster::{Bins, DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex};
 use rayon::prelude::*;
 use wide::{f32x16, u32x16};
 
@@ -346,12 +344,13 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
 }
 
 /// The colours [`Specialised::eval_lanes`] gives the points `eyes` (eye position, normal)
-/// for `face`, [`LANES`] at a time, chunks over rayon's threads.
+/// for `face`, [`LANES`] at a time, chunks over rayon's threads, into `out` (resized).
 ///
 /// A last, partial group repeats its first point in the unused lanes (a real point, so
 /// the group is not sent to the scalar fallback by padding).
-fn lit_lanes(fast: &Specialised, eyes: &[(Vec3, Vec3)], face: Face) -> Vec<Vec4> {
-    let mut out = vec![Vec4::ZERO; eyes.len()];
+fn lit_lanes(fast: &Specialised, eyes: &[(Vec3, Vec3)], face: Face, out: &mut Vec<Vec4>) {
+    out.clear();
+    out.resize(eyes.len(), Vec4::ZERO);
     out.par_chunks_mut(VERTEX_CHUNK)
         .zip(eyes.par_chunks(VERTEX_CHUNK))
         .for_each(|(out, eyes)| {
@@ -371,13 +370,12 @@ fn lit_lanes(fast: &Specialised, eyes: &[(Vec3, Vec3)], face: Face) -> Vec<Vec4>
                 }
             }
         });
-    out
 }
 
 /// The lit colour of one point with either kernel; both give the same bits.
 enum Eval<'a> {
     General(&'a Lighting),
-    Specialised(Specialised),
+    Specialised(&'a Specialised),
 }
 
 impl Eval<'_> {
@@ -390,6 +388,33 @@ impl Eval<'_> {
     }
 }
 
+/// The memory [`draw_in`] works in, kept between draws: the face-normal copy of a mesh,
+/// the vertex stage's outputs (clip positions, eye-space points, lit colours, the
+/// rasterizer's vertices), the specialised lighting and the rasterizer's [`Bins`] for
+/// each varying.
+///
+/// A draw allocates nothing once these have grown to the size of the largest draw so
+/// far: a program that draws the same frame again through one `Scratch` allocates
+/// nothing in illume-shade or illume-raster. It holds no pixels and no state that
+/// changes a result: any `Scratch` gives the same bytes as a new one.
+#[derive(Debug, Default)]
+pub struct Scratch {
+    face: Mesh,
+    clip: Vec<Vec4>,
+    eyes: Vec<(Vec3, Vec3)>,
+    front: Vec<Vec4>,
+    back: Vec<Vec4>,
+    unlit: Vec<Vertex<()>>,
+    smooth: Vec<Vertex<Vec4>>,
+    two_sided: Vec<Vertex<(Vec4, Vec4)>>,
+    phong: Vec<Vertex<(Vec3, Vec3)>>,
+    fast: Option<Specialised>,
+    bins_unlit: Bins<()>,
+    bins_smooth: Bins<Vec4>,
+    bins_two_sided: Bins<(Vec4, Vec4)>,
+    bins_phong: Bins<(Vec3, Vec3)>,
+}
+
 /// [`draw`] with the lighting kernel `kernel` (the two kernels give identical pixels).
 pub fn draw_with(
     fb: &mut Framebuffer,
@@ -398,29 +423,73 @@ pub fn draw_with(
     coloring: &Coloring<'_>,
     kernel: Kernel,
 ) {
-    let mesh: Cow<'_, Mesh> = match surface.normals {
-        NormalSource::Mesh => Cow::Borrowed(surface.mesh),
-        NormalSource::Face => Cow::Owned(surface.mesh.with_face_normals()),
+    draw_in(
+        fb,
+        state,
+        surface,
+        coloring,
+        kernel,
+        &mut Scratch::default(),
+    );
+}
+
+/// `out` cleared and refilled with `f(0..n)` on rayon's threads, in its own memory.
+fn fill<T: Send>(out: &mut Vec<T>, n: usize, f: impl Fn(usize) -> T + Sync + Send) {
+    out.clear();
+    (0..n)
+        .into_par_iter()
+        .with_min_len(VERTEX_CHUNK)
+        .map(f)
+        .collect_into_vec(out);
+}
+
+/// [`draw_with`] in the memory of `scratch` (see [`Scratch`]): the same bytes, and no
+/// allocation once `scratch` has served a draw as large.
+pub fn draw_in(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    surface: &Surface<'_>,
+    coloring: &Coloring<'_>,
+    kernel: Kernel,
+    scratch: &mut Scratch,
+) {
+    let Scratch {
+        face,
+        clip,
+        eyes,
+        front,
+        back,
+        unlit,
+        smooth,
+        two_sided,
+        phong,
+        fast,
+        bins_unlit,
+        bins_smooth,
+        bins_two_sided,
+        bins_phong,
+    } = scratch;
+    let mesh: &Mesh = match surface.normals {
+        NormalSource::Mesh => surface.mesh,
+        NormalSource::Face => {
+            surface.mesh.face_normals_into(face);
+            face
+        }
     };
     let mvp = surface.projection * surface.modelview;
-    let clip: Vec<Vec4> = mesh
-        .positions
-        .par_iter()
-        .with_min_len(VERTEX_CHUNK)
-        .map(|p| mvp * p.extend(1.0))
-        .collect();
+    let n = mesh.positions.len();
+    fill(clip, n, |i| mvp * mesh.positions[i].extend(1.0));
+    let clip = &clip[..];
     let tris = &mesh.triangles;
     let lighting = match *coloring {
         Coloring::Unlit(color) => {
-            let verts: Vec<Vertex<()>> = clip
-                .iter()
-                .map(|&c| Vertex {
-                    clip: c,
-                    varying: (),
-                })
-                .collect();
+            unlit.clear();
+            unlit.extend(clip.iter().map(|&c| Vertex {
+                clip: c,
+                varying: (),
+            }));
             let shader = Constant(|_: &(), _| color);
-            illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
+            illume_raster::draw_tiled_spans_in(fb, state, unlit, tris, &shader, bins_unlit);
             return;
         }
         Coloring::Lit(l) => l,
@@ -429,7 +498,16 @@ pub fn draw_with(
     let general = lighting;
     let lighting = match kernel {
         Kernel::General => Eval::General(lighting),
-        Kernel::Specialised | Kernel::Lanes => Eval::Specialised(Specialised::new(lighting)),
+        Kernel::Specialised | Kernel::Lanes => {
+            match fast {
+                Some(f) => f.replan(lighting),
+                None => *fast = Some(Specialised::new(lighting)),
+            }
+            match fast {
+                Some(f) => Eval::Specialised(f),
+                None => Eval::General(lighting),
+            }
+        }
     };
     let nm = normal_matrix(surface.modelview);
     let eye = |i: usize| -> (Vec3, Vec3) {
@@ -440,91 +518,110 @@ pub fn draw_with(
             transform_normal(nm, n, surface.normalize),
         )
     };
-    let n = mesh.positions.len();
     match surface.shading {
         ShadeModel::Phong => {
-            let verts: Vec<Vertex<(Vec3, Vec3)>> = (0..n)
-                .into_par_iter()
-                .with_min_len(VERTEX_CHUNK)
-                .map(|i| Vertex {
-                    clip: clip[i],
-                    varying: eye(i),
-                })
-                .collect();
+            fill(phong, n, |i| Vertex {
+                clip: clip[i],
+                varying: eye(i),
+            });
             if let (Kernel::Lanes, Eval::Specialised(fast)) = (kernel, &lighting) {
-                illume_raster::draw_tiled_spans(fb, state, &verts, tris, &PhongLanes(fast));
+                illume_raster::draw_tiled_spans_in(
+                    fb,
+                    state,
+                    phong,
+                    tris,
+                    &PhongLanes(fast),
+                    bins_phong,
+                );
             } else {
-                illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
-                    let (p, n) = f.varying;
-                    lighting
-                        .eval(p, renormalize(n), face_of(f.front_facing))
-                        .color()
-                });
+                illume_raster::draw_tiled_in(
+                    fb,
+                    state,
+                    phong,
+                    tris,
+                    &|f| {
+                        let (p, n) = f.varying;
+                        lighting
+                            .eval(p, renormalize(n), face_of(f.front_facing))
+                            .color()
+                    },
+                    bins_phong,
+                );
             }
         }
         ShadeModel::Smooth | ShadeModel::Flat => {
             let flat = surface.shading == ShadeModel::Flat;
-            let eyes: Vec<(Vec3, Vec3)> = (0..n)
-                .into_par_iter()
-                .with_min_len(VERTEX_CHUNK)
-                .map(eye)
-                .collect();
+            fill(eyes, n, eye);
+            let eyes = &eyes[..];
             // The vertex colours `clamp(primary) + clamp(secondary)` for one face: LANES at a
             // time with the lane kernel when there is no separate specular (the secondary
             // colour is then 0, so the sum is the lane kernel's clamped colour), else point
             // by point.
-            let colours = |face: Face| -> Vec<Vec4> {
-                match (&lighting, kernel) {
-                    (Eval::Specialised(fast), Kernel::Lanes)
-                        if !general.model.separate_specular =>
-                    {
-                        lit_lanes(fast, &eyes, face)
-                    }
-                    _ => eyes
-                        .par_iter()
-                        .with_min_len(VERTEX_CHUNK)
-                        .map(|&(p, nrm)| {
-                            let c = lighting.eval(p, nrm, face);
-                            c.primary + c.secondary
-                        })
-                        .collect(),
+            let colours = |face: Face, out: &mut Vec<Vec4>| match (&lighting, kernel) {
+                (Eval::Specialised(fast), Kernel::Lanes) if !general.model.separate_specular => {
+                    lit_lanes(fast, eyes, face, out)
                 }
+                _ => fill(out, eyes.len(), |i| {
+                    let (p, nrm) = eyes[i];
+                    let c = lighting.eval(p, nrm, face);
+                    c.primary + c.secondary
+                }),
             };
-            let front = colours(Face::Front);
+            colours(Face::Front, front);
             if two_side {
-                let back = colours(Face::Back);
-                let verts: Vec<Vertex<(Vec4, Vec4)>> = (0..n)
-                    .into_par_iter()
-                    .with_min_len(VERTEX_CHUNK)
-                    .map(|i| Vertex {
-                        clip: clip[i],
-                        varying: (front[i], back[i]),
-                    })
-                    .collect();
+                colours(Face::Back, back);
+                fill(two_sided, n, |i| Vertex {
+                    clip: clip[i],
+                    varying: (front[i], back[i]),
+                });
                 if flat {
                     let shader = Constant(
                         |v: &(Vec4, Vec4), front: bool| {
                             if front { v.0 } else { v.1 }
                         },
                     );
-                    illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
+                    illume_raster::draw_tiled_spans_in(
+                        fb,
+                        state,
+                        two_sided,
+                        tris,
+                        &shader,
+                        bins_two_sided,
+                    );
                 } else {
-                    illume_raster::draw_tiled_spans(fb, state, &verts, tris, &SmoothTwoSided);
+                    illume_raster::draw_tiled_spans_in(
+                        fb,
+                        state,
+                        two_sided,
+                        tris,
+                        &SmoothTwoSided,
+                        bins_two_sided,
+                    );
                 }
             } else {
-                let verts: Vec<Vertex<Vec4>> = (0..n)
-                    .into_par_iter()
-                    .with_min_len(VERTEX_CHUNK)
-                    .map(|i| Vertex {
-                        clip: clip[i],
-                        varying: front[i],
-                    })
-                    .collect();
+                fill(smooth, n, |i| Vertex {
+                    clip: clip[i],
+                    varying: front[i],
+                });
                 if flat {
                     let shader = Constant(|v: &Vec4, _| *v);
-                    illume_raster::draw_tiled_spans(fb, state, &verts, tris, &shader);
+                    illume_raster::draw_tiled_spans_in(
+                        fb,
+                        state,
+                        smooth,
+                        tris,
+                        &shader,
+                        bins_smooth,
+                    );
                 } else {
-                    illume_raster::draw_tiled_spans(fb, state, &verts, tris, &Smooth);
+                    illume_raster::draw_tiled_spans_in(
+                        fb,
+                        state,
+                        smooth,
+                        tris,
+                        &Smooth,
+                        bins_smooth,
+                    );
                 }
             }
         }

@@ -227,10 +227,7 @@ impl Specialised {
     /// ```
     #[must_use]
     pub fn eval_lanes(&self, position: &[FL; 3], normal: &[FL; 3], face: Face) -> [FL; 4] {
-        let plan = match (face, &self.back) {
-            (Face::Back, Some(b)) => b,
-            _ => &self.front,
-        };
+        let plan = self.plan(face);
         let p = load(position);
         let n = load(normal);
         let finite = (p[0].is_finite()
