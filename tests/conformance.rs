@@ -117,19 +117,22 @@ fn every_catalogue_scene_matches_mesa() {
     );
 }
 
-/// The scene as GL calls (`illume::render::draw_scene`) on illume's GL context.
+/// The scene as GL calls (`illume::render::draw_scene`) on illume's GL context as a
+/// program keeps it (its own pool, its working memory kept): the second of two frames.
 fn render_through_gl(scene: &illume::scene::Scene) -> illume::render::Frame {
     use illume::gl::Gl;
     let (width, height) = (scene.output.width, scene.output.height);
     let mut gl = illume::gl::Context::new(width, height);
-    illume::render::draw_scene(&mut gl, scene);
+    let mut pixels = Vec::new();
+    for _ in 0..2 {
+        illume::render::draw_scene(&mut gl, scene);
+        gl.read_top_down(&mut pixels);
+    }
     assert_eq!(
         gl.get_error(),
         illume::gl::NO_ERROR,
         "the scene's calls are valid GL"
     );
-    let mut pixels = Vec::new();
-    gl.read_top_down(&mut pixels);
     illume::render::Frame {
         width,
         height,
@@ -137,33 +140,23 @@ fn render_through_gl(scene: &illume::scene::Scene) -> illume::render::Frame {
     }
 }
 
-/// The same catalogue drawn by the scene's GL program on illume's `Context`: within the
-/// tolerance of Mesa's pictures, and (informative) how many frames equal the direct
-/// renderer's byte for byte.
+/// `render` is `draw_scene` on a new `Context` drawing in the caller's pool; a program's
+/// context (its own pool, the second frame, in memory kept from the first) gives the
+/// same bytes for every catalogue scene, so it matches Mesa as `render` does.
 #[test]
-fn every_catalogue_scene_through_the_gl_context_matches_mesa() {
+fn every_catalogue_scene_drawn_again_on_one_context_equals_render() {
     let scenes = catalogue();
-    let failures: Vec<String> = scenes
-        .iter()
-        .filter_map(|e| check(e, &render_through_gl))
-        .collect();
-    assert!(
-        failures.is_empty(),
-        "{} of {} scenes drawn through Gl differ from Mesa:\n{}",
-        failures.len(),
-        scenes.len(),
-        failures.join("\n")
-    );
-    let same = scenes
+    let differing: Vec<&str> = scenes
         .iter()
         .filter(|e| {
             let scene = illume::scene::load(&e.path).expect("loads");
-            render_through_gl(&scene) == illume::render::render(&scene)
+            render_through_gl(&scene) != illume::render::render(&scene)
         })
-        .count();
-    eprintln!(
-        "{same} of {} scenes: the GL program's frame equals render()'s",
-        scenes.len()
+        .map(|e| e.name.as_str())
+        .collect();
+    assert!(
+        differing.is_empty(),
+        "second frames on one Context that differ from render(): {differing:?}"
     );
 }
 

@@ -152,8 +152,11 @@ enum Value {
 /// an 8-bit stencil buffer and all of GL's fixed-function state, starting from GL's
 /// defaults (depth test off, `GL_LESS`, `GL_LIGHT0` white, and so on).
 ///
-/// Draw calls run on the context's own thread pool (all cores); the pixels do not depend
-/// on its size. A `glClear` of every buffer is kept pending and done by the next draw's
+/// Draw calls run on the context's own thread pool (all cores; or, for
+/// [`Context::from_framebuffer`], the caller's); the pixels do not depend on its size.
+/// The context keeps its working memory (lighting, vertex-stage outputs, the
+/// rasterizer's bins) between draws: drawing the same frame again through
+/// [`Gl::illume_draw_mesh`] allocates nothing. A `glClear` of every buffer is kept pending and done by the next draw's
 /// threads, band by band, just before its triangles (as llvmpipe bins its clears).
 ///
 /// Beyond GL 1.x: `glShadeModel(`[`ILLUME_PHONG`]`)` lights every pixel, and
@@ -248,6 +251,43 @@ impl Context {
         if let Some(n) = threads {
             builder = builder.num_threads(n.max(1));
         }
+        let pool = builder.build().ok();
+        if let Some(p) = &pool {
+            // Every thread started and past its first look for work (which registers it
+            // with crossbeam's epoch collector) before the context is used, so that this
+            // one-time set-up never falls in a later frame.
+            p.broadcast(|_| ());
+        }
+        Context::with_parts(Framebuffer::new(w, h), pool)
+    }
+
+    /// A context drawing into `fb`, whose contents it keeps as its buffers' contents, in
+    /// the rayon pool of each call's caller (it has no pool of its own); GL's state
+    /// starts from GL's defaults, with the viewport and scissor box the whole of `fb`.
+    /// [`Context::into_framebuffer`] gives the buffers back.
+    ///
+    /// ```
+    /// use illume_gl::*;
+    /// let mut gl = Context::from_framebuffer(illume_raster::Framebuffer::new(3, 2));
+    /// gl.clear_color(0.0, 1.0, 0.0, 1.0);
+    /// gl.clear(COLOR_BUFFER_BIT);
+    /// let fb = gl.into_framebuffer();
+    /// assert_eq!(fb.color_at(2, 1), Some([0, 255, 0, 255]));
+    /// ```
+    #[must_use]
+    pub fn from_framebuffer(fb: Framebuffer) -> Context {
+        Context::with_parts(fb, None)
+    }
+
+    /// The framebuffer after every command so far (a pending clear done), given back.
+    #[must_use]
+    pub fn into_framebuffer(mut self) -> Framebuffer {
+        self.resolve_clear();
+        self.fb
+    }
+
+    fn with_parts(fb: Framebuffer, pool: Option<rayon::ThreadPool>) -> Context {
+        let (w, h) = (fb.width(), fb.height());
         let stencil = Stencil {
             func: ALWAYS,
             reference: 0,
@@ -259,15 +299,8 @@ impl Context {
             depth_pass: KEEP,
             write_mask: 0xFF,
         };
-        let pool = builder.build().ok();
-        if let Some(p) = &pool {
-            // Every thread started and past its first look for work (which registers it
-            // with crossbeam's epoch collector) before the context is used, so that this
-            // one-time set-up never falls in a later frame.
-            p.broadcast(|_| ());
-        }
         Context {
-            fb: Framebuffer::new(w, h),
+            fb,
             pool,
             kernel: Kernel::default(),
             error: NO_ERROR,

@@ -31,11 +31,9 @@ pub mod transform;
 
 pub use gl::draw_scene;
 
-use illume_material::Lighting;
-use illume_math::{Mat4, Vec4};
-use illume_raster::{CullFace, DrawState, Framebuffer, StencilFunc, StencilOp, StencilState};
-use illume_scene::{Frame as LightFrame, Object, Scene};
-use illume_shade::{Coloring, Surface};
+use illume_gl::Context;
+use illume_raster::Framebuffer;
+use illume_scene::Scene;
 
 /// A rendered frame: `width * height` RGBA8 pixels, row 0 at the top (PNG order).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -47,12 +45,6 @@ pub struct Frame {
     /// Pixels, row-major, top row first.
     pub pixels: Vec<[u8; 4]>,
 }
-
-/// The stencil bit a shadow sets on the pixels it has darkened, so that it darkens each
-/// pixel at most once; the low seven bits tag the receiver.
-const SHADOWED: u8 = 0x80;
-/// Receivers get tags 1..=127 (0 is "no receiver").
-const MAX_TAG: usize = 127;
 
 /// How to render: how many threads and which shading kernel.
 ///
@@ -70,7 +62,9 @@ pub use illume_shade::Kernel;
 
 /// Renders `scene` at its `[output]` size, on all cores with the default (lane) kernel.
 ///
-/// The same as [`render_with`] with [`RenderOptions::default`].
+/// The same as [`render_with`] with [`RenderOptions::default`]: [`draw_scene`] on a new
+/// [`illume_gl::Context`], read back top row first. There is one way to draw a scene; a
+/// program drawing many frames keeps the context (see [`render_into_with`]).
 pub fn render(scene: &Scene) -> Frame {
     render_with(scene, &RenderOptions::default())
 }
@@ -121,10 +115,11 @@ pub fn with_threads<R: Send>(threads: Option<usize>, f: impl FnOnce() -> R + Sen
 
 fn render_frame(scene: &Scene, kernel: Kernel) -> Frame {
     let (width, height) = (scene.output.width, scene.output.height);
-    let mut fb = Framebuffer::new(width, height);
-    render_into_with(scene, &mut fb, kernel);
+    let mut gl = Context::from_framebuffer(Framebuffer::new(width, height));
+    gl.set_kernel(kernel);
+    draw_scene(&mut gl, scene);
     let mut pixels = Vec::new();
-    fb.read_top_down(&mut pixels);
+    gl.read_top_down(&mut pixels);
     Frame {
         width,
         height,
@@ -158,210 +153,31 @@ pub fn render_into_options(scene: &Scene, fb: &mut Framebuffer, options: &Render
     });
 }
 
-/// The matrices every pass needs.
-struct Camera {
-    projection: Mat4,
-    view: Mat4,
-    /// Each object's own transform `T1 * ... * Tn`.
-    objects: Vec<Mat4>,
-}
-
-/// Renders `scene` into `fb` (whose size is used for the projection's aspect ratio), with the default (lane) kernel.
+/// Renders `scene` into `fb` with the default (lane) kernel: [`render_into_with`].
 pub fn render_into(scene: &Scene, fb: &mut Framebuffer) {
     render_into_with(scene, fb, Kernel::default());
 }
 
-/// [`render_into`] with the shading kernel `kernel`, in the current rayon pool.
+/// [`draw_scene`] on an [`illume_gl::Context`] drawing into `fb` (whose contents are
+/// replaced: the program clears first), with the shading kernel `kernel`, in the current
+/// rayon pool. The viewport and the projection's aspect ratio are the scene's `[output]`
+/// size, as for every implementation of the program; `fb` is normally that size.
+///
+/// A new context per call: its working memory is allocated for each frame. A program
+/// drawing frame after frame keeps one [`illume_gl::Context`] and calls [`draw_scene`]
+/// on it, which allocates nothing after the first frame.
 pub fn render_into_with(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
-    // The frame's `glClear` goes with its first draw (`DrawState::clear_first`: each band
-    // cleared just before it is drawn); with nothing to draw it is done here.
-    let mut clear = Some(illume_raster::rgba8(scene.output.background));
-    let c = &scene.camera;
-    let cam = Camera {
-        projection: transform::projection(&c.projection, fb.width(), fb.height()),
-        view: transform::look_at(c.eye, c.center, c.up),
-        objects: scene
-            .objects
-            .iter()
-            .map(|o| transform::object_matrix(&o.transform))
-            .collect(),
-    };
-    let lighting = scene_lighting(scene, &cam);
-
-    // Receivers first, in file order, each tagging its pixels (the last one drawn over a
-    // pixel owns it).
-    let mut tags = vec![0u8; scene.objects.len()];
-    let mut receiver = vec![false; scene.objects.len()];
-    for s in &scene.shadows {
-        receiver[s.receiver] = true;
-    }
-    let mut next_tag = 0usize;
-    for r in (0..scene.objects.len()).filter(|&i| receiver[i]) {
-        next_tag = next_tag % MAX_TAG + 1;
-        tags[r] = next_tag as u8;
-        let stencil = StencilState {
-            func: StencilFunc::Always,
-            reference: tags[r],
-            value_mask: 0xFF,
-            fail: StencilOp::Keep,
-            depth_fail: StencilOp::Keep,
-            depth_pass: StencilOp::Replace,
-            write_mask: 0xFF,
-        };
-        let state = DrawState {
-            stencil: Some(stencil),
-            clear_first: clear.take(),
-            ..DrawState::default()
-        };
-        draw_object(fb, &cam, &lighting, scene, r, state, kernel);
-    }
-
-    if !scene.shadows.is_empty()
-        && let Some(c) = clear.take()
-    {
-        fb.clear_rgba8(c);
-    }
-    for shadow in &scene.shadows {
-        draw_shadow(fb, &cam, scene, shadow, tags[shadow.receiver]);
-    }
-
-    for (i, _) in receiver.iter().enumerate().filter(|(_, r)| !**r) {
-        let state = DrawState {
-            clear_first: clear.take(),
-            ..DrawState::default()
-        };
-        draw_object(fb, &cam, &lighting, scene, i, state, kernel);
-    }
-    if let Some(c) = clear {
-        fb.clear_rgba8(c);
-    }
-}
-
-/// The scene's enabled lights in eye space (in id order, as GL sums them), with the light
-/// model; materials are set per object.
-fn scene_lighting(scene: &Scene, cam: &Camera) -> Lighting {
-    let mut lighting = Lighting::new(scene.light_model, Default::default(), Default::default());
-    let mut lights: Vec<_> = scene.lights.iter().filter(|l| l.enabled).collect();
-    lights.sort_by_key(|l| l.id);
-    for l in lights {
-        let modelview = match l.frame {
-            LightFrame::Eye => Mat4::IDENTITY,
-            LightFrame::World => cam.view,
-            LightFrame::Object(i) => cam.view * cam.objects[i],
-        };
-        lighting.add_light(&l.light, modelview);
-    }
-    lighting
-}
-
-/// The colour an unlit object is drawn in: its `color`, else its material diffuse.
-fn unlit_color(o: &Object) -> Vec4 {
-    o.color.unwrap_or(o.material.diffuse)
-}
-
-fn draw_object(
-    fb: &mut Framebuffer,
-    cam: &Camera,
-    base: &Lighting,
-    scene: &Scene,
-    index: usize,
-    state: DrawState,
-    kernel: Kernel,
-) {
-    let o = &scene.objects[index];
-    let surface = Surface {
-        mesh: &o.mesh,
-        normals: o.normals,
-        normalize: o.normalize,
-        shading: o.shading,
-        modelview: cam.view * cam.objects[index],
-        projection: cam.projection,
-    };
-    // The pass's state (stencil, clear) with the object's culling.
-    let state = DrawState {
-        cull: o.cull,
-        ..state
-    };
-    if !o.lighting {
-        illume_shade::draw(fb, &state, &surface, &Coloring::Unlit(unlit_color(o)));
-        return;
-    }
-    let mut lighting = base.clone();
-    let (front, back) = match o.color {
-        // glColorMaterial(GL_FRONT_AND_BACK, mode) with the current colour.
-        Some(color) => (
-            o.material.with_color(o.color_material, color),
-            o.back_material.with_color(o.color_material, color),
-        ),
-        None => (o.material, o.back_material),
-    };
-    lighting.front = front;
-    lighting.back = back;
-    illume_shade::draw_with(fb, &state, &surface, &Coloring::Lit(&lighting), kernel);
-}
-
-/// Scene-format step 4: every caster through `gluLookAt * S * transform`, unlit, no depth
-/// test or writes, blended when alpha < 1, only on the receiver's pixels and at most once
-/// per pixel; then the "darkened" marks are cleared for the next shadow.
-fn draw_shadow(
-    fb: &mut Framebuffer,
-    cam: &Camera,
-    scene: &Scene,
-    shadow: &illume_scene::Shadow,
-    tag: u8,
-) {
-    let Some(light) = scene.lights.iter().find(|l| l.id == shadow.light) else {
-        return;
-    };
-    let light = gl::light_world_position(cam.view, scene, light);
-    // The plane oriented so that P.L > 0; the light in the plane casts no shadow. Built in
-    // f64 and rounded, as `draw_scene`'s `glMultMatrixd` does.
-    let Some(s) = illume_shadow::oriented_shadow_matrix_f64(shadow.plane.as_dvec4(), light)
-        .map(|m| m.as_mat4())
-    else {
-        return;
-    };
-    let stencil = StencilState {
-        func: StencilFunc::Equal,
-        reference: tag,
-        value_mask: 0xFF,
-        fail: StencilOp::Keep,
-        depth_fail: StencilOp::Keep,
-        depth_pass: StencilOp::Invert,
-        write_mask: SHADOWED,
-    };
-    let state = DrawState {
-        cull: CullFace::None,
-        depth_test: false,
-        depth_func: illume_raster::DepthFunc::Less,
-        depth_write: false,
-        color_mask: [true; 4],
-        blend: (shadow.color.w < 1.0).then_some(illume_raster::BlendFunc::SRC_ALPHA),
-        stencil: Some(stencil),
-        scissor: None,
-        clear_first: None,
-    };
-    for &c in &shadow.casters {
-        let o = &scene.objects[c];
-        let surface = Surface {
-            mesh: &o.mesh,
-            normals: illume_shade::NormalSource::Mesh,
-            normalize: false,
-            shading: illume_shade::ShadeModel::Flat,
-            modelview: cam.view * s * cam.objects[c],
-            projection: cam.projection,
-        };
-        illume_shade::draw(fb, &state, &surface, &Coloring::Unlit(shadow.color));
-    }
-    // Clear the SHADOWED bit everywhere, as `glStencilMask(SHADOWED); glClear(GL_STENCIL_BUFFER_BIT)`
-    // (clear value 0) does: the same stencil as a full-screen quad with `GL_ZERO` through
-    // that write mask, without rasterizing every pixel.
-    fb.clear_stencil_masked(0, SHADOWED);
+    let mut gl = Context::from_framebuffer(std::mem::replace(fb, Framebuffer::new(0, 0)));
+    gl.set_kernel(kernel);
+    draw_scene(&mut gl, scene);
+    *fb = gl.into_framebuffer();
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use illume_math::Vec4;
+    use illume_raster::{DrawState, StencilFunc, StencilOp, StencilState};
 
     /// A framebuffer as a previous frame may leave it: every pixel coloured, at depth 0
     /// (nothing passes `GL_LESS`), with stencil 0x5A.
