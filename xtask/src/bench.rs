@@ -24,6 +24,7 @@ use illume::scene::Scene;
 
 use crate::mesa::MesaTimer;
 
+mod gap;
 mod limit;
 
 /// Frames of one scene drawn by illume the way [`MesaTimer`] draws them with Mesa.
@@ -170,6 +171,8 @@ pub struct Options {
     pub mesa: bool,
     /// Also time the floors of each scene ([`limit`]).
     pub limit: bool,
+    /// Also time frames after idle gaps ([`gap`]).
+    pub gap: bool,
 }
 
 /// The `bench` task.
@@ -274,6 +277,21 @@ pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
     }
     if opts.limit {
         limit_table(&paths, frames)?;
+    }
+    if opts.gap {
+        println!(
+            "\nIdle gaps (`--gap`, see xtask/src/bench/gap.rs): ms/frame through the GL context after each gap \
+             (minor page faults in the frame), and an empty broadcast on a rayon pool of the same size after each gap, ms.\n\n{}",
+            gap::header()
+        );
+        for path in &paths {
+            let scene = crate::render::load_scene(path, None, None)?;
+            let name = path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            println!("{}", gap::row(&name, &scene, frames));
+        }
     }
     if scaling {
         scaling_tables(&dir, frames)?;

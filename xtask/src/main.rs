@@ -101,6 +101,10 @@ enum Task {
         /// frame time as a multiple of their sum.
         #[arg(long)]
         limit: bool,
+        /// Also time frames after idle gaps (asleep, and busy evicting the caches), their
+        /// page faults, and the thread pool's wake-up.
+        #[arg(long)]
+        gap: bool,
     },
     /// Regenerate the reference images in tests/reference/ through Mesa.
     Bless {
@@ -245,6 +249,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             only,
             no_mesa,
             limit,
+            gap,
         } => bench::run(
             &workspace_root(),
             &bench::Options {
@@ -254,6 +259,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 only,
                 mesa: !no_mesa,
                 limit,
+                gap,
             },
         ),
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
