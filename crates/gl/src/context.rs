@@ -285,6 +285,18 @@ impl Context {
         &self.fb
     }
 
+    /// How many values `glGetFloatv(pname)` (and the other `glGet*v`) writes: 16 for a
+    /// matrix, 4 for a colour or the viewport, 1 for a capability; `None` for a `pname`
+    /// this context does not answer. What a caller with a raw pointer must know (the C
+    /// ABI) to hand the query a slice of the right length.
+    pub fn get_count(&mut self, pname: u32) -> Option<usize> {
+        Some(match self.state_value(pname)? {
+            Value::Int(v) => v.len(),
+            Value::Float(v) | Value::Color(v) => v.len(),
+            Value::Bool(v) => v.len(),
+        })
+    }
+
     /// The colour buffer as RGBA8 rows, top row first (image order), into `out`
     /// (resized; no allocation once it has the size).
     pub fn read_top_down(&mut self, out: &mut Vec<[u8; 4]>) {

@@ -48,6 +48,7 @@ mod consts;
 mod context;
 pub mod glu;
 pub mod matrix;
+pub mod quadric;
 mod recorder;
 
 pub use api::{Gl, draw_mesh};

@@ -1,0 +1,172 @@
+//! The X11 window of a GLUT program run with `DISPLAY` set, through `minifb` (the
+//! project's one window crate; its X11 backend loads libX11 at run time, so the
+//! library needs no X11 packages to build or to run off-screen).
+//!
+//! The window shows each swapped (or, single-buffered, flushed) frame at 1:1 and
+//! reports keys the way freeglut does: text keys as their character to the keyboard
+//! callback, function, arrow, page, home, end, insert and modifier keys as GLUT's
+//! special keys.
+
+use std::sync::{Arc, Mutex};
+
+use minifb::{Key, KeyRepeat, MouseMode, Scale, Window, WindowOptions};
+
+/// What the program's callbacks hear of the window.
+pub(crate) enum Event {
+    /// A character (`glutKeyboardFunc`): the byte and the mouse position.
+    Key(u8, i32, i32),
+    /// A special key (`glutSpecialFunc`): GLUT's code and the mouse position.
+    Special(i32, i32, i32),
+}
+
+/// Characters typed since the last poll (minifb's input callback).
+struct Typed(Arc<Mutex<Vec<u32>>>);
+
+impl minifb::InputCallback for Typed {
+    fn add_char(&mut self, c: u32) {
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).push(c);
+    }
+}
+
+/// An open window.
+pub(crate) struct Native {
+    window: Window,
+    typed: Arc<Mutex<Vec<u32>>>,
+    buffer: Vec<u32>,
+    width: usize,
+    height: usize,
+}
+
+/// GLUT's code of a special key (freeglut 3: GLUT_KEY_F1.., GLUT_KEY_LEFT.., and the
+/// modifiers GLUT_KEY_SHIFT_L..).
+fn special(key: Key) -> Option<i32> {
+    Some(match key {
+        Key::F1 => 1,
+        Key::F2 => 2,
+        Key::F3 => 3,
+        Key::F4 => 4,
+        Key::F5 => 5,
+        Key::F6 => 6,
+        Key::F7 => 7,
+        Key::F8 => 8,
+        Key::F9 => 9,
+        Key::F10 => 10,
+        Key::F11 => 11,
+        Key::F12 => 12,
+        Key::Left => 100,
+        Key::Up => 101,
+        Key::Right => 102,
+        Key::Down => 103,
+        Key::PageUp => 104,
+        Key::PageDown => 105,
+        Key::Home => 106,
+        Key::End => 107,
+        Key::Insert => 108,
+        Key::NumLock => 0x6D,
+        Key::LeftShift => 0x70,
+        Key::RightShift => 0x71,
+        Key::LeftCtrl => 0x72,
+        Key::RightCtrl => 0x73,
+        Key::LeftAlt => 0x74,
+        Key::RightAlt => 0x75,
+        Key::LeftSuper => 0x76,
+        Key::RightSuper => 0x77,
+        _ => return None,
+    })
+}
+
+/// The control characters X11 gives no text for but GLUT sends to the keyboard
+/// callback: Escape, Backspace, Tab, Enter, Delete.
+fn control(key: Key) -> Option<u8> {
+    Some(match key {
+        Key::Escape => 27,
+        Key::Backspace => 8,
+        Key::Tab => 9,
+        Key::Enter | Key::NumPadEnter => 13,
+        Key::Delete => 127,
+        _ => return None,
+    })
+}
+
+impl Native {
+    /// Opens a `width` x `height` window titled `title` at `position` (when given).
+    pub(crate) fn open(
+        title: &str,
+        width: u32,
+        height: u32,
+        position: Option<(i32, i32)>,
+    ) -> Result<Native, String> {
+        let (w, h) = (width as usize, height as usize);
+        let options = WindowOptions {
+            resize: false,
+            scale: Scale::X1,
+            ..WindowOptions::default()
+        };
+        let mut window = Window::new(title, w, h, options).map_err(|e| e.to_string())?;
+        window.set_target_fps(0);
+        if let Some((x, y)) = position {
+            window.set_position(x as isize, y as isize);
+        }
+        let typed = Arc::new(Mutex::new(Vec::new()));
+        window.set_input_callback(Box::new(Typed(typed.clone())));
+        Ok(Native {
+            window,
+            typed,
+            buffer: vec![0; w * h],
+            width: w,
+            height: h,
+        })
+    }
+
+    /// Shows a frame (RGBA rows, top row first), and processes the window's events.
+    pub(crate) fn show(&mut self, rgba: &[[u8; 4]]) {
+        for (out, [r, g, b, _]) in self.buffer.iter_mut().zip(rgba) {
+            *out = (u32::from(*r) << 16) | (u32::from(*g) << 8) | u32::from(*b);
+        }
+        if self
+            .window
+            .update_with_buffer(&self.buffer, self.width, self.height)
+            .is_err()
+        {
+            self.window.update();
+        }
+    }
+
+    /// Processes the window's events; what the callbacks should hear, in order.
+    pub(crate) fn poll(&mut self) -> Vec<Event> {
+        self.window.update();
+        let (x, y) = self
+            .window
+            .get_mouse_pos(MouseMode::Clamp)
+            .map_or((0, 0), |(x, y)| (x as i32, y as i32));
+        let mut events = Vec::new();
+        let typed: Vec<u32> =
+            std::mem::take(&mut *self.typed.lock().unwrap_or_else(|e| e.into_inner()));
+        for c in typed {
+            if let Ok(b) = u8::try_from(c)
+                && b >= 0x20
+                && b != 0x7F
+            {
+                events.push(Event::Key(b, x, y));
+            }
+        }
+        for key in self.window.get_keys_pressed(KeyRepeat::Yes) {
+            if let Some(code) = special(key) {
+                events.push(Event::Special(code, x, y));
+            } else if let Some(b) = control(key) {
+                events.push(Event::Key(b, x, y));
+            }
+        }
+        events
+    }
+
+    /// Whether the window is still open (not closed by the user).
+    pub(crate) fn is_open(&self) -> bool {
+        self.window.is_open()
+    }
+
+    /// `glutSetWindowTitle`.
+    pub(crate) fn set_title(&mut self, title: &str) {
+        self.window.set_title(title);
+    }
+}
