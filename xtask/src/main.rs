@@ -2,6 +2,7 @@
 
 mod bench;
 mod bless;
+mod capi;
 mod code;
 mod conform;
 mod diff;
@@ -148,6 +149,13 @@ enum Task {
         #[arg(long, default_value_t = 2000)]
         cases: usize,
     },
+    /// Build illume's C libraries (libGL.so.1, libGLU.so.1, libglut.so.3.12) for
+    /// unmodified GLUT programs: `LD_LIBRARY_PATH=target/capi ./prog`.
+    Capi {
+        /// The directory to write.
+        #[arg(short, long, default_value = "target/capi")]
+        output: PathBuf,
+    },
     /// Speed against error: time and error of each shading/lighting approximation (report.md, plot, images).
     Report {
         /// The output directory.
@@ -248,6 +256,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         ),
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
         Task::Test { quick } => test::run(quick),
+        Task::Capi { output } => capi::run(&output),
         Task::Code {
             scene,
             width,

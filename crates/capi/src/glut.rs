@@ -332,7 +332,7 @@ fn main_loop() {
         let wait = next_timer.map(|t| t.saturating_duration_since(Instant::now()));
         match (windowed, wait) {
             (true, w) => {
-                std::thread::sleep(w.unwrap_or(Duration::MAX).min(Duration::from_millis(5)))
+                std::thread::sleep(w.unwrap_or(Duration::MAX).min(Duration::from_millis(10)))
             }
             (false, Some(w)) => std::thread::sleep(w),
             // Off-screen with nothing left to do: no event can ever come.

@@ -9,7 +9,7 @@
 
 use std::sync::{Arc, Mutex};
 
-use minifb::{Key, KeyRepeat, MouseMode, Scale, Window, WindowOptions};
+use minifb::{Key, MouseMode, Scale, Window, WindowOptions};
 
 /// What the program's callbacks hear of the window.
 pub(crate) enum Event {
@@ -19,19 +19,40 @@ pub(crate) enum Event {
     Special(i32, i32, i32),
 }
 
-/// Characters typed since the last poll (minifb's input callback).
-struct Typed(Arc<Mutex<Vec<u32>>>);
+/// What minifb's input callback heard, in the order of X11's events.
+enum Input {
+    /// Text.
+    Char(u32),
+    /// A key went down (also each auto-repeat).
+    Down(Key),
+}
+
+/// The inputs since the last poll (minifb's input callback, called for every event, so
+/// that a press and its release within one poll are both seen).
+struct Typed(Arc<Mutex<Vec<Input>>>);
 
 impl minifb::InputCallback for Typed {
     fn add_char(&mut self, c: u32) {
-        self.0.lock().unwrap_or_else(|e| e.into_inner()).push(c);
+        self.0
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push(Input::Char(c));
+    }
+
+    fn set_key_state(&mut self, key: Key, down: bool) {
+        if down {
+            self.0
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .push(Input::Down(key));
+        }
     }
 }
 
 /// An open window.
 pub(crate) struct Native {
     window: Window,
-    typed: Arc<Mutex<Vec<u32>>>,
+    typed: Arc<Mutex<Vec<Input>>>,
     buffer: Vec<u32>,
     width: usize,
     height: usize,
@@ -132,32 +153,34 @@ impl Native {
         }
     }
 
-    /// Processes the window's events; what the callbacks should hear, in order.
+    /// Processes the window's events (showing the last frame again: X11 keeps no copy
+    /// of a window that was covered or not yet mapped); what the callbacks should hear,
+    /// in order.
     pub(crate) fn poll(&mut self) -> Vec<Event> {
-        self.window.update();
+        if self
+            .window
+            .update_with_buffer(&self.buffer, self.width, self.height)
+            .is_err()
+        {
+            self.window.update();
+        }
         let (x, y) = self
             .window
             .get_mouse_pos(MouseMode::Clamp)
             .map_or((0, 0), |(x, y)| (x as i32, y as i32));
-        let mut events = Vec::new();
-        let typed: Vec<u32> =
-            std::mem::take(&mut *self.typed.lock().unwrap_or_else(|e| e.into_inner()));
-        for c in typed {
-            if let Ok(b) = u8::try_from(c)
-                && b >= 0x20
-                && b != 0x7F
-            {
-                events.push(Event::Key(b, x, y));
-            }
-        }
-        for key in self.window.get_keys_pressed(KeyRepeat::Yes) {
-            if let Some(code) = special(key) {
-                events.push(Event::Special(code, x, y));
-            } else if let Some(b) = control(key) {
-                events.push(Event::Key(b, x, y));
-            }
-        }
-        events
+        let typed = std::mem::take(&mut *self.typed.lock().unwrap_or_else(|e| e.into_inner()));
+        typed
+            .into_iter()
+            .filter_map(|input| match input {
+                Input::Char(c) => u8::try_from(c)
+                    .ok()
+                    .filter(|&b| b >= 0x20 && b != 0x7F)
+                    .map(|b| Event::Key(b, x, y)),
+                Input::Down(key) => special(key)
+                    .map(|code| Event::Special(code, x, y))
+                    .or_else(|| control(key).map(|b| Event::Key(b, x, y))),
+            })
+            .collect()
     }
 
     /// Whether the window is still open (not closed by the user).
