@@ -4,8 +4,9 @@
 //!    Mesa's EGL where OSMesa is gone), Debian's `chromium` for the gallery page test, and
 //!    for the recorder's C programs (`cargo xtask code`; `xtask/src/code/tests.rs`)
 //!    freeglut's and GLU's headers (`libglut-dev`, `libglu1-mesa-dev`) and `xvfb` with
-//!    `xauth` for a real GLX window: installed with apt-get when missing (`libosmesa6`
-//!    when neither Mesa library is there).
+//!    `xauth` for a real GLX window, and for illume-capi's C tests `xdotool`, `x11-apps`
+//!    (xwd), libX11 and libXcursor (illume's window): installed with apt-get when missing
+//!    (`libosmesa6` when neither Mesa library is there).
 //! 2. `cargo fmt --check`, `cargo clippy --workspace --all-targets -D warnings`,
 //!    `cargo doc --workspace --no-deps` with warnings denied, `cargo test --workspace`.
 
@@ -37,13 +38,30 @@ fn chromium_present() -> bool {
     std::path::Path::new("/usr/bin/chromium").exists()
 }
 
-/// The packages the recorder's C tests need, each with a file that shows it is installed.
-const C_PROGRAM_PACKAGES: [(&str, &str); 4] = [
+/// The packages the C tests need (the recorder's, and illume-capi's in
+/// `crates/capi/tests/c_programs.rs`), each with a file that shows it is installed:
+/// xdotool presses keys in illume's X11 window, xwd (x11-apps) takes its screenshot, and
+/// minifb loads libX11 and libXcursor when the window opens.
+const C_PROGRAM_PACKAGES: [(&str, &str); 8] = [
     ("libglut-dev", "/usr/include/GL/glut.h"),
     ("libglu1-mesa-dev", "/usr/include/GL/glu.h"),
     ("xvfb", "/usr/bin/xvfb-run"),
     ("xauth", "/usr/bin/xauth"),
+    ("xdotool", "/usr/bin/xdotool"),
+    ("x11-apps", "/usr/bin/xwd"),
+    ("libx11-6", "libX11.so.6"),
+    ("libxcursor1", "libXcursor.so.1"),
 ];
+
+/// Whether the file that shows a package is installed is there: an absolute path, or
+/// a library's name in the system's library directories.
+fn installed(file: &str) -> bool {
+    if file.starts_with('/') {
+        std::path::Path::new(file).exists()
+    } else {
+        present(file)
+    }
+}
 
 /// Makes sure the Debian packages the tests need (libosmesa6, chromium, and those of
 /// [`C_PROGRAM_PACKAGES`]) are installed.
@@ -56,7 +74,7 @@ pub fn ensure_packages() -> anyhow::Result<()> {
         missing.push("chromium");
     }
     for (package, file) in C_PROGRAM_PACKAGES {
-        if !std::path::Path::new(file).exists() {
+        if !installed(file) {
             missing.push(package);
         }
     }
@@ -81,10 +99,7 @@ pub fn ensure_packages() -> anyhow::Result<()> {
         "chromium installed but /usr/bin/chromium not found"
     );
     for (package, file) in C_PROGRAM_PACKAGES {
-        anyhow::ensure!(
-            std::path::Path::new(file).exists(),
-            "{package} installed but {file} not found"
-        );
+        anyhow::ensure!(installed(file), "{package} installed but {file} not found");
     }
     Ok(())
 }

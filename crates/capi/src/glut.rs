@@ -24,7 +24,7 @@ use std::cell::RefCell;
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint};
 use std::time::{Duration, Instant};
 
-use illume_gl::{Context, Gl};
+use illume_gl::{Context, Gl, wire};
 
 use crate::state::{self, with_gl};
 use crate::window::{Event, Native};
@@ -575,6 +575,26 @@ exports! { IMPLEMENTED;
     /// `glutSolidCube(size)`.
     fn glutSolidCube(size: f64) {
         with_gl(|gl| gl.glut_solid_cube(size));
+    }
+    /// `glutWireSphere(radius, slices, stacks)`: freeglut 3's line strips and loops.
+    fn glutWireSphere(radius: f64, slices: c_int, stacks: c_int) {
+        with_gl(|gl| wire::sphere(gl, radius, slices, stacks));
+    }
+    /// `glutWireCone(base, height, slices, stacks)`.
+    fn glutWireCone(base: f64, height: f64, slices: c_int, stacks: c_int) {
+        with_gl(|gl| wire::cone(gl, base, height, slices, stacks));
+    }
+    /// `glutWireTorus(inner, outer, sides, rings)`.
+    fn glutWireTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
+        with_gl(|gl| wire::torus(gl, inner, outer, sides, rings));
+    }
+    /// `glutWireCube(size)`.
+    fn glutWireCube(size: f64) {
+        with_gl(|gl| wire::cube(gl, size));
+    }
+    /// `glutWireTeapot(size)`: freeglut 3's 10 x 10 samples per patch.
+    fn glutWireTeapot(size: f64) {
+        with_gl(|gl| wire::teapot(gl, size));
     }
     /// `glutSolidCone(base, height, slices, stacks)`.
     fn glutSolidCone(base: f64, height: f64, slices: c_int, stacks: c_int) {

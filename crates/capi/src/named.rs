@@ -143,7 +143,7 @@ only_named! { GLUT;
     glutStrokeHeight glutStrokeLength glutStrokeLengthf glutStrokeString glutStrokeWidth
     glutStrokeWidthf glutTabletButtonFunc glutTabletMotionFunc glutUseLayer glutVideoPan
     glutVideoResize glutVideoResizeGet glutWMCloseFunc glutWarpPointer glutWindowStatusFunc
-    glutWireCone glutWireCube glutWireCylinder glutWireDodecahedron glutWireIcosahedron
-    glutWireOctahedron glutWireRhombicDodecahedron glutWireSierpinskiSponge glutWireSphere
-    glutWireTeacup glutWireTeapot glutWireTeaspoon glutWireTetrahedron glutWireTorus
+    glutWireCylinder glutWireDodecahedron glutWireIcosahedron glutWireOctahedron
+    glutWireRhombicDodecahedron glutWireSierpinskiSponge glutWireTeacup glutWireTeaspoon
+    glutWireTetrahedron
 }

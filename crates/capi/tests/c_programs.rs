@@ -6,7 +6,7 @@
 //!
 //! Needs gcc, freeglut's and GLU's headers, Mesa, `xvfb`, `xdotool` and `xwd`
 //! (`x11-apps`): `cargo xtask test` installs them (xtask/src/test.rs). The library
-//! tested is the cdylib cargo built for this test (target/debug/libillume_capi.so), laid
+//! tested is the cdylib cargo built for this test (target/debug/deps/libillume_capi.so), laid
 //! out as `cargo xtask capi` lays it out.
 
 use std::path::{Path, PathBuf};
@@ -14,7 +14,7 @@ use std::process::{Command, Output};
 use std::sync::OnceLock;
 
 /// The programs compared with Mesa (`tests/c/NAME.c`).
-const PROGRAMS: [&str; 9] = [
+const PROGRAMS: [&str; 10] = [
     "teapot",
     "spotlight",
     "attenuation",
@@ -24,6 +24,7 @@ const PROGRAMS: [&str; 9] = [
     "idle",
     "light1",
     "quadrics",
+    "wire",
 ];
 
 /// The names beside libGL.so.1 (as `cargo xtask capi` writes them).
@@ -52,12 +53,9 @@ fn target_dir() -> PathBuf {
 fn libs() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
-        let built = target_dir().join("libillume_capi.so");
-        let built = if built.exists() {
-            built
-        } else {
-            target_dir().join("deps/libillume_capi.so")
-        };
+        // cargo builds the library for this test into deps/ (the copy in the profile
+        // directory is only refreshed by `cargo build`).
+        let built = target_dir().join("deps/libillume_capi.so");
         assert!(built.exists(), "{} is built by cargo test", built.display());
         let dir = scratch().join("lib");
         std::fs::create_dir_all(&dir).unwrap();
@@ -116,8 +114,11 @@ fn on_illume(exe: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
     cmd.output().expect("the program runs")
 }
 
-/// Runs `script` (sh) in one Xvfb server with a 1280x1024x24 screen.
+/// Runs `script` (sh) in one Xvfb server with a 1280x1024x24 screen; one server at a
+/// time (`xvfb-run -a` picks its display number racily).
 fn in_xvfb(script: &str) -> Output {
+    static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _guard = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     Command::new("xvfb-run")
         .args(["-a", "-s", "-screen 0 1280x1024x24", "sh", "-c", script])
         .env_remove("LD_LIBRARY_PATH")

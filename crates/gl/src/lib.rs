@@ -50,6 +50,7 @@ pub mod glu;
 pub mod matrix;
 pub mod quadric;
 mod recorder;
+pub mod wire;
 
 pub use api::{Gl, draw_mesh};
 pub use consts::*;
