@@ -1,7 +1,7 @@
 //! GLUT with freeglut 3's behaviour: one window, its callbacks and the main loop.
 //!
 //! `glutCreateWindow` makes the window's GL context current. With `DISPLAY` set the
-//! window is a real X11 window ([`crate::window`]); without, an off-screen framebuffer.
+//! window is a real X11 window (minifb); without, an off-screen framebuffer.
 //! The main loop does what freeglut's does, in its order: each pass handles the
 //! window's events (keys to the keyboard and special callbacks), fires the timers that
 //! are due, calls the reshape callback once for the new window (or, without one,

@@ -7,7 +7,7 @@
 //!   (null where GL needs values is `GL_INVALID_VALUE`) and client arrays are read when the
 //!   draw runs, as GL reads them.
 //! - [`glu`]: `gluLookAt`, `gluPerspective`, `gluOrtho2D` and the quadrics
-//!   ([`illume_gl::glu::Quadric`]'s tessellation, GLU 9.0's).
+//!   ([`illume_gl::quadric::Quadric`]'s tessellation, GLU 9.0's).
 //! - [`glut`]: freeglut's window, callbacks and main loop: off-screen without `DISPLAY`
 //!   (`ILLUME_FRAMES=N` stops after N frames, `ILLUME_OUT=pattern%04d.png` writes each
 //!   frame), an X11 window (minifb) with one; the solid and wire shapes.
