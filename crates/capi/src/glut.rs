@@ -43,6 +43,8 @@ type Keyboard = extern "C" fn(c_uchar, c_int, c_int);
 type Special = extern "C" fn(c_int, c_int, c_int);
 type Timer = extern "C" fn(c_int);
 type Visibility = extern "C" fn(c_int);
+type Mouse = extern "C" fn(c_int, c_int, c_int, c_int);
+type Motion = extern "C" fn(c_int, c_int);
 
 /// The window: its size, title, and what it still has to do.
 struct Win {
@@ -66,6 +68,12 @@ struct Glut {
     reshape: Option<Reshape>,
     keyboard: Option<Keyboard>,
     special: Option<Special>,
+    special_up: Option<Special>,
+    mouse: Option<Mouse>,
+    motion: Option<Motion>,
+    passive_motion: Option<Motion>,
+    close: Option<Display>,
+    modifiers: c_int,
     idle: Option<Display>,
     visibility: Option<Visibility>,
     timers: Vec<(Instant, u64, Timer, c_int)>,
@@ -91,6 +99,12 @@ impl Glut {
             reshape: None,
             keyboard: None,
             special: None,
+            special_up: None,
+            mouse: None,
+            motion: None,
+            passive_motion: None,
+            close: None,
+            modifiers: 0,
             idle: None,
             visibility: None,
             timers: Vec::new(),
@@ -216,14 +230,16 @@ fn limit_reached() -> bool {
 /// events, timers, reshape, display.
 fn main_loop_event() {
     // Events.
-    let events = glut(|g| {
+    let (events, modifiers) = glut(|g| {
         g.window
             .as_mut()
             .and_then(|w| w.native.as_mut())
-            .map(Native::poll)
+            .map(|n| (n.poll(), n.modifiers()))
             .unwrap_or_default()
     });
     for e in events {
+        // glutGetModifiers answers inside the input callbacks only.
+        glut(|g| g.modifiers = modifiers);
         match e {
             Event::Key(k, x, y) => {
                 if let Some(f) = glut(|g| g.keyboard) {
@@ -235,7 +251,28 @@ fn main_loop_event() {
                     f(k, x, y);
                 }
             }
+            Event::SpecialUp(k, x, y) => {
+                if let Some(f) = glut(|g| g.special_up) {
+                    f(k, x, y);
+                }
+            }
+            Event::Mouse(button, state, x, y) => {
+                if let Some(f) = glut(|g| g.mouse) {
+                    f(button, state, x, y);
+                }
+            }
+            Event::Motion(x, y) => {
+                if let Some(f) = glut(|g| g.motion) {
+                    f(x, y);
+                }
+            }
+            Event::PassiveMotion(x, y) => {
+                if let Some(f) = glut(|g| g.passive_motion) {
+                    f(x, y);
+                }
+            }
         }
+        glut(|g| g.modifiers = 0);
     }
     let closed = glut(|g| {
         g.window
@@ -244,7 +281,11 @@ fn main_loop_event() {
             .is_some_and(|n| !n.is_open())
     });
     if closed {
-        // The user closed the window: freeglut destroys it, and the loop ends.
+        // The user closed the window: freeglut calls the close callback, destroys the
+        // window, and the loop ends.
+        if let Some(f) = glut(|g| g.close) {
+            f();
+        }
         glut(|g| g.window = None);
         state::release();
         glut(|g| g.running = false);
@@ -457,6 +498,46 @@ exports! { IMPLEMENTED;
     /// `glutSpecialFunc(callback)`: GLUT_KEY_* and the mouse position.
     fn glutSpecialFunc(callback: Option<Special>) {
         glut(|g| g.special = callback);
+    }
+    /// `glutSpecialUpFunc(callback)`: a special key released.
+    fn glutSpecialUpFunc(callback: Option<Special>) {
+        glut(|g| g.special_up = callback);
+    }
+    /// `glutMouseFunc(callback)`: button (GLUT_LEFT_BUTTON, _MIDDLE_, _RIGHT_), state
+    /// (GLUT_DOWN, GLUT_UP) and position, polled once per pass of the main loop.
+    fn glutMouseFunc(callback: Option<Mouse>) {
+        glut(|g| g.mouse = callback);
+    }
+    /// `glutMotionFunc(callback)`: the pointer moved with a button down.
+    fn glutMotionFunc(callback: Option<Motion>) {
+        glut(|g| g.motion = callback);
+    }
+    /// `glutPassiveMotionFunc(callback)`: the pointer moved with no button down.
+    fn glutPassiveMotionFunc(callback: Option<Motion>) {
+        glut(|g| g.passive_motion = callback);
+    }
+    /// `glutCloseFunc(callback)`: called when the user closes the window.
+    fn glutCloseFunc(callback: Option<Display>) {
+        glut(|g| g.close = callback);
+    }
+    /// `glutWMCloseFunc(callback)`: freeglut's older name of `glutCloseFunc`.
+    fn glutWMCloseFunc(callback: Option<Display>) {
+        glut(|g| g.close = callback);
+    }
+    /// `glutGetModifiers()`: GLUT_ACTIVE_SHIFT, _CTRL, _ALT held, inside the keyboard,
+    /// special and mouse callbacks (0 elsewhere, where freeglut warns).
+    fn glutGetModifiers() -> c_int {
+        glut(|g| g.modifiers)
+    }
+    /// `glutSetWindow(window)`: window 1 is the only one, and always current.
+    fn glutSetWindow(window: c_int) {
+        let _ = window;
+    }
+    /// `glutPostWindowRedisplay(window)`: [`glutPostRedisplay`] for window 1.
+    fn glutPostWindowRedisplay(window: c_int) {
+        if window == 1 {
+            glutPostRedisplay();
+        }
     }
     /// `glutIdleFunc(callback)`: called on each pass of the main loop; null removes it.
     fn glutIdleFunc(callback: Option<Display>) {

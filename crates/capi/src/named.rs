@@ -118,31 +118,30 @@ only_named! { GLU;
 only_named! { GLUT;
     glutAddMenuEntry glutAddSubMenu glutAppStatusFunc glutAttachMenu glutBitmapCharacter
     glutBitmapHeight glutBitmapLength glutBitmapString glutBitmapWidth glutButtonBoxFunc
-    glutChangeToMenuEntry glutChangeToSubMenu glutCloseFunc glutCopyColormap glutCreateMenu
+    glutChangeToMenuEntry glutChangeToSubMenu glutCopyColormap glutCreateMenu
     glutCreateSubWindow glutDestroyMenu glutDetachMenu glutDeviceGet glutDialsFunc
     glutEnterGameMode glutEntryFunc glutEstablishOverlay glutExit glutExtensionSupported
     glutForceJoystickFunc glutFullScreen glutFullScreenToggle glutGameModeGet
     glutGameModeString glutGetColor glutGetMenu glutGetMenuData glutGetModeValues
-    glutGetModifiers glutGetProcAddress glutGetWindowData glutHideOverlay glutHideWindow
-    glutIconifyWindow glutIgnoreKeyRepeat glutInitContextFlags glutInitContextFunc
-    glutInitContextProfile glutInitContextVersion glutInitDisplayString glutInitErrorFunc
-    glutInitWarningFunc glutJoystickFunc glutKeyboardUpFunc glutLayerGet glutLeaveFullScreen
-    glutLeaveGameMode glutMenuDestroyFunc glutMenuStateFunc glutMenuStatusFunc
-    glutMotionFunc glutMouseFunc glutMouseWheelFunc glutMultiButtonFunc glutMultiEntryFunc
-    glutMultiMotionFunc glutMultiPassiveFunc glutOverlayDisplayFunc glutPassiveMotionFunc
-    glutPopWindow glutPositionFunc glutPositionWindow glutPostOverlayRedisplay
-    glutPostWindowOverlayRedisplay glutPostWindowRedisplay glutPushWindow glutRemoveMenuItem
-    glutRemoveOverlay glutReportErrors glutReshapeWindow glutSetColor glutSetCursor
-    glutSetIconTitle glutSetKeyRepeat glutSetMenu glutSetMenuData glutSetMenuFont
-    glutSetVertexAttribCoord3 glutSetVertexAttribNormal glutSetVertexAttribTexCoord2
-    glutSetWindow glutSetWindowData glutSetupVideoResizing glutShowOverlay glutShowWindow
-    glutSolidCylinder glutSolidDodecahedron glutSolidIcosahedron glutSolidOctahedron
-    glutSolidRhombicDodecahedron glutSolidSierpinskiSponge glutSolidTeacup glutSolidTeaspoon
-    glutSolidTetrahedron glutSpaceballButtonFunc glutSpaceballMotionFunc
-    glutSpaceballRotateFunc glutSpecialUpFunc glutStopVideoResizing glutStrokeCharacter
-    glutStrokeHeight glutStrokeLength glutStrokeLengthf glutStrokeString glutStrokeWidth
-    glutStrokeWidthf glutTabletButtonFunc glutTabletMotionFunc glutUseLayer glutVideoPan
-    glutVideoResize glutVideoResizeGet glutWMCloseFunc glutWarpPointer glutWindowStatusFunc
+    glutGetProcAddress glutGetWindowData glutHideOverlay glutHideWindow glutIconifyWindow
+    glutIgnoreKeyRepeat glutInitContextFlags glutInitContextFunc glutInitContextProfile
+    glutInitContextVersion glutInitDisplayString glutInitErrorFunc glutInitWarningFunc
+    glutJoystickFunc glutKeyboardUpFunc glutLayerGet glutLeaveFullScreen glutLeaveGameMode
+    glutMenuDestroyFunc glutMenuStateFunc glutMenuStatusFunc glutMouseWheelFunc
+    glutMultiButtonFunc glutMultiEntryFunc glutMultiMotionFunc glutMultiPassiveFunc
+    glutOverlayDisplayFunc glutPopWindow glutPositionFunc glutPositionWindow
+    glutPostOverlayRedisplay glutPostWindowOverlayRedisplay glutPushWindow
+    glutRemoveMenuItem glutRemoveOverlay glutReportErrors glutReshapeWindow glutSetColor
+    glutSetCursor glutSetIconTitle glutSetKeyRepeat glutSetMenu glutSetMenuData
+    glutSetMenuFont glutSetVertexAttribCoord3 glutSetVertexAttribNormal
+    glutSetVertexAttribTexCoord2 glutSetWindowData glutSetupVideoResizing glutShowOverlay
+    glutShowWindow glutSolidCylinder glutSolidDodecahedron glutSolidIcosahedron
+    glutSolidOctahedron glutSolidRhombicDodecahedron glutSolidSierpinskiSponge
+    glutSolidTeacup glutSolidTeaspoon glutSolidTetrahedron glutSpaceballButtonFunc
+    glutSpaceballMotionFunc glutSpaceballRotateFunc glutStopVideoResizing
+    glutStrokeCharacter glutStrokeHeight glutStrokeLength glutStrokeLengthf glutStrokeString
+    glutStrokeWidth glutStrokeWidthf glutTabletButtonFunc glutTabletMotionFunc glutUseLayer
+    glutVideoPan glutVideoResize glutVideoResizeGet glutWarpPointer glutWindowStatusFunc
     glutWireCylinder glutWireDodecahedron glutWireIcosahedron glutWireOctahedron
     glutWireRhombicDodecahedron glutWireSierpinskiSponge glutWireTeacup glutWireTeaspoon
     glutWireTetrahedron

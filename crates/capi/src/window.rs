@@ -5,11 +5,13 @@
 //! The window shows each swapped (or, single-buffered, flushed) frame at 1:1 and
 //! reports keys the way freeglut does: text keys as their character to the keyboard
 //! callback, function, arrow, page, home, end, insert and modifier keys as GLUT's
-//! special keys.
+//! special keys (down and up). Mouse buttons and motion are polled once per pass of the
+//! main loop (minifb reports no mouse events): a press and release within one pass
+//! (10 ms without an idle callback) are not seen.
 
 use std::sync::{Arc, Mutex};
 
-use minifb::{Key, MouseMode, Scale, Window, WindowOptions};
+use minifb::{Key, MouseButton, MouseMode, Scale, Window, WindowOptions};
 
 /// What the program's callbacks hear of the window.
 pub(crate) enum Event {
@@ -17,6 +19,15 @@ pub(crate) enum Event {
     Key(u8, i32, i32),
     /// A special key (`glutSpecialFunc`): GLUT's code and the mouse position.
     Special(i32, i32, i32),
+    /// A special key released (`glutSpecialUpFunc`).
+    SpecialUp(i32, i32, i32),
+    /// A button (`glutMouseFunc`): GLUT_LEFT_BUTTON (0), GLUT_MIDDLE_BUTTON (1) or
+    /// GLUT_RIGHT_BUTTON (2), GLUT_DOWN (0) or GLUT_UP (1), the position.
+    Mouse(i32, i32, i32, i32),
+    /// The pointer moved with a button down (`glutMotionFunc`).
+    Motion(i32, i32),
+    /// The pointer moved with no button down (`glutPassiveMotionFunc`).
+    PassiveMotion(i32, i32),
 }
 
 /// What minifb's input callback heard, in the order of X11's events.
@@ -25,6 +36,8 @@ enum Input {
     Char(u32),
     /// A key went down (also each auto-repeat).
     Down(Key),
+    /// A key went up.
+    Up(Key),
 }
 
 /// The inputs since the last poll (minifb's input callback, called for every event, so
@@ -40,12 +53,12 @@ impl minifb::InputCallback for Typed {
     }
 
     fn set_key_state(&mut self, key: Key, down: bool) {
-        if down {
-            self.0
-                .lock()
-                .unwrap_or_else(|e| e.into_inner())
-                .push(Input::Down(key));
-        }
+        let input = if down {
+            Input::Down(key)
+        } else {
+            Input::Up(key)
+        };
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).push(input);
     }
 }
 
@@ -56,6 +69,8 @@ pub(crate) struct Native {
     buffer: Vec<u32>,
     width: usize,
     height: usize,
+    buttons: [bool; 3],
+    pointer: Option<(i32, i32)>,
 }
 
 /// GLUT's code of a special key (freeglut 3: GLUT_KEY_F1.., GLUT_KEY_LEFT.., and the
@@ -136,6 +151,8 @@ impl Native {
             buffer: vec![0; w * h],
             width: w,
             height: h,
+            buttons: [false; 3],
+            pointer: None,
         })
     }
 
@@ -169,7 +186,7 @@ impl Native {
             .get_mouse_pos(MouseMode::Clamp)
             .map_or((0, 0), |(x, y)| (x as i32, y as i32));
         let typed = std::mem::take(&mut *self.typed.lock().unwrap_or_else(|e| e.into_inner()));
-        typed
+        let mut events: Vec<Event> = typed
             .into_iter()
             .filter_map(|input| match input {
                 Input::Char(c) => u8::try_from(c)
@@ -179,8 +196,37 @@ impl Native {
                 Input::Down(key) => special(key)
                     .map(|code| Event::Special(code, x, y))
                     .or_else(|| control(key).map(|b| Event::Key(b, x, y))),
+                Input::Up(key) => special(key).map(|code| Event::SpecialUp(code, x, y)),
             })
-            .collect()
+            .collect();
+        let inside = self.window.get_mouse_pos(MouseMode::Discard).is_some();
+        if inside && self.pointer.is_some_and(|p| p != (x, y)) {
+            events.push(if self.buttons.iter().any(|&b| b) {
+                Event::Motion(x, y)
+            } else {
+                Event::PassiveMotion(x, y)
+            });
+        }
+        if inside {
+            self.pointer = Some((x, y));
+        }
+        let buttons = [MouseButton::Left, MouseButton::Middle, MouseButton::Right];
+        for (i, button) in buttons.into_iter().enumerate() {
+            let down = self.window.get_mouse_down(button);
+            if down != self.buttons[i] {
+                self.buttons[i] = down;
+                events.push(Event::Mouse(i as i32, i32::from(!down), x, y));
+            }
+        }
+        events
+    }
+
+    /// GLUT_ACTIVE_SHIFT (1), GLUT_ACTIVE_CTRL (2), GLUT_ACTIVE_ALT (4) now held.
+    pub(crate) fn modifiers(&self) -> i32 {
+        let held = |a: Key, b: Key| self.window.is_key_down(a) || self.window.is_key_down(b);
+        i32::from(held(Key::LeftShift, Key::RightShift))
+            | (i32::from(held(Key::LeftCtrl, Key::RightCtrl)) << 1)
+            | (i32::from(held(Key::LeftAlt, Key::RightAlt)) << 2)
     }
 
     /// Whether the window is still open (not closed by the user).

@@ -472,8 +472,8 @@ fn read_xwd(path: &Path) -> (u32, u32, Vec<u8>) {
 }
 
 /// The teapot program with `DISPLAY` under Xvfb: an X11 window opens and shows the
-/// off-screen frame, a key and a special key reach the callbacks, 'q' leaves the main
-/// loop and the program exits with status 0.
+/// off-screen frame, a key, a special key (down and up) and a mouse button (down and
+/// up) reach the callbacks, 'q' leaves the main loop and the program exits with status 0.
 #[test]
 fn a_window_under_xvfb() {
     let exe = binary("teapot");
@@ -495,6 +495,9 @@ xwd -silent -id \"$wid\" > '{shot}'
 xdotool windowfocus --sync \"$wid\"
 xdotool key r
 xdotool key Up
+xdotool mousemove --window \"$wid\" 40 30 mousedown 1
+sleep 0.3
+xdotool mouseup 1
 sleep 0.3
 xdotool key q
 status=0
@@ -518,6 +521,12 @@ echo \"exit $status\"
     );
     assert!(said.contains("key r"), "the keyboard callback: {said}");
     assert!(said.contains("special 101"), "GLUT_KEY_UP: {said}");
+    assert!(said.contains("special up 101"), "{said}");
+    assert!(
+        said.contains("mouse 0 0 at 40 30"),
+        "GLUT_LEFT_BUTTON down: {said}"
+    );
+    assert!(said.contains("mouse 0 1 at 40 30"), "and up: {said}");
     assert!(said.contains("key q"), "{said}");
     let (w, h, window) = read_xwd(&shot);
     let (w2, h2, frame) = read_ppm(&offscreen);

@@ -58,20 +58,8 @@ fn every_name_is_listed_once() {
     let before = names.len();
     names.dedup();
     assert_eq!(names.len(), before, "a name in two lists");
-    assert!(
-        all.iter()
-            .any(|e| *e == ("glLightfv", "GL", Status::Implemented))
-    );
-    assert!(
-        all.iter()
-            .any(|e| *e == ("glAccum", "GL", Status::OnlyNamed))
-    );
-    assert!(
-        all.iter()
-            .any(|e| *e == ("gluSphere", "GLU", Status::Implemented))
-    );
-    assert!(
-        all.iter()
-            .any(|e| *e == ("glutMainLoop", "GLUT", Status::Implemented))
-    );
+    assert!(all.contains(&("glLightfv", "GL", Status::Implemented)));
+    assert!(all.contains(&("glAccum", "GL", Status::OnlyNamed)));
+    assert!(all.contains(&("gluSphere", "GLU", Status::Implemented)));
+    assert!(all.contains(&("glutMainLoop", "GLUT", Status::Implemented)));
 }

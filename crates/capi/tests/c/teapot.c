@@ -1,5 +1,5 @@
 /* The lecture's lighting example: a blue, shiny teapot under one positional white
- * light, single-buffered. Keys: 'r' prints "key r", ESC or 'q' leaves the main loop. */
+ * light, single-buffered. Keys and buttons are printed; ESC or 'q' leaves the main loop. */
 #include <GL/freeglut.h>
 #include "snapshot.h"
 
@@ -57,6 +57,20 @@ static void special(int key, int x, int y)
     fflush(stdout);
 }
 
+static void special_up(int key, int x, int y)
+{
+    (void)x;
+    (void)y;
+    printf("special up %d\n", key);
+    fflush(stdout);
+}
+
+static void mouse(int button, int state, int x, int y)
+{
+    printf("mouse %d %d at %d %d\n", button, state, x, y);
+    fflush(stdout);
+}
+
 int main(int argc, char **argv)
 {
     glutInit(&argc, argv);
@@ -67,6 +81,8 @@ int main(int argc, char **argv)
     glutDisplayFunc(display);
     glutKeyboardFunc(keyboard);
     glutSpecialFunc(special);
+    glutSpecialUpFunc(special_up);
+    glutMouseFunc(mouse);
     glutMainLoop();
     return 0;
 }
