@@ -17,8 +17,8 @@
 //! and `glFinish`. Two environment variables turn any GLUT program into pictures:
 //! - `ILLUME_FRAMES=N`: the main loop ends after N frames have been shown.
 //! - `ILLUME_OUT=pattern`: each shown frame is written as a PNG to `pattern` with a
-//!   printf-style `%d` (`%04d`, ...) replaced by the frame's number from 0; a pattern
-//!   without one is overwritten by each frame.
+//!   printf-style `%d` (`%04d`, ...) replaced by the frame's number from 0 (RGB, as the
+//!   window shows it); a pattern without one is overwritten by each frame.
 
 use std::cell::RefCell;
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint};
@@ -172,16 +172,19 @@ fn frame_path(pattern: &str, n: u64) -> String {
     out
 }
 
-/// Writes `pixels` (RGBA rows top-down) as a PNG at `path`.
+/// Writes `pixels` (RGBA rows top-down) as an RGB PNG at `path`: the window's colours,
+/// as a screenshot shows them (a window's alpha is not part of what it shows).
 fn write_png(path: &str, width: u32, height: u32, pixels: &[[u8; 4]]) -> Result<(), String> {
     let file = std::fs::File::create(path).map_err(|e| format!("{path}: {e}"))?;
     let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), width, height);
-    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
+    let rgb: Vec<u8> = pixels.iter().flat_map(|&[r, g, b, _]| [r, g, b]).collect();
     let mut writer = encoder.write_header().map_err(|e| format!("{path}: {e}"))?;
     writer
-        .write_image_data(pixels.as_flattened())
-        .map_err(|e| format!("{path}: {e}"))
+        .write_image_data(&rgb)
+        .map_err(|e| format!("{path}: {e}"))?;
+    writer.finish().map_err(|e| format!("{path}: {e}"))
 }
 
 /// A frame is shown: written to `ILLUME_OUT`, shown in the window, counted.

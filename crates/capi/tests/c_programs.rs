@@ -156,12 +156,9 @@ fn read_png_rgb(path: &Path) -> (u32, u32, Vec<u8>) {
         .unwrap();
     let mut buf = vec![0; reader.output_buffer_size().unwrap()];
     let info = reader.next_frame(&mut buf).unwrap();
-    assert_eq!(info.color_type, png::ColorType::Rgba, "{}", path.display());
-    let rgb = buf[..info.buffer_size()]
-        .chunks(4)
-        .flat_map(|p| [p[0], p[1], p[2]])
-        .collect();
-    (info.width, info.height, rgb)
+    assert_eq!(info.color_type, png::ColorType::Rgb, "{}", path.display());
+    buf.truncate(info.buffer_size());
+    (info.width, info.height, buf)
 }
 
 /// How two RGB pictures of the same size compare.
