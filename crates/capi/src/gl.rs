@@ -192,15 +192,12 @@ fn component(a: &ClientArray, i: usize, k: usize, normalized: bool) -> f32 {
     }
 }
 
-/// Which array: vertex, normal, colour.
-const ARRAYS: [u32; 3] = [VERTEX_ARRAY, NORMAL_ARRAY, COLOR_ARRAY];
-
 /// Hands the context the first `n` elements of each enabled client array, as packed
 /// floats, just before a draw that reads elements `0..n`.
 fn sync_arrays(c: &mut Current, n: usize) {
-    for (slot, which) in ARRAYS.into_iter().enumerate() {
+    for slot in 0..3 {
         let Some(a) = c.arrays[slot] else { continue };
-        if a.pointer.is_null() || !c.gl.is_enabled(which) {
+        if a.pointer.is_null() || !c.enabled[slot] {
             continue;
         }
         let size = a.size as usize;
@@ -703,11 +700,17 @@ exports! { IMPLEMENTED;
     }
     /// `glEnableClientState(array)`.
     fn glEnableClientState(array: u32) {
-        with_gl(|gl| gl.enable_client_state(array));
+        with_current(|c| {
+            c.gl.enable_client_state(array);
+            c.refresh_enabled();
+        });
     }
     /// `glDisableClientState(array)`.
     fn glDisableClientState(array: u32) {
-        with_gl(|gl| gl.disable_client_state(array));
+        with_current(|c| {
+            c.gl.disable_client_state(array);
+            c.refresh_enabled();
+        });
     }
     /// `glVertexPointer(size, type, stride, pointer)`: GL_SHORT, GL_INT, GL_FLOAT or
     /// GL_DOUBLE, read when a draw runs.
@@ -737,7 +740,8 @@ exports! { IMPLEMENTED;
     /// `glDrawElements(mode, count, type, indices)`.
     fn glDrawElements(mode: u32, count: i32, type_: u32, indices: *const c_void) {
         with_current(|c| match read_indices(count, type_, indices) {
-            Err(e) => c.gl.record_error(e),
+            // GL checks the mode first.
+            Err(e) => c.gl.record_error(if mode > POLYGON { INVALID_ENUM } else { e }),
             Ok(idx) => {
                 let n = idx.iter().max().map_or(0, |&m| m as usize + 1);
                 sync_arrays(c, n);
@@ -753,9 +757,8 @@ exports! { IMPLEMENTED;
                 return c.gl.record_error(INVALID_VALUE);
             }
             let i = i as usize;
-            let enabled: Vec<bool> = ARRAYS.iter().map(|&a| c.gl.is_enabled(a)).collect();
             let get = |slot: usize| -> Option<[f32; 4]> {
-                let a = c.arrays[slot].filter(|a| enabled[slot] && !a.pointer.is_null())?;
+                let a = c.arrays[slot].filter(|a| c.enabled[slot] && !a.pointer.is_null())?;
                 let mut v = [0.0, 0.0, 0.0, 1.0];
                 for (k, out) in v.iter_mut().enumerate().take(a.size as usize) {
                     *out = component(&a, i, k, slot != 0);

@@ -83,13 +83,10 @@ exports! { IMPLEMENTED;
             q.orientation = orientation;
         }
     }
-    /// `gluQuadricDrawStyle(quadric, style)`: kept; only GLU_FILL draws (a note on
-    /// stderr, once, for the others).
+    /// `gluQuadricDrawStyle(quadric, style)`: GLU_FILL, GLU_LINE, GLU_SILHOUETTE or
+    /// GLU_POINT.
     fn gluQuadricDrawStyle(q: *mut c_void, style: u32) {
         if let Some(q) = quadric(q).filter(|_| [GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE].contains(&style)) {
-            if style != GLU_FILL {
-                crate::state::only_named("gluQuadricDrawStyle(GLU_POINT, GLU_LINE or GLU_SILHOUETTE)");
-            }
             q.draw_style = style;
         }
     }

@@ -26,7 +26,7 @@ use std::time::{Duration, Instant};
 
 use illume_gl::{Context, Gl, wire};
 
-use crate::state::{self, with_gl};
+use crate::state::{self, with_current, with_gl};
 use crate::window::{Event, Native};
 
 /// `GLUT_DOUBLE`.
@@ -646,43 +646,73 @@ exports! { IMPLEMENTED;
     }
     /// `glutSolidTeapot(size)`: freeglut 3's teapot.
     fn glutSolidTeapot(size: f64) {
-        with_gl(|gl| gl.glut_solid_teapot(size));
+        with_current(|c| {
+            c.gl.glut_solid_teapot(size);
+            c.refresh_enabled();
+        });
     }
     /// `glutSolidSphere(radius, slices, stacks)`.
     fn glutSolidSphere(radius: f64, slices: c_int, stacks: c_int) {
-        with_gl(|gl| gl.glut_solid_sphere(radius, slices, stacks));
+        with_current(|c| {
+            c.gl.glut_solid_sphere(radius, slices, stacks);
+            c.refresh_enabled();
+        });
     }
     /// `glutSolidTorus(inner, outer, sides, rings)`.
     fn glutSolidTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
-        with_gl(|gl| gl.glut_solid_torus(inner, outer, sides, rings));
+        with_current(|c| {
+            c.gl.glut_solid_torus(inner, outer, sides, rings);
+            c.refresh_enabled();
+        });
     }
     /// `glutSolidCube(size)`.
     fn glutSolidCube(size: f64) {
-        with_gl(|gl| gl.glut_solid_cube(size));
+        with_current(|c| {
+            c.gl.glut_solid_cube(size);
+            c.refresh_enabled();
+        });
     }
     /// `glutWireSphere(radius, slices, stacks)`: freeglut 3's line strips and loops.
     fn glutWireSphere(radius: f64, slices: c_int, stacks: c_int) {
-        with_gl(|gl| wire::sphere(gl, radius, slices, stacks));
+        with_current(|c| {
+            wire::sphere(&mut c.gl, radius, slices, stacks);
+            c.refresh_enabled();
+        });
     }
     /// `glutWireCone(base, height, slices, stacks)`.
     fn glutWireCone(base: f64, height: f64, slices: c_int, stacks: c_int) {
-        with_gl(|gl| wire::cone(gl, base, height, slices, stacks));
+        with_current(|c| {
+            wire::cone(&mut c.gl, base, height, slices, stacks);
+            c.refresh_enabled();
+        });
     }
     /// `glutWireTorus(inner, outer, sides, rings)`.
     fn glutWireTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
-        with_gl(|gl| wire::torus(gl, inner, outer, sides, rings));
+        with_current(|c| {
+            wire::torus(&mut c.gl, inner, outer, sides, rings);
+            c.refresh_enabled();
+        });
     }
     /// `glutWireCube(size)`.
     fn glutWireCube(size: f64) {
-        with_gl(|gl| wire::cube(gl, size));
+        with_current(|c| {
+            wire::cube(&mut c.gl, size);
+            c.refresh_enabled();
+        });
     }
     /// `glutWireTeapot(size)`: freeglut 3's 10 x 10 samples per patch.
     fn glutWireTeapot(size: f64) {
-        with_gl(|gl| wire::teapot(gl, size));
+        with_current(|c| {
+            wire::teapot(&mut c.gl, size);
+            c.refresh_enabled();
+        });
     }
     /// `glutSolidCone(base, height, slices, stacks)`.
     fn glutSolidCone(base: f64, height: f64, slices: c_int, stacks: c_int) {
-        with_gl(|gl| gl.glut_solid_cone(base, height, slices, stacks));
+        with_current(|c| {
+            c.gl.glut_solid_cone(base, height, slices, stacks);
+            c.refresh_enabled();
+        });
     }
 }
 

@@ -5,8 +5,9 @@
 //!
 //! Each prints `illume: NAME is not implemented (only named); calls to it do nothing`
 //! on stderr the first time it is called and, for a `gl*` call, records
-//! `GL_INVALID_OPERATION`; it returns 0 (null, `GL_FALSE`) to a caller that expects a
-//! value. The functions take no parameters in Rust: in the C calling conventions of
+//! `GL_INVALID_OPERATION`; it returns 0 (null, `GL_FALSE`) to a caller that expects an
+//! integer or a pointer (the two that return a float, `glutStrokeWidthf` and
+//! `glutStrokeLengthf`, give an unspecified number). The functions take no parameters in Rust: in the C calling conventions of
 //! x86-64 and AArch64 the caller owns its arguments' registers and stack, so a callee
 //! that reads none of them may be called with any.
 

@@ -35,6 +35,31 @@ pub(crate) struct Current {
     pub(crate) gl: Context,
     /// `glVertexPointer`, `glNormalPointer`, `glColorPointer`.
     pub(crate) arrays: [Option<ClientArray>; 3],
+    /// Whether the vertex, normal and colour arrays are enabled, as the context last
+    /// said outside `glBegin`/`glEnd` ([`Current::refresh_enabled`]): `glArrayElement`
+    /// runs inside them, where GL allows no query.
+    pub(crate) enabled: [bool; 3],
+}
+
+impl Current {
+    /// Reads the three client-array flags from the context into [`Current::enabled`],
+    /// leaving its error state as it was.
+    pub(crate) fn refresh_enabled(&mut self) {
+        let pending = self.gl.get_error();
+        let arrays = [
+            illume_gl::VERTEX_ARRAY,
+            illume_gl::NORMAL_ARRAY,
+            illume_gl::COLOR_ARRAY,
+        ];
+        let flags = arrays.map(|a| self.gl.is_enabled(a));
+        let inside_begin_end = self.gl.get_error() != illume_gl::NO_ERROR;
+        if !inside_begin_end {
+            self.enabled = flags;
+        }
+        if pending != illume_gl::NO_ERROR {
+            self.gl.record_error(pending);
+        }
+    }
 }
 
 /// Makes a `width` x `height` context current on this thread (replacing any).
@@ -43,6 +68,7 @@ pub(crate) fn make_current(width: u32, height: u32) {
         *c.borrow_mut() = Some(Current {
             gl: Context::new(width, height),
             arrays: [None; 3],
+            enabled: [false; 3],
         })
     });
 }

@@ -14,7 +14,7 @@ use std::process::{Command, Output};
 use std::sync::OnceLock;
 
 /// The programs compared with Mesa (`tests/c/NAME.c`).
-const PROGRAMS: [&str; 10] = [
+const PROGRAMS: [&str; 12] = [
     "teapot",
     "spotlight",
     "attenuation",
@@ -25,6 +25,8 @@ const PROGRAMS: [&str; 10] = [
     "light1",
     "quadrics",
     "wire",
+    "arrays",
+    "styles",
 ];
 
 /// The names beside libGL.so.1 (as `cargo xtask capi` writes them).
@@ -343,6 +345,8 @@ glVertexPointer(size 5): 0x0501
 glVertexPointer(GL_BYTE): 0x0500
 glDrawElements(NULL): 0x0501
 glDrawElements(GL_FLOAT indices): 0x0500
+glArrayElement in glBegin: 0x0000
+glDrawElements(bad mode, NULL): 0x0500
 glPopMatrix at depth 1: 0x0504
 glReadPixels(NULL): 0x0501
 glGetString(0x1234): null 0x0500

@@ -6,15 +6,20 @@
 //! Drawn with GLU's primitives: a sphere is two triangle fans at the poles (GLU's
 //! order: the +z pole first) and a quad strip per stack between them; a cylinder a quad
 //! strip per stack; a disk a fan in the middle when the inner radius is 0 and a quad
-//! strip per loop. The draw style `GLU_FILL` is GLU's; `GLU_LINE`, `GLU_SILHOUETTE` and
-//! `GLU_POINT` are not drawn yet ([`Quadric::draw_style`] keeps them; the shapes then
-//! draw nothing).
+//! strip per loop (`GLU_FILL`). `GLU_LINE` draws GLU's line strips along both parameter
+//! directions, `GLU_SILHOUETTE` the outline GLU draws (a cylinder's end rings and
+//! slices, a disk's rim and, when partial, its straight edges; a sphere as `GLU_LINE`),
+//! `GLU_POINT` GLU's points.
 //!
 //! ```
 //! use illume_gl::{Context, Gl, quadric::{Quadric, sphere}};
 //! let mut gl = Context::new(32, 32);
 //! gl.enable(illume_gl::LIGHTING);
 //! gl.enable(illume_gl::LIGHT0);
+//! gl.enable(illume_gl::DEPTH_TEST); // GLU draws the far side too
+//! gl.matrix_mode(illume_gl::PROJECTION);
+//! gl.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0); // the viewer on +z, nearer is less deep
+//! gl.matrix_mode(illume_gl::MODELVIEW);
 //! sphere(&mut gl, &Quadric::default(), 0.8, 16, 8);
 //! assert_eq!(gl.get_error(), illume_gl::NO_ERROR);
 //! let mut px = [0u8; 4];
@@ -23,7 +28,7 @@
 //! ```
 
 use crate::Gl;
-use crate::consts::{QUAD_STRIP, TRIANGLE_FAN};
+use crate::consts::{LINE_STRIP, POINTS, QUAD_STRIP, TRIANGLE_FAN};
 
 /// `GLU_SMOOTH`, `GLU_FLAT`, `GLU_NONE` (`gluQuadricNormals`).
 pub const GLU_SMOOTH: u32 = 100_000;
@@ -57,7 +62,8 @@ pub struct Quadric {
     pub normals: u32,
     /// `gluQuadricOrientation`: [`GLU_OUTSIDE`] or [`GLU_INSIDE`].
     pub orientation: u32,
-    /// `gluQuadricDrawStyle`: only [`GLU_FILL`] draws (see the module doc).
+    /// `gluQuadricDrawStyle`: [`GLU_FILL`], [`GLU_LINE`], [`GLU_SILHOUETTE`] or
+    /// [`GLU_POINT`].
     pub draw_style: u32,
     /// `gluQuadricTexture`: kept; illume has no texturing, so GLU's texture
     /// coordinates would change nothing, except that with them GLU draws a sphere's
@@ -89,7 +95,7 @@ fn sin_cos(angle: f64) -> (f32, f32) {
 pub fn sphere<G: Gl + ?Sized>(gl: &mut G, q: &Quadric, radius: f64, slices: i32, stacks: i32) {
     let slices = slices.min(CACHE_SIZE - 1);
     let stacks = stacks.min(CACHE_SIZE - 1);
-    if slices < 2 || stacks < 1 || radius < 0.0 || q.draw_style != GLU_FILL {
+    if slices < 2 || stacks < 1 || radius < 0.0 {
         return;
     }
     let (ns, nt) = (slices as usize, stacks as usize);
@@ -136,6 +142,51 @@ pub fn sphere<G: Gl + ?Sized>(gl: &mut G, q: &Quadric, radius: f64, slices: i32,
     let (sin2a, cos2a) = (&sin1a, &cos1a);
     let smooth = q.normals == GLU_SMOOTH;
     let flat = q.normals == GLU_FLAT;
+    match q.draw_style {
+        GLU_POINT => {
+            gl.begin(POINTS);
+            for j in 0..=nt {
+                for i in 0..ns {
+                    if smooth || flat {
+                        gl.normal3f(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
+                    }
+                    gl.vertex3f(sin1b[j] * sin1a[i], sin1b[j] * cos1a[i], cos1b[j]);
+                }
+            }
+            gl.end();
+            return;
+        }
+        GLU_LINE | GLU_SILHOUETTE => {
+            // The inner stacks' circles, then each slice from pole to pole.
+            for j in 1..nt {
+                gl.begin(LINE_STRIP);
+                for i in 0..=ns {
+                    if flat {
+                        gl.normal3f(sin3a[i] * sin2b[j], cos3a[i] * sin2b[j], cos2b[j]);
+                    } else if smooth {
+                        gl.normal3f(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
+                    }
+                    gl.vertex3f(sin1b[j] * sin1a[i], sin1b[j] * cos1a[i], cos1b[j]);
+                }
+                gl.end();
+            }
+            for i in 0..ns {
+                gl.begin(LINE_STRIP);
+                for j in 0..=nt {
+                    if flat {
+                        gl.normal3f(sin2a[i] * sin3b[j], cos2a[i] * sin3b[j], cos3b[j]);
+                    } else if smooth {
+                        gl.normal3f(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
+                    }
+                    gl.vertex3f(sin1a[i] * sin1b[j], cos1a[i] * sin1b[j], cos1b[j]);
+                }
+                gl.end();
+            }
+            return;
+        }
+        GLU_FILL => {}
+        _ => return,
+    }
     let (start, finish) = if q.texture {
         (0, nt)
     } else {
@@ -241,9 +292,6 @@ pub fn cylinder<G: Gl + ?Sized>(
     if slices < 2 || stacks < 1 || base < 0.0 || top < 0.0 || height < 0.0 {
         return;
     }
-    if q.draw_style != GLU_FILL {
-        return;
-    }
     let delta = (base - top) as f32;
     let length = (f64::from(delta * delta) + height * height).sqrt() as f32;
     if length == 0.0 {
@@ -278,6 +326,61 @@ pub fn cylinder<G: Gl + ?Sized>(
         &mut sin, &mut cos, &mut sin2, &mut cos2, &mut sin3, &mut cos3,
     ] {
         v[ns] = v[0];
+    }
+    let z_at = |j: i32| (f64::from(j) * height / f64::from(stacks)) as f32;
+    let r_at = |j: i32| (base - f64::from(delta * (j as f32 / stacks as f32))) as f32;
+    let lit = q.normals == GLU_FLAT || q.normals == GLU_SMOOTH;
+    match q.draw_style {
+        GLU_POINT => {
+            gl.begin(POINTS);
+            for i in 0..ns {
+                if lit {
+                    gl.normal3f(sin2[i], cos2[i], z_normal);
+                }
+                for j in 0..=stacks {
+                    let r = r_at(j);
+                    gl.vertex3f(r * sin[i], r * cos[i], z_at(j));
+                }
+            }
+            gl.end();
+            return;
+        }
+        GLU_LINE | GLU_SILHOUETTE => {
+            // GLU_LINE: the inner rings, then (as GLU_SILHOUETTE) the two end rings and
+            // a line along each slice.
+            let inner: Vec<i32> = if q.draw_style == GLU_LINE {
+                (1..stacks).collect()
+            } else {
+                Vec::new()
+            };
+            for j in inner.into_iter().chain([0, stacks]) {
+                let (z, r) = (z_at(j), r_at(j));
+                gl.begin(LINE_STRIP);
+                for i in 0..=ns {
+                    match q.normals {
+                        GLU_FLAT => gl.normal3f(sin3[i], cos3[i], z_normal),
+                        GLU_SMOOTH => gl.normal3f(sin2[i], cos2[i], z_normal),
+                        _ => {}
+                    }
+                    gl.vertex3f(r * sin[i], r * cos[i], z);
+                }
+                gl.end();
+            }
+            for i in 0..ns {
+                if lit {
+                    gl.normal3f(sin2[i], cos2[i], 0.0);
+                }
+                gl.begin(LINE_STRIP);
+                for j in 0..=stacks {
+                    let r = r_at(j);
+                    gl.vertex3f(r * sin[i], r * cos[i], z_at(j));
+                }
+                gl.end();
+            }
+            return;
+        }
+        GLU_FILL => {}
+        _ => return,
     }
     for j in 0..stacks {
         let z_low = (f64::from(j) * height / f64::from(stacks)) as f32;
@@ -338,9 +441,6 @@ pub fn partial_disk<G: Gl + ?Sized>(
     if slices < 2 || loops < 1 || outer <= 0.0 || inner < 0.0 || inner > outer {
         return;
     }
-    if q.draw_style != GLU_FILL {
-        return;
-    }
     let (mut start, mut sweep) = (start, sweep);
     if !sweep.is_nan() && !(-360.0..=360.0).contains(&sweep) {
         sweep = 360.0;
@@ -368,6 +468,67 @@ pub fn partial_disk<G: Gl + ?Sized>(
         gl.normal3f(0.0, 0.0, if outside { 1.0 } else { -1.0 });
     }
     let radius = |j: i32| (outer - f64::from(delta * (j as f32 / loops as f32))) as f32;
+    // The radial lines: one per slice, and one more at the end of a partial disk.
+    let radials = if sweep == 360.0 { ns } else { ns + 1 };
+    let ring = |gl: &mut G, r: f32| {
+        gl.begin(LINE_STRIP);
+        for i in 0..=ns {
+            gl.vertex3f(r * sin[i], r * cos[i], 0.0);
+        }
+        gl.end();
+    };
+    let radial = |gl: &mut G, i: usize| {
+        gl.begin(LINE_STRIP);
+        for j in 0..=loops {
+            let r = radius(j);
+            gl.vertex3f(r * sin[i], r * cos[i], 0.0);
+        }
+        gl.end();
+    };
+    match q.draw_style {
+        GLU_POINT => {
+            gl.begin(POINTS);
+            for i in 0..radials {
+                for j in 0..=loops {
+                    let r = radius(j);
+                    gl.vertex3f(r * sin[i], r * cos[i], 0.0);
+                }
+            }
+            gl.end();
+            return;
+        }
+        GLU_LINE => {
+            if inner == outer {
+                gl.begin(LINE_STRIP);
+                for i in 0..=ns {
+                    let (x, y) = (inner * f64::from(sin[i]), inner * f64::from(cos[i]));
+                    gl.vertex3f(x as f32, y as f32, 0.0);
+                }
+                gl.end();
+                return;
+            }
+            for j in 0..=loops {
+                ring(gl, radius(j));
+            }
+            for i in 0..radials {
+                radial(gl, i);
+            }
+            return;
+        }
+        GLU_SILHOUETTE => {
+            if sweep < 360.0 {
+                radial(gl, 0);
+                radial(gl, ns);
+            }
+            ring(gl, radius(0));
+            if inner != outer {
+                ring(gl, radius(loops));
+            }
+            return;
+        }
+        GLU_FILL => {}
+        _ => return,
+    }
     let finish = if inner == 0.0 {
         let r = radius(loops - 1);
         gl.begin(TRIANGLE_FAN);

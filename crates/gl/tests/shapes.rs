@@ -224,3 +224,59 @@ fn wire_shapes_draw_freeglut_primitives() {
         assert_eq!(text, "", "nothing drawn");
     }
 }
+
+#[test]
+fn draw_styles_issue_glus_lines_and_points() {
+    use illume_gl::quadric::{GLU_LINE, GLU_POINT, GLU_SILHOUETTE};
+    let style = |draw_style| Quadric {
+        draw_style,
+        ..Quadric::default()
+    };
+    let text = recorded(|gl| quadric::sphere(gl, &style(GLU_LINE), 1.0, 8, 4));
+    assert_eq!(
+        count(&text, "glBegin(GL_LINE_STRIP)"),
+        3 + 8,
+        "inner stacks, then slices"
+    );
+    assert_eq!(count(&text, "glBegin(GL_QUAD_STRIP)"), 0);
+    let text = recorded(|gl| quadric::sphere(gl, &style(GLU_POINT), 1.0, 8, 4));
+    assert_eq!(
+        vertices(&text).len(),
+        5 * 8,
+        "slices at each of stacks + 1 rings"
+    );
+    let text = recorded(|gl| quadric::cylinder(gl, &style(GLU_LINE), 1.0, 1.0, 2.0, 8, 4));
+    assert_eq!(count(&text, "glBegin(GL_LINE_STRIP)"), 3 + 2 + 8);
+    let text = recorded(|gl| quadric::cylinder(gl, &style(GLU_SILHOUETTE), 1.0, 1.0, 2.0, 8, 4));
+    assert_eq!(
+        count(&text, "glBegin(GL_LINE_STRIP)"),
+        2 + 8,
+        "end rings and slices"
+    );
+    let text = recorded(|gl| quadric::disk(gl, &style(GLU_LINE), 0.5, 1.0, 8, 2));
+    assert_eq!(
+        count(&text, "glBegin(GL_LINE_STRIP)"),
+        3 + 8,
+        "rings, then radii"
+    );
+    let text =
+        recorded(|gl| quadric::partial_disk(gl, &style(GLU_SILHOUETTE), 0.5, 1.0, 8, 2, 0.0, 90.0));
+    assert_eq!(
+        count(&text, "glBegin(GL_LINE_STRIP)"),
+        2 + 2,
+        "two edges, two arcs"
+    );
+    let text = recorded(|gl| quadric::disk(gl, &style(GLU_SILHOUETTE), 0.5, 1.0, 8, 2));
+    assert_eq!(
+        count(&text, "glBegin(GL_LINE_STRIP)"),
+        2,
+        "a whole disk: its two rims"
+    );
+    let text =
+        recorded(|gl| quadric::partial_disk(gl, &style(GLU_POINT), 0.0, 1.0, 8, 2, 0.0, 90.0));
+    assert_eq!(
+        vertices(&text).len(),
+        9 * 3,
+        "slices + 1 radii of loops + 1 points"
+    );
+}

@@ -49,6 +49,14 @@ int main(int argc, char **argv)
     report("glDrawElements(NULL)");
     glDrawElements(GL_TRIANGLES, 3, GL_FLOAT, v);
     report("glDrawElements(GL_FLOAT indices)");
+    glBegin(GL_TRIANGLES);
+    glArrayElement(0);
+    glArrayElement(1);
+    glArrayElement(2);
+    glEnd();
+    report("glArrayElement in glBegin");
+    glDrawElements(0x1234, 3, GL_UNSIGNED_INT, NULL);
+    report("glDrawElements(bad mode, NULL)");
     glDisableClientState(GL_VERTEX_ARRAY);
     glPopMatrix();
     report("glPopMatrix at depth 1");
