@@ -491,10 +491,12 @@ fn a_window_under_xvfb() {
 LD_LIBRARY_PATH='{libs}' '{exe}' > '{log}' 2>&1 &
 pid=$!
 wid=$(timeout 20 xdotool search --sync --onlyvisible --name '^teapot$' | head -n 1)
-sleep 1
-xwd -silent -id \"$wid\" > '{shot}'
 xdotool windowfocus --sync \"$wid\"
 xdotool key r
+# The first pass of the main loop displays, a later one hears the key: once the key is
+# printed, the frame is in the window.
+timeout 20 sh -c \"until grep -q 'key r' '{log}'; do sleep 0.1; done\"
+xwd -silent -id \"$wid\" > '{shot}'
 xdotool key Up
 xdotool mousemove --window \"$wid\" 40 30 mousedown 1
 sleep 0.3
