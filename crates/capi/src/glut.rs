@@ -69,6 +69,7 @@ struct Glut {
     keyboard: Option<Keyboard>,
     special: Option<Special>,
     special_up: Option<Special>,
+    keyboard_up: Option<Keyboard>,
     mouse: Option<Mouse>,
     motion: Option<Motion>,
     passive_motion: Option<Motion>,
@@ -100,6 +101,7 @@ impl Glut {
             keyboard: None,
             special: None,
             special_up: None,
+            keyboard_up: None,
             mouse: None,
             motion: None,
             passive_motion: None,
@@ -251,6 +253,11 @@ fn main_loop_event() {
             }
             Event::Special(k, x, y) => {
                 if let Some(f) = glut(|g| g.special) {
+                    f(k, x, y);
+                }
+            }
+            Event::KeyUp(k, x, y) => {
+                if let Some(f) = glut(|g| g.keyboard_up) {
                     f(k, x, y);
                 }
             }
@@ -501,6 +508,10 @@ exports! { IMPLEMENTED;
     /// `glutSpecialFunc(callback)`: GLUT_KEY_* and the mouse position.
     fn glutSpecialFunc(callback: Option<Special>) {
         glut(|g| g.special = callback);
+    }
+    /// `glutKeyboardUpFunc(callback)`: the character a released key typed.
+    fn glutKeyboardUpFunc(callback: Option<Keyboard>) {
+        glut(|g| g.keyboard_up = callback);
     }
     /// `glutSpecialUpFunc(callback)`: a special key released.
     fn glutSpecialUpFunc(callback: Option<Special>) {

@@ -127,23 +127,22 @@ only_named! { GLUT;
     glutGetProcAddress glutGetWindowData glutHideOverlay glutHideWindow glutIconifyWindow
     glutIgnoreKeyRepeat glutInitContextFlags glutInitContextFunc glutInitContextProfile
     glutInitContextVersion glutInitDisplayString glutInitErrorFunc glutInitWarningFunc
-    glutJoystickFunc glutKeyboardUpFunc glutLayerGet glutLeaveFullScreen glutLeaveGameMode
-    glutMenuDestroyFunc glutMenuStateFunc glutMenuStatusFunc glutMouseWheelFunc
-    glutMultiButtonFunc glutMultiEntryFunc glutMultiMotionFunc glutMultiPassiveFunc
-    glutOverlayDisplayFunc glutPopWindow glutPositionFunc glutPositionWindow
-    glutPostOverlayRedisplay glutPostWindowOverlayRedisplay glutPushWindow
-    glutRemoveMenuItem glutRemoveOverlay glutReportErrors glutReshapeWindow glutSetColor
-    glutSetCursor glutSetIconTitle glutSetKeyRepeat glutSetMenu glutSetMenuData
-    glutSetMenuFont glutSetVertexAttribCoord3 glutSetVertexAttribNormal
-    glutSetVertexAttribTexCoord2 glutSetWindowData glutSetupVideoResizing glutShowOverlay
-    glutShowWindow glutSolidCylinder glutSolidDodecahedron glutSolidIcosahedron
-    glutSolidOctahedron glutSolidRhombicDodecahedron glutSolidSierpinskiSponge
-    glutSolidTeacup glutSolidTeaspoon glutSolidTetrahedron glutSpaceballButtonFunc
-    glutSpaceballMotionFunc glutSpaceballRotateFunc glutStopVideoResizing
-    glutStrokeCharacter glutStrokeHeight glutStrokeLength glutStrokeLengthf glutStrokeString
-    glutStrokeWidth glutStrokeWidthf glutTabletButtonFunc glutTabletMotionFunc glutUseLayer
-    glutVideoPan glutVideoResize glutVideoResizeGet glutWarpPointer glutWindowStatusFunc
-    glutWireCylinder glutWireDodecahedron glutWireIcosahedron glutWireOctahedron
-    glutWireRhombicDodecahedron glutWireSierpinskiSponge glutWireTeacup glutWireTeaspoon
-    glutWireTetrahedron
+    glutJoystickFunc glutLayerGet glutLeaveFullScreen glutLeaveGameMode glutMenuDestroyFunc
+    glutMenuStateFunc glutMenuStatusFunc glutMouseWheelFunc glutMultiButtonFunc
+    glutMultiEntryFunc glutMultiMotionFunc glutMultiPassiveFunc glutOverlayDisplayFunc
+    glutPopWindow glutPositionFunc glutPositionWindow glutPostOverlayRedisplay
+    glutPostWindowOverlayRedisplay glutPushWindow glutRemoveMenuItem glutRemoveOverlay
+    glutReportErrors glutReshapeWindow glutSetColor glutSetCursor glutSetIconTitle
+    glutSetKeyRepeat glutSetMenu glutSetMenuData glutSetMenuFont glutSetVertexAttribCoord3
+    glutSetVertexAttribNormal glutSetVertexAttribTexCoord2 glutSetWindowData
+    glutSetupVideoResizing glutShowOverlay glutShowWindow glutSolidCylinder
+    glutSolidDodecahedron glutSolidIcosahedron glutSolidOctahedron
+    glutSolidRhombicDodecahedron glutSolidSierpinskiSponge glutSolidTeacup glutSolidTeaspoon
+    glutSolidTetrahedron glutSpaceballButtonFunc glutSpaceballMotionFunc
+    glutSpaceballRotateFunc glutStopVideoResizing glutStrokeCharacter glutStrokeHeight
+    glutStrokeLength glutStrokeLengthf glutStrokeString glutStrokeWidth glutStrokeWidthf
+    glutTabletButtonFunc glutTabletMotionFunc glutUseLayer glutVideoPan glutVideoResize
+    glutVideoResizeGet glutWarpPointer glutWindowStatusFunc glutWireCylinder
+    glutWireDodecahedron glutWireIcosahedron glutWireOctahedron glutWireRhombicDodecahedron
+    glutWireSierpinskiSponge glutWireTeacup glutWireTeaspoon glutWireTetrahedron
 }

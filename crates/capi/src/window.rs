@@ -5,7 +5,7 @@
 //! The window shows each swapped (or, single-buffered, flushed) frame at 1:1 and
 //! reports keys the way freeglut does: text keys as their character to the keyboard
 //! callback, function, arrow, page, home, end, insert and modifier keys as GLUT's
-//! special keys (down and up). Mouse buttons and motion are polled once per pass of the
+//! special keys (down and up); the keyboard-up callback hears the character a key typed. Mouse buttons and motion are polled once per pass of the
 //! main loop (minifb reports no mouse events): a press and release within one pass
 //! (10 ms without an idle callback) are not seen.
 
@@ -17,6 +17,8 @@ use minifb::{Key, MouseButton, MouseMode, Scale, Window, WindowOptions};
 pub(crate) enum Event {
     /// A character (`glutKeyboardFunc`): the byte and the mouse position.
     Key(u8, i32, i32),
+    /// A character's key released (`glutKeyboardUpFunc`).
+    KeyUp(u8, i32, i32),
     /// A special key (`glutSpecialFunc`): GLUT's code and the mouse position.
     Special(i32, i32, i32),
     /// A special key released (`glutSpecialUpFunc`).
@@ -71,6 +73,8 @@ pub(crate) struct Native {
     height: usize,
     buttons: [bool; 3],
     pointer: Option<(i32, i32)>,
+    /// The character each key (minifb's `Key` as an index) typed when it went down.
+    typed_by: Vec<Option<u8>>,
 }
 
 /// GLUT's code of a special key (freeglut 3: GLUT_KEY_F1.., GLUT_KEY_LEFT.., and the
@@ -153,6 +157,7 @@ impl Native {
             height: h,
             buttons: [false; 3],
             pointer: None,
+            typed_by: vec![None; Key::Count as usize + 1],
         })
     }
 
@@ -186,19 +191,43 @@ impl Native {
             .get_mouse_pos(MouseMode::Clamp)
             .map_or((0, 0), |(x, y)| (x as i32, y as i32));
         let typed = std::mem::take(&mut *self.typed.lock().unwrap_or_else(|e| e.into_inner()));
-        let mut events: Vec<Event> = typed
-            .into_iter()
-            .filter_map(|input| match input {
-                Input::Char(c) => u8::try_from(c)
-                    .ok()
-                    .filter(|&b| b >= 0x20 && b != 0x7F)
-                    .map(|b| Event::Key(b, x, y)),
-                Input::Down(key) => special(key)
-                    .map(|code| Event::Special(code, x, y))
-                    .or_else(|| control(key).map(|b| Event::Key(b, x, y))),
-                Input::Up(key) => special(key).map(|code| Event::SpecialUp(code, x, y)),
-            })
-            .collect();
+        let mut events = Vec::new();
+        // minifb reports a key press, then the text it typed: the text is remembered
+        // per key, for the keyboard-up callback when the key is released.
+        let mut last_down = None;
+        for input in typed {
+            match input {
+                Input::Char(c) => {
+                    if let Ok(b) = u8::try_from(c)
+                        && b >= 0x20
+                        && b != 0x7F
+                    {
+                        events.push(Event::Key(b, x, y));
+                        if let Some(key) = last_down {
+                            self.typed_by[key as usize] = Some(b);
+                        }
+                    }
+                    last_down = None;
+                }
+                Input::Down(key) => {
+                    last_down = Some(key);
+                    if let Some(code) = special(key) {
+                        events.push(Event::Special(code, x, y));
+                    } else if let Some(b) = control(key) {
+                        events.push(Event::Key(b, x, y));
+                        self.typed_by[key as usize] = Some(b);
+                    }
+                }
+                Input::Up(key) => {
+                    last_down = None;
+                    if let Some(code) = special(key) {
+                        events.push(Event::SpecialUp(code, x, y));
+                    } else if let Some(b) = self.typed_by[key as usize].take() {
+                        events.push(Event::KeyUp(b, x, y));
+                    }
+                }
+            }
+        }
         let inside = self.window.get_mouse_pos(MouseMode::Discard).is_some();
         if inside && self.pointer.is_some_and(|p| p != (x, y)) {
             events.push(if self.buttons.iter().any(|&b| b) {

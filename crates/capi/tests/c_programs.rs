@@ -523,6 +523,10 @@ echo \"exit $status\"
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(said.contains("key r"), "the keyboard callback: {said}");
+    assert!(
+        said.contains("key up r"),
+        "the keyboard-up callback: {said}"
+    );
     assert!(said.contains("special 101"), "GLUT_KEY_UP: {said}");
     assert!(said.contains("special up 101"), "{said}");
     assert!(

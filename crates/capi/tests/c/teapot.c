@@ -49,6 +49,14 @@ static void keyboard(unsigned char key, int x, int y)
         glutLeaveMainLoop();
 }
 
+static void keyboard_up(unsigned char key, int x, int y)
+{
+    (void)x;
+    (void)y;
+    printf("key up %c\n", key);
+    fflush(stdout);
+}
+
 static void special(int key, int x, int y)
 {
     (void)x;
@@ -82,6 +90,7 @@ int main(int argc, char **argv)
     glutKeyboardFunc(keyboard);
     glutSpecialFunc(special);
     glutSpecialUpFunc(special_up);
+    glutKeyboardUpFunc(keyboard_up);
     glutMouseFunc(mouse);
     glutMainLoop();
     return 0;
