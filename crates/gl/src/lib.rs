@@ -48,7 +48,9 @@ mod consts;
 mod context;
 pub mod glu;
 pub mod matrix;
+pub mod quadric;
 mod recorder;
+pub mod wire;
 
 pub use api::{Gl, draw_mesh};
 pub use consts::*;
