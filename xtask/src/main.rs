@@ -11,6 +11,7 @@ mod output;
 mod render;
 mod report;
 mod test;
+mod tutor;
 
 use std::path::PathBuf;
 
@@ -114,6 +115,19 @@ enum Task {
         /// Override `[output] height`.
         #[arg(long)]
         height: Option<u32>,
+    },
+    /// Build the browser lighting tutor as a static site (index.html, tutor.js, tutor.css,
+    /// tutor.wasm; relative URLs only), and with --serve serve it on 127.0.0.1.
+    Tutor {
+        /// The directory to write.
+        #[arg(short, long, default_value = "target/tutor")]
+        output: PathBuf,
+        /// Then serve the site on 127.0.0.1 and print its address (until stopped).
+        #[arg(long)]
+        serve: bool,
+        /// The port to serve on (0: any free one).
+        #[arg(long, default_value_t = 8000)]
+        port: u16,
     },
     /// Install what the test suite needs (Mesa) and run it: fmt, clippy, cargo test.
     Test {
@@ -248,6 +262,11 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         ),
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
         Task::Test { quick } => test::run(quick),
+        Task::Tutor {
+            output,
+            serve,
+            port,
+        } => tutor::run(&workspace_root(), &output, serve, port),
         Task::Code {
             scene,
             width,
