@@ -6,6 +6,9 @@
 //!    freeglut's and GLU's headers (`libglut-dev`, `libglu1-mesa-dev`) and `xvfb` with
 //!    `xauth` for a real GLX window: installed with apt-get when missing (`libosmesa6`
 //!    when neither Mesa library is there).
+//!    For the browser tutor's end-to-end test (`xtask/src/tutor/tests.rs`), Node.js and
+//!    npm (`nodejs`, `npm`), which install playwright-core into a cache directory; the
+//!    tutor's build adds the `wasm32-unknown-unknown` target with rustup when missing.
 //! 2. `cargo fmt --check`, `cargo clippy --workspace --all-targets -D warnings`,
 //!    `cargo doc --workspace --no-deps` with warnings denied, `cargo test --workspace`.
 
@@ -37,16 +40,19 @@ fn chromium_present() -> bool {
     std::path::Path::new("/usr/bin/chromium").exists()
 }
 
-/// The packages the recorder's C tests need, each with a file that shows it is installed.
-const C_PROGRAM_PACKAGES: [(&str, &str); 4] = [
+/// The packages the recorder's C tests and the tutor's browser test need, each with a
+/// file that shows it is installed.
+const C_PROGRAM_PACKAGES: [(&str, &str); 6] = [
     ("libglut-dev", "/usr/include/GL/glut.h"),
     ("libglu1-mesa-dev", "/usr/include/GL/glu.h"),
     ("xvfb", "/usr/bin/xvfb-run"),
     ("xauth", "/usr/bin/xauth"),
+    ("nodejs", "/usr/bin/node"),
+    ("npm", "/usr/bin/npm"),
 ];
 
 /// Makes sure the Debian packages the tests need (libosmesa6, chromium, and those of
-/// [`C_PROGRAM_PACKAGES`]) are installed.
+/// [`C_PROGRAM_PACKAGES`]) are installed, and the tutor's WebAssembly target.
 pub fn ensure_packages() -> anyhow::Result<()> {
     let mut missing = Vec::new();
     if !mesa_present() {
@@ -60,6 +66,7 @@ pub fn ensure_packages() -> anyhow::Result<()> {
             missing.push(package);
         }
     }
+    crate::tutor::ensure_target()?;
     if missing.is_empty() {
         return Ok(());
     }

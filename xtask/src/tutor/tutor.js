@@ -39,6 +39,11 @@ function exported(kind) {
 
 // ---- The camera view ------------------------------------------------------------------
 
+// The camera view's 2D context; read back by the tests (`window.tutor.canvas`).
+function viewContext() {
+  return $('#view').getContext('2d', { willReadFrequently: true });
+}
+
 function draw() {
   const canvas = $('#view');
   if (canvas.width !== view.width || canvas.height !== view.height) {
@@ -54,7 +59,7 @@ function draw() {
   // A GL window shows RGB: the frame's alpha (below 1 under a blended shadow) is not a
   // transparency of the window.
   for (let i = 3; i < n; i += 4) image.data[i] = 255;
-  canvas.getContext('2d').putImageData(image, 0, 0);
+  viewContext().putImageData(image, 0, 0);
   const ms = performance.now() - t0;
   times.push(ms);
   if (times.length > 30) times.shift();
@@ -273,7 +278,10 @@ function show() {
   }
   for (const name of ['two_side', 'floor', 'shadow']) $(`input[name=${name}]`).checked = o[name];
   $('select[name=model]').value = o.model;
-  o.lights.forEach((on, i) => { $(`#light-${i}`).checked = on; });
+  o.lights.forEach((on, i) => {
+    const box = $(`#light-${i}`);
+    if (box) box.checked = on;
+  });
 }
 
 function helpFor(p) {
@@ -389,7 +397,7 @@ window.tutor = {
   frame: () => base64(lastFrame),
   canvas: () => {
     const c = $('#view');
-    return base64(new Uint8Array(c.getContext('2d').getImageData(0, 0, c.width, c.height).data.buffer));
+    return base64(new Uint8Array(viewContext().getImageData(0, 0, c.width, c.height).data.buffer));
   },
   // Draws the current state `n` times and returns each draw's milliseconds.
   bench: (n) => {
