@@ -2,7 +2,7 @@
 //! `extern "C"` functions, for the page's hand-written script (`tutor.js`, written by
 //! `cargo xtask tutor`).
 //!
-//! Why plain exports and not wasm-bindgen: the boundary is five calls that pass numbers,
+//! Why plain exports and not wasm-bindgen: the boundary is six calls that pass numbers,
 //! one UTF-8 buffer each way and the frame's bytes; wasm-bindgen would need its
 //! command-line tool installed at the exact version of the crate on every machine that
 //! builds the site, for glue that is here forty lines of JavaScript.
@@ -15,7 +15,9 @@
 //! 3. `tutor_render()` draws the state and returns the address of its
 //!    `width * height * 4` RGBA bytes (row 0 at the top; width and height are in every
 //!    reply);
-//! 4. `tutor_export(kind)` puts the scene file (`kind` 0) or the C program (1) at
+//! 4. `tutor_frame()` is the address of the frame last drawn, by `tutor_render` or by the
+//!    `render_scene` command (any scene file's text, for tests);
+//! 5. `tutor_export(kind)` puts the scene file (`kind` 0) or the C program (1) at
 //!    `tutor_output()` and returns its length.
 //!
 //! Addresses stay valid until the next call. The module is single-threaded: on
@@ -76,6 +78,13 @@ pub extern "C" fn tutor_output() -> usize {
 #[unsafe(no_mangle)]
 pub extern "C" fn tutor_render() -> usize {
     MODULE.with_borrow_mut(|m| m.tutor.render().as_ptr() as usize)
+}
+
+/// The address of the frame last drawn (by [`tutor_render`] or the `render_scene`
+/// command; its size is in that command's reply).
+#[unsafe(no_mangle)]
+pub extern "C" fn tutor_frame() -> usize {
+    MODULE.with_borrow(|m| m.tutor.frame().as_ptr() as usize)
 }
 
 /// Puts the scene file (`kind` 0) or the C/GLUT program (`kind` 1) at [`tutor_output`]

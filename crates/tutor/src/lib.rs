@@ -80,6 +80,10 @@ enum Command {
     Import { text: String },
     /// GL's defaults again.
     Reset,
+    /// Draws any scene file's text (not the tutor's state) into the frame, as
+    /// `illume_render::render` does; for checking the WebAssembly build against native
+    /// frames. The state is unchanged.
+    RenderScene { text: String },
 }
 
 /// What the page shows besides the picture.
@@ -177,7 +181,8 @@ impl Tutor {
         &self.bytes
     }
 
-    /// The frame last drawn by [`Tutor::render`] (empty before the first).
+    /// The frame last drawn by [`Tutor::render`] or the `render_scene` command (empty
+    /// before the first).
     pub fn frame(&self) -> &[u8] {
         &self.bytes
     }
@@ -247,6 +252,19 @@ impl Tutor {
             Command::Reset => {
                 self.state = State::default();
                 self.page = Page::Material;
+            }
+            Command::RenderScene { text } => {
+                let scene = illume_scene::parse(&text, std::path::Path::new("scene.toml"))
+                    .map_err(|e| e.message.clone())?;
+                let frame = illume_render::render(&scene);
+                self.bytes.clear();
+                self.bytes.extend(frame.pixels.iter().flatten());
+                return Ok(serde_json::json!({
+                    "ok": true,
+                    "width": frame.width,
+                    "height": frame.height,
+                })
+                .to_string());
             }
         }
         self.scene = None;

@@ -1,9 +1,11 @@
 // The tutor's end-to-end run in headless Chromium, driven by playwright-core
 // (xtask/src/tutor/tests.rs installs it and checks what this writes).
 //
-// node e2e.cjs URL CHROMIUM OUT_DIR, with PLAYWRIGHT_CORE the package's directory.
+// node e2e.cjs URL CHROMIUM OUT_DIR, with PLAYWRIGHT_CORE the package's directory,
+// TUTOR_STATES the states to check and TUTOR_CATALOGUE a JSON file of scene texts.
 // Writes OUT_DIR/results.json and, per checked state K, state-K.toml, frame-K.rgba (the
-// bytes illume drew in the page) and canvas-K.rgba (the canvas's pixels), and tutor.c.
+// bytes illume drew in the page) and canvas-K.rgba (the canvas's pixels), tutor.c, and
+// scene-NAME.rgba for each catalogue scene.
 'use strict';
 
 const fs = require('fs');
@@ -86,17 +88,33 @@ async function main() {
       await record(name);
     }
 
+    // Every catalogue scene the page can load (no OBJ files), drawn by the wasm build.
+    const catalogue = JSON.parse(fs.readFileSync(process.env.TUTOR_CATALOGUE, 'utf8'));
+    results.catalogue = [];
+    for (const { name, text } of catalogue) {
+      const r = await page.evaluate((t) => window.tutor.renderScene(t), text);
+      if (r.error) {
+        results.catalogue.push({ name, error: r.error });
+      } else {
+        fs.writeFileSync(path.join(out, `scene-${name}.rgba`), Buffer.from(r.frame, 'base64'));
+        results.catalogue.push({ name });
+      }
+    }
+
     // Frame times, single-threaded: the Gouraud teapot with one light, and Phong with a
     // spotlight, 512 x 512.
     const bench = async (name, commands) => {
-      const ms = await page.evaluate((cs) => {
+      const [render, draw] = await page.evaluate((cs) => {
         window.tutor.call({ cmd: 'reset' });
         for (const c of cs) window.tutor.call(c);
         window.tutor.bench(3);
-        return window.tutor.bench(20);
+        return [window.tutor.bench(21), window.tutor.benchDraw(21)];
       }, commands);
-      ms.sort((a, b) => a - b);
-      results.bench[name] = { median_ms: ms[10], min_ms: ms[0], max_ms: ms[19] };
+      const stats = (ms) => {
+        ms.sort((a, b) => a - b);
+        return { median_ms: ms[10], min_ms: ms[0], max_ms: ms[20] };
+      };
+      results.bench[name] = { render: stats(render), render_and_show: stats(draw) };
     };
     await bench('gouraud teapot, one light', []);
     await bench('phong teapot, spotlight', [
@@ -104,9 +122,22 @@ async function main() {
       { cmd: 'set', param: 'l0.spot_cutoff', value: 25 },
       { cmd: 'set', param: 'l0.spot_exponent', value: 10 },
     ]);
-    await page.evaluate(() => window.tutor.call({ cmd: 'reset' }));
+    // The README's screenshot: a gold teapot over a floor with its shadow, under a
+    // spotlight, the Lights page, and the vectors at a point of the spout's side.
+    await page.evaluate(() => {
+      const t = window.tutor;
+      t.call({ cmd: 'reset' });
+      for (const [name, value] of [['floor', 'on'], ['shadow', 'on'], ['preset', 'gold'], ['page', 'spot']]) {
+        t.call({ cmd: 'option', name, value });
+      }
+      t.call({ cmd: 'set', param: 'l0.spot_cutoff', value: 35 });
+      t.call({ cmd: 'set', param: 'l0.spot_exponent', value: 4 });
+      t.call({ cmd: 'orbit', azimuth: 25, elevation: 12 });
+    });
     await frames();
-    await page.screenshot({ path: path.join(out, 'page.png') });
+    await page.mouse.move(view.x + view.width * 0.42, view.y + view.height * 0.45);
+    await frames();
+    await page.screenshot({ path: path.join(out, 'page.png'), clip: { x: 0, y: 0, width: 1500, height: 790 } });
   } finally {
     await browser.close();
   }

@@ -114,6 +114,30 @@ fn the_page_in_chromium_draws_what_render_draws_and_exports_a_c_program() {
     super::build(&root(), &site).expect("the site builds");
     let chromium = crate::gallery::find_chromium().expect("chromium (cargo xtask test installs it)");
     let playwright = playwright_core().expect("playwright-core");
+    let catalogue: Vec<(String, PathBuf, String)> =
+        illume::scene::catalogue(&root().join("examples"))
+            .expect("the catalogue")
+            .into_iter()
+            .map(|e| {
+                let text = std::fs::read_to_string(&e.path).expect("reads");
+                (e.name, e.path, text)
+            })
+            .filter(|(_, _, text)| !text.contains("obj =") && !text.contains("obj="))
+            .collect();
+    assert!(catalogue.len() >= 40, "{} scenes", catalogue.len());
+    let catalogue_json = out.join("catalogue.json");
+    std::fs::create_dir_all(&out).expect("mkdir");
+    std::fs::write(
+        &catalogue_json,
+        serde_json::Value::Array(
+            catalogue
+                .iter()
+                .map(|(name, _, text)| serde_json::json!({"name": name, "text": text}))
+                .collect(),
+        )
+        .to_string(),
+    )
+    .expect("writes the catalogue");
     let server = super::Server::start(&site, 0).expect("the server starts");
     let mut child = Command::new("node")
         .arg(root().join("xtask/src/tutor/e2e.cjs"))
@@ -122,6 +146,7 @@ fn the_page_in_chromium_draws_what_render_draws_and_exports_a_c_program() {
         .arg(&out)
         .env("PLAYWRIGHT_CORE", &playwright)
         .env("TUTOR_STATES", states().to_string())
+        .env("TUTOR_CATALOGUE", &catalogue_json)
         .spawn()
         .expect("node runs");
     let start = Instant::now();
@@ -190,6 +215,20 @@ fn the_page_in_chromium_draws_what_render_draws_and_exports_a_c_program() {
             .collect();
         if let Some((i, a, b)) = first_difference(&canvas, &opaque) {
             panic!("{name}: canvas pixel {i} is {a:?}, the frame's {b:?}");
+        }
+    }
+
+    // Every catalogue scene without OBJ files, drawn by the wasm build in the page: the
+    // same bytes as natively (SIMD128 lanes against AVX-512 or SSE2 ones).
+    let drawn = results["catalogue"].as_array().expect("catalogue results");
+    assert_eq!(drawn.len(), catalogue.len());
+    for ((name, path, _), r) in catalogue.iter().zip(drawn) {
+        assert!(r.get("error").is_none(), "{name}: {}", r["error"]);
+        let scene = crate::render::load_scene(path, None, None).expect("loads");
+        let native = illume::render::render(&scene).pixels.concat();
+        let frame = read_rgba(&out.join(format!("scene-{name}.rgba")));
+        if let Some((i, a, b)) = first_difference(&frame, &native) {
+            panic!("{name}: pixel {i} of the wasm frame is {a:?}, natively {b:?}");
         }
     }
 

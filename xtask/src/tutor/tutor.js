@@ -10,6 +10,7 @@ let view = null;      // the last reply with a listing
 let probe = null;     // the vectors under the mouse
 let dirty = true;     // the camera view needs drawing
 let lastFrame = null; // the RGBA bytes last drawn (alpha as illume drew it)
+let image = null;     // the ImageData the camera view is shown through
 const times = [];     // the last frames' draw times, ms
 const $ = (sel) => document.querySelector(sel);
 
@@ -53,12 +54,16 @@ function draw() {
   const t0 = performance.now();
   const at = ex.tutor_render();
   const n = view.width * view.height * 4;
-  lastFrame = new Uint8Array(ex.memory.buffer, at, n).slice();
-  const image = new ImageData(view.width, view.height);
+  if (!image || image.width !== view.width || image.height !== view.height) {
+    image = new ImageData(view.width, view.height);
+    lastFrame = new Uint8Array(n);
+  }
+  lastFrame.set(new Uint8Array(ex.memory.buffer, at, n));
   image.data.set(lastFrame);
   // A GL window shows RGB: the frame's alpha (below 1 under a blended shadow) is not a
   // transparency of the window.
-  for (let i = 3; i < n; i += 4) image.data[i] = 255;
+  const words = new Uint32Array(image.data.buffer);
+  for (let i = 0; i < words.length; i++) words[i] |= 0xff000000;
   viewContext().putImageData(image, 0, 0);
   const ms = performance.now() - t0;
   times.push(ms);
@@ -399,12 +404,30 @@ window.tutor = {
     const c = $('#view');
     return base64(new Uint8Array(viewContext().getImageData(0, 0, c.width, c.height).data.buffer));
   },
+  // Draws any scene file's text (not the state) and returns its RGBA bytes as base64,
+  // or the parser's error.
+  renderScene: (text) => {
+    const reply = call({ cmd: 'render_scene', text });
+    if (!reply.ok) return { error: reply.error };
+    const n = reply.width * reply.height * 4;
+    return { frame: base64(new Uint8Array(ex.memory.buffer, ex.tutor_frame(), n)) };
+  },
   // Draws the current state `n` times and returns each draw's milliseconds.
   bench: (n) => {
     const out = [];
     for (let i = 0; i < n; i++) {
       const t0 = performance.now();
       ex.tutor_render();
+      out.push(performance.now() - t0);
+    }
+    return out;
+  },
+  // Draws and shows (copy, opaque alpha, putImageData) `n` times; each one's milliseconds.
+  benchDraw: (n) => {
+    const out = [];
+    for (let i = 0; i < n; i++) {
+      const t0 = performance.now();
+      draw();
       out.push(performance.now() - t0);
     }
     return out;
