@@ -34,7 +34,9 @@ pub fn ensure_target() -> anyhow::Result<()> {
         .args(["target", "list", "--installed"])
         .output();
     let installed = match &out {
-        Ok(o) if o.status.success() => String::from_utf8_lossy(&o.stdout).lines().any(|l| l.trim() == TARGET),
+        Ok(o) if o.status.success() => String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .any(|l| l.trim() == TARGET),
         // No rustup (a distribution's Rust): let cargo say whether the target is there.
         _ => return Ok(()),
     };
@@ -44,7 +46,10 @@ pub fn ensure_target() -> anyhow::Result<()> {
             .args(["target", "add", TARGET])
             .status()
             .context("running rustup")?;
-        anyhow::ensure!(status.success(), "rustup target add {TARGET} failed: {status}");
+        anyhow::ensure!(
+            status.success(),
+            "rustup target add {TARGET} failed: {status}"
+        );
     }
     Ok(())
 }
@@ -78,15 +83,16 @@ pub fn build_wasm(root: &Path) -> anyhow::Result<PathBuf> {
         let Ok(msg) = serde_json::from_str::<serde_json::Value>(line) else {
             continue;
         };
-        if msg["reason"] == "compiler-artifact" && msg["target"]["name"] == "illume_tutor_wasm" {
-            if let Some(files) = msg["filenames"].as_array() {
-                wasm = files
-                    .iter()
-                    .filter_map(|f| f.as_str())
-                    .find(|f| f.ends_with(".wasm"))
-                    .map(PathBuf::from)
-                    .or(wasm);
-            }
+        if msg["reason"] == "compiler-artifact"
+            && msg["target"]["name"] == "illume_tutor_wasm"
+            && let Some(files) = msg["filenames"].as_array()
+        {
+            wasm = files
+                .iter()
+                .filter_map(|f| f.as_str())
+                .find(|f| f.ends_with(".wasm"))
+                .map(PathBuf::from)
+                .or(wasm);
         }
     }
     wasm.context("cargo did not report the tutor's .wasm")

@@ -116,6 +116,11 @@ pub fn draw_scene<G: Gl + ?Sized>(gl: &mut G, scene: &Scene) {
         SINGLE_COLOR
     };
     gl.light_modeli(LIGHT_MODEL_COLOR_CONTROL, control as i32);
+    if scene.specular_model == illume_material::SpecularModel::Reflection {
+        // illume's extension (`[light_model] specular = "reflection"`); GL's default
+        // half-vector term needs no call, so plain scenes stay plain GL.
+        gl.light_modeli(ILLUME_SPECULAR_MODEL, ILLUME_REFLECTION as i32);
+    }
     gl.enable(LIGHTING);
 
     // Step 3: receivers, tagged 1, 2, ... in the stencil (the last one over a pixel owns it).

@@ -240,7 +240,8 @@ pub fn render_into_with(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
 /// The scene's enabled lights in eye space (in id order, as GL sums them), with the light
 /// model; materials are set per object.
 fn scene_lighting(scene: &Scene, cam: &Camera) -> Lighting {
-    let mut lighting = Lighting::new(scene.light_model, Default::default(), Default::default());
+    let mut lighting = Lighting::new(scene.light_model, Default::default(), Default::default())
+        .with_specular_model(scene.specular_model);
     let mut lights: Vec<_> = scene.lights.iter().filter(|l| l.enabled).collect();
     lights.sort_by_key(|l| l.id);
     for l in lights {

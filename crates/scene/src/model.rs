@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use illume_light::Light;
-use illume_material::{ColorMaterial, LightModel, Material};
+use illume_material::{ColorMaterial, LightModel, Material, SpecularModel};
 use illume_math::{Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::CullFace;
@@ -19,6 +19,10 @@ pub struct Scene {
     pub camera: Camera,
     /// `[light_model]`.
     pub light_model: LightModel,
+    /// `[light_model] specular`, an extension of format 1: `"half_vector"` (GL's
+    /// `(n.h)^s`, the default) or `"reflection"` (the seed's `(r.v)^s`,
+    /// `r = 2(l.n)n - l`; illume's `ILLUME_SPECULAR_MODEL`, which Mesa does not have).
+    pub specular_model: SpecularModel,
     /// `[[light]]`, in file order (disabled lights included, with `enabled = false`).
     pub lights: Vec<SceneLight>,
     /// `[[object]]`, in file order.

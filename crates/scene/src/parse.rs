@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use illume_light::Light;
-use illume_material::{ColorMaterial, LightModel, Material};
+use illume_material::{ColorMaterial, LightModel, Material, SpecularModel};
 use illume_math::{Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::CullFace;
@@ -520,8 +520,8 @@ pub(crate) fn parse_scene(text: &str, file: &Path, options: &LoadOptions) -> Res
             &["eye", "center", "up", "perspective", "ortho", "frustum"],
         )?)?,
     };
-    let light_model = match root.get("light_model") {
-        None => LightModel::default(),
+    let (light_model, specular_model) = match root.get("light_model") {
+        None => (LightModel::default(), SpecularModel::HalfVector),
         Some(v) => parse_light_model(&ctx, v)?,
     };
 
@@ -763,6 +763,7 @@ pub(crate) fn parse_scene(text: &str, file: &Path, options: &LoadOptions) -> Res
         output,
         camera,
         light_model,
+        specular_model,
         lights: scene_lights,
         objects: scene_objects,
         shadows: scene_shadows,
@@ -1092,20 +1093,37 @@ fn parse_camera(t: &Table<'_, '_, '_>) -> Result<Camera> {
     })
 }
 
-fn parse_light_model(ctx: &Ctx<'_>, v: &Value<'_>) -> Result<LightModel> {
+/// `[light_model]`, and its `specular` (an extension: GL's half-vector term or the
+/// seed's reflection term).
+fn parse_light_model(ctx: &Ctx<'_>, v: &Value<'_>) -> Result<(LightModel, SpecularModel)> {
     let t = Table::open(
         ctx,
         v,
         "light_model".into(),
-        &["ambient", "local_viewer", "two_side", "separate_specular"],
+        &[
+            "ambient",
+            "local_viewer",
+            "two_side",
+            "separate_specular",
+            "specular",
+        ],
     )?;
     let d = LightModel::default();
-    Ok(LightModel {
+    let model = LightModel {
         ambient: t.colour("ambient", d.ambient)?,
         local_viewer: t.boolean("local_viewer", d.local_viewer)?,
         two_side: t.boolean("two_side", d.two_side)?,
         separate_specular: t.boolean("separate_specular", d.separate_specular)?,
-    })
+    };
+    let specular = t.choice(
+        "specular",
+        SpecularModel::HalfVector,
+        &[
+            ("half_vector", SpecularModel::HalfVector),
+            ("reflection", SpecularModel::Reflection),
+        ],
+    )?;
+    Ok((model, specular))
 }
 
 const LIGHT_FIELDS: [&str; 13] = [

@@ -22,7 +22,8 @@ pub(crate) fn orbit(eye: [f32; 3], center: [f32; 3], azimuth: f64, elevation: f6
         return eye;
     }
     let az = d[0].atan2(d[2]) + azimuth.to_radians();
-    let el = ((d[1] / r).asin() + elevation.to_radians()).clamp(-85f64.to_radians(), 85f64.to_radians());
+    let el =
+        ((d[1] / r).asin() + elevation.to_radians()).clamp(-85f64.to_radians(), 85f64.to_radians());
     let new = [
         f64::from(center[0]) + r * el.cos() * az.sin(),
         f64::from(center[1]) + r * el.sin(),
@@ -57,6 +58,9 @@ mod tests {
         assert!(up[1] > 4.9 && up[1] < 5.0, "clamped below the pole: {up:?}");
         assert_eq!(zoom([0.0, 0.0, 5.0], [0.0; 3], 0.5), [0.0, 0.0, 2.5]);
         assert_eq!(zoom([0.0, 0.0, 5.0], [0.0; 3], 0.01), [0.0, 0.0, 1.5]);
-        assert!(!valid([0.0, 3.0, 0.0], [0.0; 3]), "looking straight down is parallel to up");
+        assert!(
+            !valid([0.0, 3.0, 0.0], [0.0; 3]),
+            "looking straight down is parallel to up"
+        );
     }
 }

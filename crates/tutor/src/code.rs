@@ -110,7 +110,9 @@ impl Listing<'_> {
             self.line("/* no light enabled */");
         }
         for light in lights {
-            self.text(&format!("    glLightfv(GL_LIGHT{light}, GL_POSITION, (const GLfloat[]){{"));
+            self.text(&format!(
+                "    glLightfv(GL_LIGHT{light}, GL_POSITION, (const GLfloat[]){{"
+            ));
             let ps: Vec<Param> = (0..4).map(|c| Param::LightPosition { light, c }).collect();
             self.nums(&ps, "f");
             self.text("});\n");
@@ -171,13 +173,22 @@ impl Listing<'_> {
             self.line(&format!("glEnable(GL_LIGHT{light});"));
         }
         if page != Page::Lights && page != Page::Spot {
-            self.line("/* the lights' colours: the Lights page; spot and attenuation: the Spot page */");
+            self.line(
+                "/* the lights' colours: the Lights page; spot and attenuation: the Spot page */",
+            );
         }
     }
 
     fn object_transform(&mut self) {
         self.text("    glTranslatef(");
-        self.nums(&[Param::Translate(0), Param::Translate(1), Param::Translate(2)], "f");
+        self.nums(
+            &[
+                Param::Translate(0),
+                Param::Translate(1),
+                Param::Translate(2),
+            ],
+            "f",
+        );
         self.text(");\n    glRotatef(");
         self.num(Param::Rotate);
         self.text("f, 0.0f, 1.0f, 0.0f);\n");
@@ -249,9 +260,7 @@ impl Listing<'_> {
         self.line("glPushMatrix();");
         self.line(&format!("glTranslatef(0.0f, {FLOOR_Y:.1}f, 0.0f);"));
         self.line("/* the floor's own material */");
-        self.text(&format!(
-            "    drawFloor({FLOOR_SIZE:.1}f, "
-        ));
+        self.text(&format!("    drawFloor({FLOOR_SIZE:.1}f, "));
         self.num(Param::FloorDivisions);
         self.text("); /* y = 0, N x N quads, normal +y */\n");
         self.line("glPopMatrix();");
@@ -356,6 +365,9 @@ pub fn listing(state: &State, page: Page) -> Vec<Token> {
         "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, {});",
         b(s.two_side)
     ));
+    if s.reflection {
+        l.line("glLightModeli(ILLUME_SPECULAR_MODEL, ILLUME_REFLECTION); /* the seed's (r.v)^s: illume's, not GL */");
+    }
     l.line("glEnable(GL_LIGHTING);");
     l.line("glEnable(GL_NORMALIZE);");
     l.line(match s.shading {
@@ -423,6 +435,11 @@ mod tests {
             }
         }
         let t = text(&listing(&s, Page::Lights));
-        assert!(t.contains("glLightfv(GL_LIGHT0, GL_POSITION, (const GLfloat[]){2.00f, 3.00f, 2.00f, 1.0f});"), "{t}");
+        assert!(
+            t.contains(
+                "glLightfv(GL_LIGHT0, GL_POSITION, (const GLfloat[]){2.00f, 3.00f, 2.00f, 1.0f});"
+            ),
+            "{t}"
+        );
     }
 }

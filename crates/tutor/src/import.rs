@@ -29,9 +29,8 @@ pub fn import(text: &str) -> Result<(State, Vec<String>), String> {
     };
     read_scene(&scene, &table, &mut s, &mut notes);
     // What the tutor draws must be a valid scene too.
-    illume_scene::parse(&s.to_toml(), path).map_err(|e| {
-        format!("dropped.toml cannot be shown by the tutor: {}", e.message)
-    })?;
+    illume_scene::parse(&s.to_toml(), path)
+        .map_err(|e| format!("dropped.toml cannot be shown by the tutor: {}", e.message))?;
     Ok((s, notes))
 }
 
@@ -67,6 +66,7 @@ fn read_scene(scene: &Scene, table: &toml::Table, s: &mut State, notes: &mut Vec
     s.model_ambient = rgba(lm.ambient);
     s.local_viewer = lm.local_viewer;
     s.two_side = lm.two_side;
+    s.reflection = scene.specular_model == illume_material::SpecularModel::Reflection;
     if lm.separate_specular {
         notes.push("[light_model] separate_specular is not shown by the tutor: off".to_owned());
     }
@@ -93,17 +93,22 @@ fn read_scene(scene: &Scene, table: &toml::Table, s: &mut State, notes: &mut Vec
         MeshSource::Shape(name) => Some(name.as_str()),
         MeshSource::Obj(_) => None,
     };
-    let object = (0..scene.objects.len()).find(|&i| shape_of(i).and_then(Model::from_name).is_some());
+    let object =
+        (0..scene.objects.len()).find(|&i| shape_of(i).and_then(Model::from_name).is_some());
     let floor = (0..scene.objects.len()).find(|&i| shape_of(i) == Some("plane"));
     for i in 0..scene.objects.len() {
         if Some(i) != object && Some(i) != floor {
             let name = scene.objects[i].name.as_deref().unwrap_or("(unnamed)");
-            notes.push(format!("[[object]] {name} left out (the tutor shows one object and a floor)"));
+            notes.push(format!(
+                "[[object]] {name} left out (the tutor shows one object and a floor)"
+            ));
         }
     }
     if let Some(i) = object {
         let o = &scene.objects[i];
-        let model = shape_of(i).and_then(Model::from_name).unwrap_or(Model::Teapot);
+        let model = shape_of(i)
+            .and_then(Model::from_name)
+            .unwrap_or(Model::Teapot);
         s.model = model;
         let m = mesh_table(i);
         let int = |key: &str, default: u32| {
@@ -145,10 +150,18 @@ fn read_scene(scene: &Scene, table: &toml::Table, s: &mut State, notes: &mut Vec
             shininess: mat.shininess,
         };
         if o.back_material != o.material {
-            notes.push("[[object]] back_material: the tutor uses the front material for both".to_owned());
+            notes.push(
+                "[[object]] back_material: the tutor uses the front material for both".to_owned(),
+            );
         }
-        if o.color.is_some() || !o.lighting || !o.normalize || o.cull != illume_raster::CullFace::None {
-            notes.push("[[object]] color, lighting, normalize and cull: the tutor's defaults".to_owned());
+        if o.color.is_some()
+            || !o.lighting
+            || !o.normalize
+            || o.cull != illume_raster::CullFace::None
+        {
+            notes.push(
+                "[[object]] color, lighting, normalize and cull: the tutor's defaults".to_owned(),
+            );
         }
     } else {
         notes.push("no teapot, sphere, torus or cube in the file: the tutor's teapot".to_owned());
@@ -190,7 +203,10 @@ fn read_scene(scene: &Scene, table: &toml::Table, s: &mut State, notes: &mut Vec
             Frame::World => LightFrame::World,
             Frame::Object(i) if Some(i) == object => LightFrame::Object,
             Frame::Object(_) => {
-                notes.push(format!("light {}: its object's frame replaced by the world's", l.id));
+                notes.push(format!(
+                    "light {}: its object's frame replaced by the world's",
+                    l.id
+                ));
                 LightFrame::World
             }
         };

@@ -67,7 +67,7 @@ enum Command {
         start: f64,
         steps: f64,
     },
-    /// A toggle or choice: `shading`, `normals`, `viewer`, `two_side`, `frame`, `floor`,
+    /// A toggle or choice: `shading`, `normals`, `viewer`, `two_side`, `specular`, `frame`, `floor`,
     /// `shadow`, `model`, `preset`, `page`, `light` (`"N on"` / `"N off"`).
     Option { name: String, value: String },
     /// Orbits the eye by degrees.
@@ -106,6 +106,7 @@ struct Options {
     normals: &'static str,
     viewer: &'static str,
     two_side: bool,
+    specular: &'static str,
     frame: &'static str,
     floor: bool,
     shadow: bool,
@@ -303,6 +304,13 @@ impl Tutor {
                 }
             }
             "two_side" => s.two_side = on()?,
+            "specular" => {
+                s.reflection = match value {
+                    "reflection" => true,
+                    "half_vector" => false,
+                    _ => return Err(bad()),
+                }
+            }
             "floor" => s.floor = on()?,
             "shadow" => {
                 s.shadow = on()?;
@@ -348,9 +356,7 @@ impl Tutor {
         let params = code
             .iter()
             .filter_map(|t| match t {
-                Token::Number { p, .. } => {
-                    Param::parse(p).map(|param| (p.clone(), param.info()))
-                }
+                Token::Number { p, .. } => Param::parse(p).map(|param| (p.clone(), param.info())),
                 Token::Text { .. } => None,
             })
             .collect();
@@ -366,6 +372,11 @@ impl Tutor {
                 normals: if s.face_normals { "face" } else { "vertex" },
                 viewer: if s.local_viewer { "local" } else { "infinite" },
                 two_side: s.two_side,
+                specular: if s.reflection {
+                    "reflection"
+                } else {
+                    "half_vector"
+                },
                 frame: s.frame.name(),
                 floor: s.floor,
                 shadow: s.shadow,

@@ -463,7 +463,11 @@ impl Param {
             return info.min;
         }
         if let Param::SpotCutoff(_) = self {
-            return if v > 90.0 { 180.0 } else { v.round().clamp(0.0, 90.0) };
+            return if v > 90.0 {
+                180.0
+            } else {
+                v.round().clamp(0.0, 90.0)
+            };
         }
         let snapped = (v / info.step).round() * info.step;
         let scale = 10f64.powi(i32::from(info.decimals));

@@ -201,6 +201,9 @@ pub struct State {
     pub local_viewer: bool,
     /// `GL_LIGHT_MODEL_TWO_SIDE`.
     pub two_side: bool,
+    /// The seed's specular term `(r.v)^s` instead of GL's `(n.h)^s` (illume's
+    /// `ILLUME_SPECULAR_MODEL`; the scene file's `[light_model] specular = "reflection"`).
+    pub reflection: bool,
     /// `GL_LIGHT0` .. `GL_LIGHT7`.
     pub lights: [LightState; 8],
     /// Where the lights are specified.
@@ -251,6 +254,7 @@ impl Default for State {
             model_ambient: [0.2, 0.2, 0.2, 1.0],
             local_viewer: false,
             two_side: false,
+            reflection: false,
             lights,
             frame: LightFrame::World,
             model: Model::Teapot,
@@ -366,7 +370,10 @@ impl State {
         let mut t = String::new();
         let f = toml_float;
         let fs = toml_floats;
-        let _ = writeln!(t, "# Written by illume's lighting tutor (cargo xtask tutor).");
+        let _ = writeln!(
+            t,
+            "# Written by illume's lighting tutor (cargo xtask tutor)."
+        );
         let _ = writeln!(t, "[output]");
         let _ = writeln!(t, "width = {}", self.width);
         let _ = writeln!(t, "height = {}", self.height);
@@ -386,6 +393,9 @@ impl State {
         let _ = writeln!(t, "ambient = {}", fs(&self.model_ambient));
         let _ = writeln!(t, "local_viewer = {}", self.local_viewer);
         let _ = writeln!(t, "two_side = {}", self.two_side);
+        if self.reflection {
+            let _ = writeln!(t, "specular = \"reflection\"");
+        }
         let frame = match self.frame {
             LightFrame::Eye => "eye",
             LightFrame::World => "world",
@@ -417,7 +427,11 @@ impl State {
                 f(FLOOR_SIZE),
                 self.floor_divisions
             );
-            let _ = writeln!(t, "transform = [{{ translate = [0.0, {}, 0.0] }}]", f(FLOOR_Y));
+            let _ = writeln!(
+                t,
+                "transform = [{{ translate = [0.0, {}, 0.0] }}]",
+                f(FLOOR_Y)
+            );
             let _ = writeln!(t, "shading = \"{}\"", self.shading.name());
             let _ = writeln!(t, "normals = \"{normals}\"");
             let _ = writeln!(t, "material = {}", material_toml(&FLOOR_MATERIAL));

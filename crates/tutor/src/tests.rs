@@ -67,6 +67,7 @@ fn toggles_change_the_picture() {
         ("shadow", "on"),
         ("model", "sphere"),
         ("preset", "gold"),
+        ("specular", "reflection"),
         ("light", "0 off"),
     ] {
         let mut t = Tutor::new();
@@ -114,7 +115,10 @@ fn a_bad_file_is_refused_with_its_line() {
     let v: serde_json::Value = serde_json::from_str(&reply).expect("JSON");
     assert_eq!(v["ok"], false);
     let e = v["error"].as_str().unwrap_or_default();
-    assert!(e.contains("dropped.toml:3") && e.contains("spot_cutoff"), "{e}");
+    assert!(
+        e.contains("dropped.toml:3") && e.contains("spot_cutoff"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -140,9 +144,30 @@ fn the_probe_finds_the_object_under_the_centre() {
     assert!(n.z > 0.5, "it faces the camera: {n:?}");
     let l = &p.lights[0];
     let r = illume_math::Vec3::from(l.r);
-    assert!((r.dot(n) - l.n_dot_l).abs() < 1e-5, "r and l make the same angle with n");
+    assert!(
+        (r.dot(n) - l.n_dot_l).abs() < 1e-5,
+        "r and l make the same angle with n"
+    );
     assert!(probe(&s, 2.0, 2.0).is_none(), "the corner is background");
     let w = world_view(&s);
     assert_eq!(w.lights.len(), 1);
     assert!(!w.edges.is_empty());
+}
+
+#[test]
+fn the_reflection_term_is_drawn_alike_by_render_and_by_the_gl_context() {
+    let mut tutor = Tutor::new();
+    ok(&tutor.command(r#"{"cmd":"option","name":"specular","value":"reflection"}"#));
+    ok(&tutor.command(r#"{"cmd":"option","name":"viewer","value":"local"}"#));
+    assert!(tutor.export_toml().contains("specular = \"reflection\""));
+    let frame = tutor.render().to_vec();
+    let scene = tutor.scene().clone();
+    let mut gl = illume_gl::Context::new(scene.output.width, scene.output.height);
+    illume_render::draw_scene(&mut gl, &scene);
+    let mut pixels = Vec::new();
+    gl.read_top_down(&mut pixels);
+    assert_eq!(pixels.concat(), frame);
+    assert!(tutor.export_c().contains("ILLUME_REFLECTION"));
+    let (state, _) = import(&tutor.export_toml()).expect("imports");
+    assert!(state.reflection);
 }

@@ -78,6 +78,7 @@ fn floor_scene(w: u32, h: u32, diffuse: Vec4) -> Scene {
             },
         },
         light_model: LightModel::default(),
+        specular_model: illume::material::SpecularModel::HalfVector,
         lights: vec![SceneLight {
             id: 0,
             light: Light::gl_default(0),

@@ -32,11 +32,20 @@ pub fn playwright_core() -> anyhow::Result<PathBuf> {
     if !package.join("package.json").exists() {
         std::fs::create_dir_all(&prefix)?;
         let status = Command::new("npm")
-            .args(["install", "--no-audit", "--no-fund", "--no-save", "--prefix"])
+            .args([
+                "install",
+                "--no-audit",
+                "--no-fund",
+                "--no-save",
+                "--prefix",
+            ])
             .arg(&prefix)
             .arg(format!("playwright-core@{PLAYWRIGHT_CORE}"))
             .status()?;
-        anyhow::ensure!(status.success(), "npm install playwright-core failed: {status}");
+        anyhow::ensure!(
+            status.success(),
+            "npm install playwright-core failed: {status}"
+        );
     }
     Ok(package)
 }
@@ -112,7 +121,8 @@ fn the_page_in_chromium_draws_what_render_draws_and_exports_a_c_program() {
     let _ = std::fs::remove_dir_all(&out);
     let site = out.join("site");
     super::build(&root(), &site).expect("the site builds");
-    let chromium = crate::gallery::find_chromium().expect("chromium (cargo xtask test installs it)");
+    let chromium =
+        crate::gallery::find_chromium().expect("chromium (cargo xtask test installs it)");
     let playwright = playwright_core().expect("playwright-core");
     let catalogue: Vec<(String, PathBuf, String)> =
         illume::scene::catalogue(&root().join("examples"))
@@ -168,7 +178,11 @@ fn the_page_in_chromium_draws_what_render_draws_and_exports_a_c_program() {
     .expect("results.json is JSON");
     eprintln!("{results:#}");
 
-    assert_eq!(results["console"], serde_json::json!([]), "no console error or warning");
+    assert_eq!(
+        results["console"],
+        serde_json::json!([]),
+        "no console error or warning"
+    );
     for request in results["requests"].as_array().expect("requests") {
         let url = request.as_str().unwrap_or_default();
         assert!(
@@ -178,11 +192,17 @@ fn the_page_in_chromium_draws_what_render_draws_and_exports_a_c_program() {
     }
     let checks = &results["checks"];
     assert_eq!(checks["drag_changes_picture"], true, "dragging a number");
-    assert_ne!(checks["shininess_after_drag"], "40.0", "the shininess moved");
+    assert_ne!(
+        checks["shininess_after_drag"], "40.0",
+        "the shininess moved"
+    );
     assert_eq!(checks["phong_changes_picture"], true, "toggling Phong");
     assert_eq!(checks["orbit_changes_picture"], true, "orbiting");
     assert!(
-        results["help"].as_str().unwrap_or_default().contains("GL_SHININESS"),
+        results["help"]
+            .as_str()
+            .unwrap_or_default()
+            .contains("GL_SHININESS"),
         "the help line names the parameter under the mouse"
     );
     assert!(
@@ -257,7 +277,10 @@ fn the_server_serves_the_site_files_and_nothing_else() {
     let server = super::Server::start(&dir, 0).expect("starts");
     let get = |path: &str| {
         use std::io::{Read, Write};
-        let addr = server.url.trim_start_matches("http://").trim_end_matches('/');
+        let addr = server
+            .url
+            .trim_start_matches("http://")
+            .trim_end_matches('/');
         let mut s = std::net::TcpStream::connect(addr).expect("connects");
         write!(s, "GET {path} HTTP/1.0\r\nHost: x\r\n\r\n").expect("writes");
         let mut reply = String::new();
@@ -265,8 +288,14 @@ fn the_server_serves_the_site_files_and_nothing_else() {
         reply
     };
     let index = get("/");
-    assert!(index.starts_with("HTTP/1.") && index.contains(" 200 "), "{index}");
-    assert!(index.contains("text/html") && index.ends_with("<p>hi</p>"), "{index}");
+    assert!(
+        index.starts_with("HTTP/1.") && index.contains(" 200 "),
+        "{index}"
+    );
+    assert!(
+        index.contains("text/html") && index.ends_with("<p>hi</p>"),
+        "{index}"
+    );
     assert!(get("/../Cargo.toml").contains(" 404 "));
     assert!(get("/missing.js").contains(" 404 "));
 }

@@ -278,7 +278,7 @@ function show() {
     b.classList.toggle('active', b.dataset.page === view.page);
   }
   const o = view.options;
-  for (const name of ['shading', 'normals', 'viewer', 'frame']) {
+  for (const name of ['shading', 'normals', 'viewer', 'specular', 'frame']) {
     for (const input of document.querySelectorAll(`input[name=${name}]`)) input.checked = input.value === o[name];
   }
   for (const name of ['two_side', 'floor', 'shadow']) $(`input[name=${name}]`).checked = o[name];
