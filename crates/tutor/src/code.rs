@@ -422,9 +422,11 @@ mod tests {
 
     #[test]
     fn every_number_names_a_parameter_and_shows_its_value() {
-        let mut s = State::default();
-        s.floor = true;
-        s.shadow = true;
+        let s = State {
+            floor: true,
+            shadow: true,
+            ..State::default()
+        };
         for page in Page::ALL {
             for t in listing(&s, page) {
                 if let Token::Number { p, v } = t {

@@ -11,6 +11,8 @@ use crate::state::MaterialState;
 /// One row: name, ambient, diffuse, specular (RGB), shininess as a fraction of 128.
 type Row = (&'static str, [f32; 3], [f32; 3], [f32; 3], f32);
 
+// The digits as published (some have more than an f32 holds).
+#[allow(clippy::excessive_precision)]
 const TABLE: [Row; 25] = [
     (
         "emerald",
