@@ -79,6 +79,21 @@ async function main() {
       results.states.push(name);
     };
     await record('ui');
+
+    // Reset, then drop the exported scene file on the page: the same picture again.
+    const uiFrame = await frame();
+    const uiToml = fs.readFileSync(path.join(out, 'state-ui.toml'), 'utf8');
+    await page.locator('#reset').click();
+    await frames();
+    results.checks.reset_changes_picture = (await frame()) !== uiFrame;
+    await page.evaluate((text) => {
+      const data = new DataTransfer();
+      data.items.add(new File([text], 'tutor.toml', { type: 'application/toml' }));
+      document.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+    }, uiToml);
+    await page.waitForFunction((t) => window.tutor.exportToml() === t, uiToml, { timeout: 10000 });
+    await frames();
+    results.checks.dropped_file_restores_picture = (await frame()) === uiFrame;
     fs.writeFileSync(path.join(out, 'tutor.c'), await page.evaluate(() => window.tutor.exportC()));
 
     // More states for the exactness of the wasm build, each a list of commands.

@@ -198,6 +198,11 @@ fn the_page_in_chromium_draws_what_render_draws_and_exports_a_c_program() {
     );
     assert_eq!(checks["phong_changes_picture"], true, "toggling Phong");
     assert_eq!(checks["orbit_changes_picture"], true, "orbiting");
+    assert_eq!(checks["reset_changes_picture"], true, "Reset");
+    assert_eq!(
+        checks["dropped_file_restores_picture"], true,
+        "dropping the exported scene file on the page"
+    );
     assert!(
         results["help"]
             .as_str()
