@@ -218,6 +218,7 @@ impl Tutor {
 
     fn apply(&mut self, command: Command) -> Result<String, String> {
         let mut notes = Vec::new();
+        let before = (self.state.clone(), self.page);
         match command {
             Command::View => {}
             Command::Set { param, value } => {
@@ -268,7 +269,17 @@ impl Tutor {
                 .to_string());
             }
         }
-        self.scene = None;
+        // A change the scene format would refuse (such as a light position of all
+        // zeros) is undone, and said.
+        let text = self.state.to_toml();
+        match illume_scene::parse(&text, std::path::Path::new("tutor.toml")) {
+            Ok(scene) => self.scene = Some(scene),
+            Err(e) => {
+                (self.state, self.page) = before;
+                self.scene = None;
+                return Err(format!("not applied: {}", e.message));
+            }
+        }
         Ok(self.view(&notes))
     }
 

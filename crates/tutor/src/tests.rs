@@ -171,3 +171,21 @@ fn the_reflection_term_is_drawn_alike_by_render_and_by_the_gl_context() {
     let (state, _) = import(&tutor.export_toml()).expect("imports");
     assert!(state.reflection);
 }
+
+#[test]
+fn a_change_the_format_refuses_is_undone() {
+    let mut tutor = Tutor::new();
+    for c in 0..3 {
+        ok(&tutor.command(&format!(
+            r#"{{"cmd":"set","param":"l0.position.{c}","value":0}}"#
+        )));
+    }
+    // The fourth zero would make the position (0, 0, 0, 0).
+    let reply = tutor.command(r#"{"cmd":"set","param":"l0.position.3","value":0}"#);
+    assert!(
+        reply.contains("\"ok\":false") && reply.contains("position"),
+        "{reply}"
+    );
+    assert_eq!(tutor.state().lights[0].position, [0.0, 0.0, 0.0, 1.0]);
+    assert!(!tutor.render().is_empty());
+}
