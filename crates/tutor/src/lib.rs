@@ -81,9 +81,14 @@ enum Command {
     /// GL's defaults again.
     Reset,
     /// Draws any scene file's text (not the tutor's state) into the frame, as
-    /// `illume_render::render` does; for checking the WebAssembly build against native
-    /// frames. The state is unchanged.
-    RenderScene { text: String },
+    /// `illume_render::render` does, or with `gl` as its GL calls
+    /// (`illume_render::draw_scene`) on an `illume_gl::Context`; for checking the
+    /// WebAssembly build against native frames. The state is unchanged.
+    RenderScene {
+        text: String,
+        #[serde(default)]
+        gl: bool,
+    },
 }
 
 /// What the page shows besides the picture.
@@ -255,16 +260,25 @@ impl Tutor {
                 self.state = State::default();
                 self.page = Page::Material;
             }
-            Command::RenderScene { text } => {
+            Command::RenderScene { text, gl } => {
                 let scene = illume_scene::parse(&text, std::path::Path::new("scene.toml"))
                     .map_err(|e| e.message.clone())?;
-                let frame = illume_render::render(&scene);
+                let (width, height) = (scene.output.width, scene.output.height);
+                let pixels = if gl {
+                    let mut context = illume_gl::Context::new(width, height);
+                    illume_render::draw_scene(&mut context, &scene);
+                    let mut pixels = Vec::new();
+                    context.read_top_down(&mut pixels);
+                    pixels
+                } else {
+                    illume_render::render(&scene).pixels
+                };
                 self.bytes.clear();
-                self.bytes.extend(frame.pixels.iter().flatten());
+                self.bytes.extend(pixels.iter().flatten());
                 return Ok(serde_json::json!({
                     "ok": true,
-                    "width": frame.width,
-                    "height": frame.height,
+                    "width": width,
+                    "height": height,
                 })
                 .to_string());
             }

@@ -106,14 +106,16 @@ async function main() {
     // Every catalogue scene the page can load (no OBJ files), drawn by the wasm build.
     const catalogue = JSON.parse(fs.readFileSync(process.env.TUTOR_CATALOGUE, 'utf8'));
     results.catalogue = [];
+    // Each once through illume_render and once through its GL calls on illume_gl's
+    // Context (whose rayon pool cannot start in wasm).
     for (const { name, text } of catalogue) {
-      const r = await page.evaluate((t) => window.tutor.renderScene(t), text);
-      if (r.error) {
-        results.catalogue.push({ name, error: r.error });
-      } else {
-        fs.writeFileSync(path.join(out, `scene-${name}.rgba`), Buffer.from(r.frame, 'base64'));
-        results.catalogue.push({ name });
+      const entry = { name };
+      for (const [suffix, gl] of [['', false], ['-gl', true]]) {
+        const r = await page.evaluate(([t, g]) => window.tutor.renderScene(t, g), [text, gl]);
+        if (r.error) entry.error = r.error;
+        else fs.writeFileSync(path.join(out, `scene-${name}${suffix}.rgba`), Buffer.from(r.frame, 'base64'));
       }
+      results.catalogue.push(entry);
     }
 
     // Frame times, single-threaded: the Gouraud teapot with one light, and Phong with a

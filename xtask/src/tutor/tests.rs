@@ -243,17 +243,20 @@ fn the_page_in_chromium_draws_what_render_draws_and_exports_a_c_program() {
         }
     }
 
-    // Every catalogue scene without OBJ files, drawn by the wasm build in the page: the
-    // same bytes as natively (SIMD128 lanes against AVX-512 or SSE2 ones).
+    // Every catalogue scene without OBJ files, drawn by the wasm build in the page through
+    // illume_render and through draw_scene on illume_gl's Context: the same bytes as
+    // natively (SIMD128 lanes against AVX-512 or SSE2 ones).
     let drawn = results["catalogue"].as_array().expect("catalogue results");
     assert_eq!(drawn.len(), catalogue.len());
     for ((name, path, _), r) in catalogue.iter().zip(drawn) {
         assert!(r.get("error").is_none(), "{name}: {}", r["error"]);
         let scene = crate::render::load_scene(path, None, None).expect("loads");
         let native = illume::render::render(&scene).pixels.concat();
-        let frame = read_rgba(&out.join(format!("scene-{name}.rgba")));
-        if let Some((i, a, b)) = first_difference(&frame, &native) {
-            panic!("{name}: pixel {i} of the wasm frame is {a:?}, natively {b:?}");
+        for suffix in ["", "-gl"] {
+            let frame = read_rgba(&out.join(format!("scene-{name}{suffix}.rgba")));
+            if let Some((i, a, b)) = first_difference(&frame, &native) {
+                panic!("{name}{suffix}: pixel {i} of the wasm frame is {a:?}, natively {b:?}");
+            }
         }
     }
 

@@ -406,8 +406,9 @@ window.tutor = {
   },
   // Draws any scene file's text (not the state) and returns its RGBA bytes as base64,
   // or the parser's error.
-  renderScene: (text) => {
-    const reply = call({ cmd: 'render_scene', text });
+  // With `gl`, through its GL calls on illume_gl::Context instead of illume_render.
+  renderScene: (text, gl = false) => {
+    const reply = call({ cmd: 'render_scene', text, gl });
     if (!reply.ok) return { error: reply.error };
     const n = reply.width * reply.height * 4;
     return { frame: base64(new Uint8Array(ex.memory.buffer, ex.tutor_frame(), n)) };
