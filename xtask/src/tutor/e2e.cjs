@@ -154,7 +154,7 @@ async function main() {
     await frames();
     await page.mouse.move(view.x + view.width * 0.42, view.y + view.height * 0.45);
     await frames();
-    await page.screenshot({ path: path.join(out, 'page.png'), clip: { x: 0, y: 0, width: 1500, height: 790 } });
+    await page.screenshot({ path: path.join(out, 'page.png'), clip: { x: 0, y: 0, width: 1500, height: 850 } });
   } finally {
     await browser.close();
   }
