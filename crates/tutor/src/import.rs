@@ -89,9 +89,10 @@ fn read_scene(scene: &Scene, table: &toml::Table, s: &mut State, notes: &mut Vec
             .and_then(|(_, t)| t.get("mesh"))
             .and_then(|m| m.as_table())
     };
+    // A built-in shape's name; OBJ files (and meshes built in code) have none.
     let shape_of = |i: usize| match &scene.objects[i].source {
         MeshSource::Shape(name) => Some(name.as_str()),
-        MeshSource::Obj(_) => None,
+        _ => None,
     };
     let object =
         (0..scene.objects.len()).find(|&i| shape_of(i).and_then(Model::from_name).is_some());
