@@ -7,6 +7,9 @@
 //!    `xauth` for a real GLX window, and for illume-capi's C tests `xdotool`, `x11-apps`
 //!    (xwd), libX11 and libXcursor (illume's window): installed with apt-get when missing
 //!    (`libosmesa6` when neither Mesa library is there).
+//!    For the browser tutor's end-to-end test (`xtask/src/tutor/tests.rs`), Node.js and
+//!    npm (`nodejs`, `npm`), which install playwright-core into a cache directory; the
+//!    tutor's build adds the `wasm32-unknown-unknown` target with rustup when missing.
 //! 2. `cargo fmt --check`, `cargo clippy --workspace --all-targets -D warnings`,
 //!    `cargo doc --workspace --no-deps` with warnings denied, `cargo test --workspace`.
 
@@ -38,11 +41,12 @@ fn chromium_present() -> bool {
     std::path::Path::new("/usr/bin/chromium").exists()
 }
 
-/// The packages the C tests need (the recorder's, and illume-capi's in
-/// `crates/capi/tests/c_programs.rs`), each with a file that shows it is installed:
-/// xdotool presses keys in illume's X11 window, xwd (x11-apps) takes its screenshot, and
-/// minifb loads libX11 and libXcursor when the window opens.
-const C_PROGRAM_PACKAGES: [(&str, &str); 8] = [
+/// The packages the C tests (the recorder's, and illume-capi's in
+/// `crates/capi/tests/c_programs.rs`) and the tutor's browser test need, each with a file
+/// that shows it is installed: xdotool presses keys in illume's X11 window, xwd
+/// (x11-apps) takes its screenshot, minifb loads libX11 and libXcursor when the window
+/// opens, and Node.js with npm runs playwright-core.
+const C_PROGRAM_PACKAGES: [(&str, &str); 10] = [
     ("libglut-dev", "/usr/include/GL/glut.h"),
     ("libglu1-mesa-dev", "/usr/include/GL/glu.h"),
     ("xvfb", "/usr/bin/xvfb-run"),
@@ -51,6 +55,8 @@ const C_PROGRAM_PACKAGES: [(&str, &str); 8] = [
     ("x11-apps", "/usr/bin/xwd"),
     ("libx11-6", "libX11.so.6"),
     ("libxcursor1", "libXcursor.so.1"),
+    ("nodejs", "/usr/bin/node"),
+    ("npm", "/usr/bin/npm"),
 ];
 
 /// Whether the file that shows a package is installed is there: an absolute path, or
@@ -64,7 +70,7 @@ fn installed(file: &str) -> bool {
 }
 
 /// Makes sure the Debian packages the tests need (libosmesa6, chromium, and those of
-/// [`C_PROGRAM_PACKAGES`]) are installed.
+/// [`C_PROGRAM_PACKAGES`]) are installed, and the tutor's WebAssembly target.
 pub fn ensure_packages() -> anyhow::Result<()> {
     let mut missing = Vec::new();
     if !mesa_present() {
@@ -78,6 +84,7 @@ pub fn ensure_packages() -> anyhow::Result<()> {
             missing.push(package);
         }
     }
+    crate::tutor::ensure_target()?;
     if missing.is_empty() {
         return Ok(());
     }
