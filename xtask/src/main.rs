@@ -7,12 +7,14 @@ mod conform;
 mod diff;
 mod gallery;
 mod mesa;
-mod output;
-mod render;
 mod report;
 mod test;
 
 use std::path::PathBuf;
+
+// The user-facing commands (render, view, code) live in illume-cli, shared with the
+// `illume` binary; the developer tasks below use their scene loading and PNG writing.
+use illume_cli::render;
 
 use clap::{Parser, Subcommand};
 
@@ -25,30 +27,9 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Task {
-    /// Render a scene file to a PNG with illume.
-    Render {
-        /// The scene file.
-        scene: PathBuf,
-        /// The PNG to write (written only when the render succeeds; see `output.rs` for
-        /// what may be written over).
-        #[arg(short, long)]
-        output: PathBuf,
-        /// Override `[output] width`.
-        #[arg(long)]
-        width: Option<u32>,
-        /// Override `[output] height`.
-        #[arg(long)]
-        height: Option<u32>,
-        /// Render N more frames and print the time per frame (rendering only); at most 10000.
-        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(0..=10_000))]
-        time: Option<u32>,
-        #[command(flatten)]
-        turntable: render::Turntable,
-        /// Also let the scene's meshes come from DIR (repeatable; by default mesh files
-        /// must be inside the scene file's folder, symbolic links resolved).
-        #[arg(long = "allow-path", value_name = "DIR")]
-        allow_path: Vec<PathBuf>,
-    },
+    /// The user-facing commands, the same as the `illume` binary's.
+    #[command(flatten)]
+    User(illume_cli::Command),
     /// Render the lecture's figures (examples/gallery/) to PNGs and an index.html.
     Gallery {
         /// The directory to write (index.html and one folder per figure).
@@ -102,18 +83,6 @@ enum Task {
     Bless {
         /// Only scenes whose name contains this.
         filter: Option<String>,
-    },
-    /// Print the scene's GL program as C (`cargo xtask code SCENE > scene.c`; build with
-    /// `gcc scene.c -lglut -lGLU -lGL -lm`, run `./a.out out.ppm`).
-    Code {
-        /// The scene file.
-        scene: PathBuf,
-        /// Override `[output] width` (the window's).
-        #[arg(long)]
-        width: Option<u32>,
-        /// Override `[output] height`.
-        #[arg(long)]
-        height: Option<u32>,
     },
     /// Install what the test suite needs (Mesa) and run it: fmt, clippy, cargo test.
     Test {
@@ -190,37 +159,12 @@ fn keep_freed_memory() {}
 
 fn main() -> std::process::ExitCode {
     keep_freed_memory();
-    if let Err(e) = output::install_signal_handler() {
-        eprintln!("error: {e:#}");
-        return std::process::ExitCode::FAILURE;
-    }
-    match run(Cli::parse()) {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            std::process::ExitCode::FAILURE
-        }
-    }
+    illume_cli::main_with(|| run(Cli::parse()))
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.task {
-        Task::Render {
-            scene,
-            output,
-            width,
-            height,
-            time,
-            turntable,
-            allow_path,
-        } => render::run(
-            &scene,
-            &output,
-            (width, height),
-            time,
-            &turntable,
-            &allow_path,
-        ),
+        Task::User(command) => command.run(),
         Task::Gallery {
             output,
             docs,
@@ -248,11 +192,6 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         ),
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
         Task::Test { quick } => test::run(quick),
-        Task::Code {
-            scene,
-            width,
-            height,
-        } => code::run(&scene, width, height),
         Task::Mesa {
             scene,
             output,

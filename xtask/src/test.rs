@@ -4,8 +4,10 @@
 //!    Mesa's EGL where OSMesa is gone), Debian's `chromium` for the gallery page test, and
 //!    for the recorder's C programs (`cargo xtask code`; `xtask/src/code/tests.rs`)
 //!    freeglut's and GLU's headers (`libglut-dev`, `libglu1-mesa-dev`) and `xvfb` with
-//!    `xauth` for a real GLX window: installed with apt-get when missing (`libosmesa6`
-//!    when neither Mesa library is there).
+//!    `xauth` for a real GLX window, and for the viewer's tests (`crates/cli/tests/view.rs`:
+//!    `illume view` under Xvfb) the libraries minifb loads at run time, libX11 and
+//!    libXcursor (`libx11-6`, `libxcursor1`): installed with apt-get when missing
+//!    (`libosmesa6` when neither Mesa library is there).
 //! 2. `cargo fmt --check`, `cargo clippy --workspace --all-targets -D warnings`,
 //!    `cargo doc --workspace --no-deps` with warnings denied, `cargo test --workspace`.
 
@@ -45,8 +47,15 @@ const C_PROGRAM_PACKAGES: [(&str, &str); 4] = [
     ("xauth", "/usr/bin/xauth"),
 ];
 
+/// The libraries the viewer's window (minifb) loads at run time, each with its package;
+/// its tests also need `xvfb` (in [`C_PROGRAM_PACKAGES`]).
+const VIEWER_LIBRARIES: [(&str, &str); 2] = [
+    ("libx11-6", "libX11.so.6"),
+    ("libxcursor1", "libXcursor.so.1"),
+];
+
 /// Makes sure the Debian packages the tests need (libosmesa6, chromium, and those of
-/// [`C_PROGRAM_PACKAGES`]) are installed.
+/// [`C_PROGRAM_PACKAGES`] and [`VIEWER_LIBRARIES`]) are installed.
 pub fn ensure_packages() -> anyhow::Result<()> {
     let mut missing = Vec::new();
     if !mesa_present() {
@@ -57,6 +66,11 @@ pub fn ensure_packages() -> anyhow::Result<()> {
     }
     for (package, file) in C_PROGRAM_PACKAGES {
         if !std::path::Path::new(file).exists() {
+            missing.push(package);
+        }
+    }
+    for (package, library) in VIEWER_LIBRARIES {
+        if !present(library) {
             missing.push(package);
         }
     }
@@ -84,6 +98,12 @@ pub fn ensure_packages() -> anyhow::Result<()> {
         anyhow::ensure!(
             std::path::Path::new(file).exists(),
             "{package} installed but {file} not found"
+        );
+    }
+    for (package, library) in VIEWER_LIBRARIES {
+        anyhow::ensure!(
+            present(library),
+            "{package} installed but {library} not found"
         );
     }
     Ok(())

@@ -19,7 +19,7 @@
 //!    be too long (a 255-byte target name works) and none can be left behind; every
 //!    message names the user's path as given.
 //! 4. **Signals.** `SIGINT`, `SIGTERM` and `SIGHUP` (the `ctrlc` crate, chosen over a
-//!    hand-written `sigaction` because xtask otherwise needs no `unsafe` for this, and over
+//!    hand-written `sigaction` because the command line otherwise needs no `unsafe` for this, and over
 //!    `signal-hook` because one handler thread is all we need) wait for a write in
 //!    progress to finish, then end the process with status 130. Before the write nothing
 //!    exists to clean up; after it, the file is complete. An interrupted run therefore

@@ -1,4 +1,5 @@
-//! `cargo xtask render SCENE -o OUT.png`: a scene file to a PNG, with illume.
+//! `illume render SCENE -o OUT.png` (also `cargo xtask render`): a scene file to a PNG, with
+//! illume.
 //!
 //! `--turntable N -o OUT.gif` renders N frames instead, turning the objects a full circle
 //! about the world's y axis like the seed's idle loop (`angle += step;
@@ -285,7 +286,7 @@ pub fn check_memory(scene: &Scene, frames: u32) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The turntable options of `cargo xtask render`.
+/// The turntable options of `illume render` (and `cargo xtask render`).
 #[derive(Clone, Debug, Default, clap::Args)]
 pub struct Turntable {
     /// Render N frames turning the objects 360/N degrees about the world y axis each
@@ -577,7 +578,7 @@ mod tests {
 
     fn seed() -> Scene {
         load_scene(
-            &crate::workspace_root().join("examples/seed-teapot.toml"),
+            &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/seed-teapot.toml"),
             Some(64),
             Some(64),
         )
