@@ -5,7 +5,7 @@
 
 use clap::Parser as _;
 
-/// illume: the OpenGL 1.x fixed-function lighting model on the CPU.
+/// The command line (its description is the package's).
 #[derive(clap::Parser)]
 #[command(name = "illume", version, about)]
 struct Cli {

@@ -44,6 +44,22 @@ pub const DEGREES_PER_PIXEL: f32 = 0.5;
 /// the screen (and divided by it per notch away).
 pub const ZOOM_PER_NOTCH: f32 = 0.9;
 
+/// What minifb's `get_scroll_wheel` adds up per notch of the wheel. Its X11 backend (the
+/// one built on Linux and the BSDs here) counts a notch on both the press and the release
+/// of X's wheel button (4 or 5), so 2 there (measured under Xvfb with XTest's button 4);
+/// its other backends report 1.
+pub const WHEEL_UNITS_PER_NOTCH: f32 = if cfg!(any(
+    target_os = "linux",
+    target_os = "freebsd",
+    target_os = "openbsd",
+    target_os = "netbsd",
+    target_os = "dragonfly"
+)) {
+    2.0
+} else {
+    1.0
+};
+
 /// `view --help`'s description (the keys included).
 pub const LONG_ABOUT: &str = "\
 Open a window drawing a scene file with illume (the picture `render` writes), reloaded \
@@ -56,7 +72,7 @@ Keys:
   N            face / vertex normals, for every object (toggles)
   L            local / infinite viewer (toggles GL_LIGHT_MODEL_LOCAL_VIEWER)
   E / W / O    every light in the eye's / the world's / the first object's frame
-               (glLightfv after gluLookAt's reset, after gluLookAt, after the object's
+               (glLightfv before gluLookAt / after it / after the first object's
                transform)
   R            back to the file's settings and camera
   Q / Escape   quit
@@ -497,10 +513,10 @@ pub fn run(args: &crate::ViewArgs) -> anyhow::Result<()> {
             }
             _ => dragging = None,
         }
-        if let Some((_, notches)) = screen.window.get_scroll_wheel()
-            && notches != 0.0
+        if let Some((_, units)) = screen.window.get_scroll_wheel()
+            && units != 0.0
         {
-            view.wheel(notches);
+            view.wheel(units / WHEEL_UNITS_PER_NOTCH);
             dirty = true;
         }
         if dirty {

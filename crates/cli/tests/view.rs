@@ -322,6 +322,16 @@ fn keys_and_a_drag_change_the_picture_and_q_quits() {
         t.contains("camera turned -20/0 degrees")
     });
     assert!(title.ends_with("zoom 1.00"), "{title}");
+    let turned = display.screenshot(window, (96, 72));
+    // A notch of the wheel towards the screen (button 4): the eye 0.9 times as far.
+    display.fake(xproto::BUTTON_PRESS_EVENT, 4, (0, 0));
+    display.fake(xproto::BUTTON_RELEASE_EVENT, 4, (0, 0));
+    display.wait_for("... zoom 1.11", |t| t.ends_with("zoom 1.11"));
+    assert_ne!(
+        display.screenshot(window, (96, 72)),
+        turned,
+        "the wheel zooms"
+    );
     display.tap(window, 'r');
     display.wait_for("the file's settings", |t| {
         t.ends_with(": gouraud, vertex normals, infinite viewer, lights in the world frame")
@@ -373,4 +383,27 @@ fn a_bad_save_keeps_the_last_picture_and_a_good_one_replaces_it() {
     let (_, _, expected) = render(&dir, &scene);
     let rgb: Vec<[u8; 3]> = expected.iter().map(|p| [p[0], p[1], p[2]]).collect();
     assert_eq!(after, rgb, "the reloaded picture is render's too");
+    // A new size: the window is made again at that size.
+    std::fs::write(&scene, SCENE.replace("width = 96", "width = 64")).unwrap();
+    let start = Instant::now();
+    let window = loop {
+        let (window, _) = display.wait_for("illume view: ball.toml: ...", |t| {
+            t.starts_with("illume view: ball.toml: ")
+        });
+        // (The old window may be gone between the two requests.)
+        let size = display
+            .conn
+            .get_geometry(window)
+            .ok()
+            .and_then(|c| c.reply().ok())
+            .map(|g| (g.width, g.height));
+        if size == Some((64, 72)) {
+            break window;
+        }
+        assert!(start.elapsed() < PATIENCE, "the window stays 96 wide");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let (_, _, expected) = render(&dir, &scene);
+    let rgb: Vec<[u8; 3]> = expected.iter().map(|p| [p[0], p[1], p[2]]).collect();
+    assert_eq!(display.screenshot(window, (64, 72)), rgb);
 }
