@@ -27,7 +27,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant, SystemTime};
 
 use anyhow::Context as _;
-use illume::math::Quat;
+use illume::math::{Quat, Vec3};
 use illume::scene::{Frame, Scene};
 use illume::shade::{NormalSource, ShadeModel};
 
@@ -212,8 +212,16 @@ impl View {
             let up = c.up.normalize_or_zero();
             let offset = c.eye - c.center;
             let right = offset.cross(up).normalize_or_zero();
-            let turn = Quat::from_axis_angle(up, self.yaw.to_radians())
-                * Quat::from_axis_angle(right, self.pitch.to_radians());
+            // A zero axis (an eye on the up axis, or a zero up vector: a degenerate
+            // gluLookAt in the file itself) turns nothing, rather than scaling the offset.
+            let about = |axis: Vec3, degrees: f32| {
+                if axis == Vec3::ZERO {
+                    Quat::IDENTITY
+                } else {
+                    Quat::from_axis_angle(axis, degrees.to_radians())
+                }
+            };
+            let turn = about(up, self.yaw) * about(right, self.pitch);
             let scale = ZOOM_PER_NOTCH.powf(self.zoom);
             c.eye = c.center + turn * offset * scale;
         }
@@ -362,9 +370,16 @@ fn load(args: &crate::ViewArgs) -> anyhow::Result<(Scene, Vec<PathBuf>)> {
     for dir in &args.allow_path {
         anyhow::ensure!(dir.is_dir(), "--allow-path {}: not a folder", dir.display());
     }
+    // The meshes' budget as `render` gives it: what the limit leaves once the fixed part
+    // and (when the size is given on the command line) the frame are counted.
+    let frame_bytes = match (args.width, args.height) {
+        (Some(w), Some(h)) => u64::from(w) * u64::from(h) * crate::render::BYTES_PER_PIXEL,
+        _ => 0,
+    };
     let options = illume::scene::LoadOptions {
         allowed_dirs: args.allow_path.clone(),
-        mesh_budget: crate::render::memory_limit()?.map(|(limit, _)| limit),
+        mesh_budget: crate::render::memory_limit()?
+            .map(|(limit, _)| limit.saturating_sub(crate::render::FIXED_BYTES + frame_bytes)),
     };
     let scene = crate::render::load_scene_with(&args.scene, args.width, args.height, &options)?;
     crate::render::check_memory(&scene, 0)?;
@@ -532,7 +547,6 @@ pub fn run(args: &crate::ViewArgs) -> anyhow::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use illume::math::Vec3;
 
     fn scene(text: &str) -> Scene {
         illume::scene::parse(text, Path::new("view.toml")).unwrap()
