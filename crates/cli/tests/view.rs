@@ -35,9 +35,11 @@ mesh = { shape = "sphere", radius = 1.0, slices = 10, stacks = 6 }
 material = { diffuse = [0.8, 0.3, 0.2, 1.0], specular = [1.0, 1.0, 1.0, 1.0], shininess = 40 }
 "#;
 
-/// A scratch folder for one test.
+/// A scratch folder for one test (of this process: test runs may overlap), removed by the
+/// test when it passes.
 fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("view-{name}"));
+    let dir =
+        Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("view-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
@@ -201,6 +203,9 @@ impl Display {
         self.fake(xproto::MOTION_NOTIFY_EVENT, 0, at(from));
         std::thread::sleep(Duration::from_millis(50));
         self.fake(xproto::BUTTON_PRESS_EVENT, 1, (0, 0));
+        // Held still for a dozen of the viewer's frames, so that it sees the button down
+        // at `from` even on a loaded machine (the drag counts from where it first sees it).
+        std::thread::sleep(Duration::from_millis(200));
         for i in 1..=5 {
             std::thread::sleep(Duration::from_millis(50));
             let p = (
@@ -209,7 +214,7 @@ impl Display {
             );
             self.fake(xproto::MOTION_NOTIFY_EVENT, 0, at(p));
         }
-        std::thread::sleep(Duration::from_millis(50));
+        std::thread::sleep(Duration::from_millis(200));
         self.fake(xproto::BUTTON_RELEASE_EVENT, 1, (0, 0));
     }
 
@@ -293,6 +298,7 @@ fn the_window_shows_the_png_that_render_writes() {
         rgb.iter().any(|p| p != &rgb[0]),
         "the sphere is in the picture"
     );
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -316,13 +322,16 @@ fn keys_and_a_drag_change_the_picture_and_q_quits() {
         flat,
         "L changes the picture"
     );
+    let local = display.screenshot(window, (96, 72));
     display.drag(window, (20, 36), (60, 36));
-    // 40 pixels to the right at half a degree each: the eye turns 20 degrees clockwise.
+    // 40 pixels to the right at half a degree each: the eye turns 20 degrees clockwise
+    // (negative yaw) and not up or down.
     let (_, title) = display.wait_for("... camera turned -20/0 ...", |t| {
         t.contains("camera turned -20/0 degrees")
     });
     assert!(title.ends_with("zoom 1.00"), "{title}");
     let turned = display.screenshot(window, (96, 72));
+    assert_ne!(turned, local, "the drag orbits the camera");
     // A notch of the wheel towards the screen (button 4): the eye 0.9 times as far.
     display.fake(xproto::BUTTON_PRESS_EVENT, 4, (0, 0));
     display.fake(xproto::BUTTON_RELEASE_EVENT, 4, (0, 0));
@@ -347,6 +356,7 @@ fn keys_and_a_drag_change_the_picture_and_q_quits() {
         std::thread::sleep(Duration::from_millis(20));
     };
     assert!(status.success(), "{status}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -406,4 +416,5 @@ fn a_bad_save_keeps_the_last_picture_and_a_good_one_replaces_it() {
     let (_, _, expected) = render(&dir, &scene);
     let rgb: Vec<[u8; 3]> = expected.iter().map(|p| [p[0], p[1], p[2]]).collect();
     assert_eq!(display.screenshot(window, (64, 72)), rgb);
+    std::fs::remove_dir_all(&dir).unwrap();
 }
