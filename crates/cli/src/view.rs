@@ -17,7 +17,9 @@
 //!    and no channel; it sees saves that replace the file (editors that write a new file
 //!    and rename it over the old one, which a watch on the file itself loses); and it
 //!    watches the OBJ meshes as easily as the scene file. A change is loaded once two
-//!    polls in a row agree, so a save seen half-written is not drawn.
+//!    polls in a row agree, so a save seen while it is being written is loaded when it is
+//!    done (a writer that pauses for longer than a poll can still be read mid-file: an
+//!    error until the rest is written, which is a change again).
 //! 4. **A bad save keeps the last good scene** on screen: the error's first line goes
 //!    into the window title and the whole report (as `render` prints it) to stderr; the
 //!    next good save replaces both. A file that is bad when the viewer starts is an error
