@@ -5,7 +5,8 @@
 //!    for the recorder's C programs (`cargo xtask code`; `xtask/src/code/tests.rs`)
 //!    freeglut's and GLU's headers (`libglut-dev`, `libglu1-mesa-dev`) and `xvfb` with
 //!    `xauth` for a real GLX window, and for illume-capi's C tests `xdotool`, `x11-apps`
-//!    (xwd), libX11 and libXcursor (illume's window): installed with apt-get when missing
+//!    (xwd), libX11 and libXcursor (illume's window, which the viewer's tests in
+//!    `crates/cli/tests/view.rs` open too): installed with apt-get when missing
 //!    (`libosmesa6` when neither Mesa library is there).
 //!    For the browser tutor's end-to-end test (`xtask/src/tutor/tests.rs`), Node.js and
 //!    npm (`nodejs`, `npm`), which install playwright-core into a cache directory; the

@@ -116,16 +116,37 @@ fn on_illume(exe: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
     cmd.output().expect("the program runs")
 }
 
-/// Runs `script` (sh) in one Xvfb server with a 1280x1024x24 screen; one server at a
-/// time (`xvfb-run -a` picks its display number racily).
+/// Runs `script` (sh) in an Xvfb server of its own with a 1280x1024x24 screen, on a
+/// display number Xvfb picks itself (`-displayfd`: never shared with, or raced for by,
+/// another test's server, as `xvfb-run -a` can).
 fn in_xvfb(script: &str) -> Output {
-    static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
-    let _guard = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1280x1024x24", "sh", "-c", script])
+    use std::io::BufRead;
+    let mut server = Command::new("Xvfb")
+        .args([
+            "-displayfd",
+            "1",
+            "-screen",
+            "0",
+            "1280x1024x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("Xvfb runs (cargo xtask test installs xvfb)");
+    let mut display = String::new();
+    std::io::BufReader::new(server.stdout.take().expect("Xvfb's stdout"))
+        .read_line(&mut display)
+        .expect("Xvfb prints its display number");
+    let out = Command::new("sh")
+        .args(["-c", script])
         .env_remove("LD_LIBRARY_PATH")
-        .output()
-        .expect("xvfb-run runs (cargo xtask test installs xvfb)")
+        .env("DISPLAY", format!(":{}", display.trim()))
+        .output();
+    let _ = server.kill();
+    let _ = server.wait();
+    out.expect("sh runs")
 }
 
 /// A binary PPM (P6, maxval 255): width, height, RGB bytes top-down.

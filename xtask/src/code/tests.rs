@@ -41,9 +41,11 @@ fn build(dir: &Path, name: &str, source: &str) -> PathBuf {
     exe
 }
 
-/// Runs every `(program, ppm)` in one Xvfb server (`xvfb-run -a`, a 1280x1024x24
-/// screen); returns each program's stderr.
+/// Runs every `(program, ppm)` in one Xvfb server of its own (a 1280x1024x24 screen on a
+/// display number Xvfb picks itself, `-displayfd`: tests running at the same time never
+/// share or race for one, as `xvfb-run -a` can); returns each program's stderr.
 fn run_in_xvfb(runs: &[(PathBuf, PathBuf)]) -> Vec<String> {
+    use std::io::BufRead;
     let mut script = String::from("set -e\n");
     let logs: Vec<PathBuf> = runs
         .iter()
@@ -57,17 +59,38 @@ fn run_in_xvfb(runs: &[(PathBuf, PathBuf)]) -> Vec<String> {
             log.display()
         ));
     }
-    let out = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1280x1024x24", "sh", "-c", &script])
-        .output()
-        .expect("xvfb-run runs (apt-get install xvfb; cargo xtask test installs it)");
+    let mut server = Command::new("Xvfb")
+        .args([
+            "-displayfd",
+            "1",
+            "-screen",
+            "0",
+            "1280x1024x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("Xvfb runs (apt-get install xvfb; cargo xtask test installs it)");
+    let mut display = String::new();
+    std::io::BufReader::new(server.stdout.take().expect("Xvfb's stdout"))
+        .read_line(&mut display)
+        .expect("Xvfb prints its display number");
+    let out = Command::new("sh")
+        .args(["-c", &script])
+        .env("DISPLAY", format!(":{}", display.trim()))
+        .output();
+    let _ = server.kill();
+    let _ = server.wait();
+    let out = out.expect("sh runs");
     let logs: Vec<String> = logs
         .iter()
         .map(|l| std::fs::read_to_string(l).unwrap_or_default())
         .collect();
     assert!(
         out.status.success(),
-        "xvfb-run: {}\n{}\nprograms' stderr: {logs:?}",
+        "the programs under Xvfb: {}\n{}\nprograms' stderr: {logs:?}",
         out.status,
         String::from_utf8_lossy(&out.stderr)
     );
