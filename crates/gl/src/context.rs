@@ -228,6 +228,9 @@ pub struct Context {
     lit: Lighting,
     /// The memory illume-shade draws in, kept between draws.
     scratch: illume_shade::Scratch,
+    /// Consecutive draws with equal raster state, merged until a flush
+    /// ([`Self::resolve_clear`], or a draw that cannot join them).
+    merged: illume_shade::Batch,
 }
 
 impl Context {
@@ -348,6 +351,7 @@ impl Context {
                 Material::default(),
             ),
             scratch: illume_shade::Scratch::default(),
+            merged: illume_shade::Batch::default(),
         }
     }
 
@@ -696,8 +700,18 @@ impl Context {
         self.set_material(m);
     }
 
-    /// Does a pending full clear now (before anything reads or partly writes the buffers).
+    /// Draws the merged draws waiting in the batch now.
+    fn flush_batch(&mut self) {
+        if !self.merged.is_empty() {
+            let (fb, batch) = (&mut self.fb, &mut self.merged);
+            install(self.pool.as_ref(), || illume_shade::flush(fb, batch));
+        }
+    }
+
+    /// Does the waiting draws and a pending full clear now, in that order (before anything
+    /// reads or partly writes the buffers, or draws otherwise).
     fn resolve_clear(&mut self) {
+        self.flush_batch();
         if let Some(c) = self.pending_clear.take() {
             let fb = &mut self.fb;
             match &self.pool {
@@ -914,6 +928,7 @@ impl Context {
         let modelview = self.modelview_top();
         let shading = self.shade_model_of_draw();
         let mut lighting = self.lighting();
+        self.flush_batch();
         let fb = &mut self.fb;
         let pool = self.pool.as_ref();
         let stage = VertexStage {
@@ -982,6 +997,7 @@ impl Context {
                 varying: c,
             })
             .collect();
+        self.flush_batch();
         let shader = |f: &illume_raster::Fragment<Vec4>| if flat { f.provoking } else { f.varying };
         let fb = &mut self.fb;
         if mode == POINTS {

@@ -107,9 +107,15 @@ impl Context {
             Coloring::Unlit(clamp4(unlit))
         };
         let kernel = self.kernel;
-        let (fb, scratch) = (&mut self.fb, &mut self.scratch);
+        let (fb, scratch, batch) = (&mut self.fb, &mut self.scratch, &mut self.merged);
+        // A small draw that only joins the waiting ones is lit on this thread: handing it
+        // to the pool would cost more than its vertices.
+        if batch.joins_on_this_thread(&state, &surface, &coloring) {
+            illume_shade::draw_batched(fb, &state, &surface, &coloring, kernel, scratch, batch);
+            return;
+        }
         install(self.pool.as_ref(), || {
-            illume_shade::draw_in(fb, &state, &surface, &coloring, kernel, scratch);
+            illume_shade::draw_batched(fb, &state, &surface, &coloring, kernel, scratch, batch);
         });
     }
 }

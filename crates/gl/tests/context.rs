@@ -572,3 +572,89 @@ fn the_mesh_extension_draws_what_its_client_arrays_draw() {
         assert_eq!(pa, pixels(&mut b), "lit {lit}, colour {color:?}");
     }
 }
+
+/// Consecutive draws with equal raster state are merged into one rasterizer draw; a
+/// `glFlush` after every draw keeps them apart. Both programs give the same colour,
+/// depth and stencil bytes, through changes of material, matrices, shade model, culling,
+/// blending, stencil, a point draw, a masked clear and a fused full clear between them.
+#[test]
+fn merged_draws_give_the_bytes_of_separate_ones() {
+    let program = |gl: &mut Context, separate: bool| {
+        gl.clear_color(0.1, 0.2, 0.3, 1.0);
+        gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT | STENCIL_BUFFER_BIT);
+        gl.matrix_mode(PROJECTION);
+        gl.load_identity();
+        gl.glu_perspective(50.0, 4.0 / 3.0, 1.0, 30.0);
+        gl.matrix_mode(MODELVIEW);
+        gl.load_identity();
+        gl.glu_look_at(0.0, 2.0, 12.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+        gl.enable(LIGHTING);
+        gl.enable(LIGHT0);
+        gl.lightfv(LIGHT0, POSITION, &[2.0, 5.0, 4.0, 1.0]);
+        gl.enable(DEPTH_TEST);
+        gl.enable(NORMALIZE);
+        for k in 0..60 {
+            let (x, y) = ((k % 10) as f32 - 4.5, (k / 10) as f32 - 2.5);
+            if k == 20 {
+                gl.shade_model(FLAT);
+            }
+            if k == 25 {
+                gl.enable(CULL_FACE);
+            }
+            if k == 30 {
+                gl.enable(STENCIL_TEST);
+                gl.stencil_func(ALWAYS, 3, 0xFF);
+                gl.stencil_op(KEEP, KEEP, REPLACE);
+            }
+            if k == 35 {
+                gl.enable(BLEND);
+                gl.blend_func(SRC_ALPHA, ONE_MINUS_SRC_ALPHA);
+            }
+            if k == 40 {
+                gl.disable(LIGHTING);
+                gl.begin(POINTS);
+                gl.vertex3f(0.0, 0.0, 0.0);
+                gl.end();
+                gl.enable(LIGHTING);
+            }
+            if k == 45 {
+                gl.clear(STENCIL_BUFFER_BIT);
+            }
+            if k == 50 {
+                gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT | STENCIL_BUFFER_BIT);
+                gl.disable(BLEND);
+                gl.disable(STENCIL_TEST);
+                gl.shade_model(SMOOTH);
+            }
+            let c = [(k % 3) as f32 / 2.0, (k % 5) as f32 / 4.0, 0.6, 0.7];
+            gl.materialfv(FRONT_AND_BACK, AMBIENT_AND_DIFFUSE, &c);
+            gl.push_matrix();
+            gl.translatef(x * 1.1, y * 1.1, (k % 4) as f32 * 0.3);
+            gl.rotatef(k as f32 * 17.0, 0.3, 1.0, 0.2);
+            if k % 7 == 0 {
+                gl.glut_solid_sphere(0.6, 12, 8);
+            } else {
+                gl.glut_solid_cube(0.8);
+            }
+            gl.pop_matrix();
+            if separate {
+                gl.flush();
+            }
+        }
+        assert_eq!(gl.get_error(), NO_ERROR);
+    };
+    let (mut merged, mut separate) = (Context::new(96, 72), Context::new(96, 72));
+    program(&mut merged, false);
+    program(&mut separate, true);
+    assert!(
+        merged.framebuffer() == separate.framebuffer(),
+        "merged draws differ from separate ones"
+    );
+    // And again into the buffers as they are, on the same contexts.
+    program(&mut merged, false);
+    program(&mut separate, true);
+    assert!(
+        merged.framebuffer() == separate.framebuffer(),
+        "second frame"
+    );
+}

@@ -351,25 +351,31 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
 fn lit_lanes(fast: &Specialised, eyes: &[(Vec3, Vec3)], face: Face, out: &mut Vec<Vec4>) {
     out.clear();
     out.resize(eyes.len(), Vec4::ZERO);
-    out.par_chunks_mut(VERTEX_CHUNK)
-        .zip(eyes.par_chunks(VERTEX_CHUNK))
-        .for_each(|(out, eyes)| {
-            for (out, group) in out.chunks_mut(LANES).zip(eyes.chunks(LANES)) {
-                let mut p = [[0.0f32; LANES]; 3];
-                let mut n = [[0.0f32; LANES]; 3];
-                for k in 0..LANES {
-                    let (pk, nk) = group.get(k).unwrap_or(&group[0]);
-                    for i in 0..3 {
-                        p[i][k] = pk[i];
-                        n[i][k] = nk[i];
-                    }
-                }
-                let c = fast.eval_lanes(&p, &n, face);
-                for (k, o) in out.iter_mut().enumerate() {
-                    *o = Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]);
+    let chunk = |(out, eyes): (&mut [Vec4], &[(Vec3, Vec3)])| {
+        for (out, group) in out.chunks_mut(LANES).zip(eyes.chunks(LANES)) {
+            let mut p = [[0.0f32; LANES]; 3];
+            let mut n = [[0.0f32; LANES]; 3];
+            for k in 0..LANES {
+                let (pk, nk) = group.get(k).unwrap_or(&group[0]);
+                for i in 0..3 {
+                    p[i][k] = pk[i];
+                    n[i][k] = nk[i];
                 }
             }
-        });
+            let c = fast.eval_lanes(&p, &n, face);
+            for (k, o) in out.iter_mut().enumerate() {
+                *o = Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]);
+            }
+        }
+    };
+    // One chunk (one task) on this thread, without rayon.
+    if eyes.len() <= VERTEX_CHUNK {
+        chunk((out, eyes));
+    } else {
+        out.par_chunks_mut(VERTEX_CHUNK)
+            .zip(eyes.par_chunks(VERTEX_CHUNK))
+            .for_each(chunk);
+    }
 }
 
 /// The lit colour of one point with either kernel; both give the same bits.
@@ -415,6 +421,216 @@ pub struct Scratch {
     bins_phong: Bins<(Vec3, Vec3)>,
 }
 
+/// Lit vertices of consecutive draws waiting to be rasterized as one: draws whose raster
+/// state is equal (one-sided lighting, flat or smooth shading) are merged by
+/// [`draw_batched`] and drawn by [`flush`].
+///
+/// Merging gives the bytes of the separate draws: each draw's vertices are lit and
+/// projected under its own matrices and lighting when it is added, and the rasterizer
+/// sees the same triangles in the same order under the same state (a frame's pending
+/// clear stays on the first of them). What merging saves is the per-draw fixed cost of
+/// the rasterizer: its vertex table, binning and one parallel pass over the bands.
+#[derive(Debug, Default)]
+pub struct Batch {
+    /// The raster state of the batch (its first draw's, clear included).
+    state: Option<DrawState>,
+    flat: bool,
+    vertices: Vec<Vertex<Vec4>>,
+    triangles: Vec<[u32; 3]>,
+    bins: Bins<Vec4>,
+}
+
+/// Whether [`draw_batched`] merges a draw of `surface` with `coloring` (lit, one-sided,
+/// flat or smooth, fewer than [`Batch::MAX_TRIANGLES`] triangles) into a batch.
+fn mergeable(surface: &Surface<'_>, coloring: &Coloring<'_>) -> bool {
+    matches!(coloring, Coloring::Lit(l) if !l.model.two_side)
+        && surface.shading != ShadeModel::Phong
+        && surface.mesh.triangles.len() < Batch::MAX_TRIANGLES
+}
+
+impl Batch {
+    /// The largest batch, in triangles: a draw that would take it past this is drawn
+    /// after the batch is flushed, and a draw this large alone is never batched.
+    pub const MAX_TRIANGLES: usize = illume_raster::BATCH;
+
+    /// Whether a draw of `surface` under `state` joins the waiting draws (the same raster
+    /// state and shade model, no clear of its own, room left).
+    fn fits(&self, state: &DrawState, surface: &Surface<'_>) -> bool {
+        self.state.is_some_and(|s| {
+            state.clear_first.is_none()
+                && DrawState {
+                    clear_first: None,
+                    ..s
+                } == *state
+                && self.flat == (surface.shading == ShadeModel::Flat)
+                && self.triangles.len() + surface.mesh.triangles.len() <= Batch::MAX_TRIANGLES
+                && self.vertices.len()
+                    + surface.mesh.triangles.len() * 3
+                    + surface.mesh.positions.len()
+                    < u32::MAX as usize
+        })
+    }
+
+    /// Whether [`draw_batched`] of this draw only adds it to the batch, rasterizing
+    /// nothing, with vertices few enough that its vertex stage runs on the calling thread
+    /// (at most 2048 after the face-normal copy): then it needs no thread pool.
+    #[must_use]
+    pub fn joins_on_this_thread(
+        &self,
+        state: &DrawState,
+        surface: &Surface<'_>,
+        coloring: &Coloring<'_>,
+    ) -> bool {
+        let vertices = match surface.normals {
+            NormalSource::Mesh => surface.mesh.positions.len(),
+            NormalSource::Face => surface.mesh.triangles.len() * 3,
+        };
+        mergeable(surface, coloring)
+            && vertices <= VERTEX_CHUNK
+            && (self.is_empty() || self.fits(state, surface))
+    }
+
+    /// Whether no draw is waiting.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.state.is_none()
+    }
+}
+
+/// Rasterizes the draws waiting in `batch` (in the current rayon pool) and empties it.
+pub fn flush(fb: &mut Framebuffer, batch: &mut Batch) {
+    let Some(state) = batch.state.take() else {
+        return;
+    };
+    let Batch {
+        flat,
+        vertices,
+        triangles,
+        bins,
+        ..
+    } = batch;
+    if *flat {
+        let shader = Constant(|v: &Vec4, _| *v);
+        illume_raster::draw_tiled_spans_in(fb, &state, vertices, triangles, &shader, bins);
+    } else {
+        illume_raster::draw_tiled_spans_in(fb, &state, vertices, triangles, &Smooth, bins);
+    }
+    vertices.clear();
+    triangles.clear();
+}
+
+/// [`draw_in`], merged with the draws waiting in `batch` when it can be (lit, one-sided,
+/// flat or smooth, not larger than [`Batch::MAX_TRIANGLES`], and the same raster state
+/// with no clear of its own): the same bytes once [`flush`]ed. A draw that cannot be
+/// merged flushes the batch first and is drawn at once.
+pub fn draw_batched(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    surface: &Surface<'_>,
+    coloring: &Coloring<'_>,
+    kernel: Kernel,
+    scratch: &mut Scratch,
+    batch: &mut Batch,
+) {
+    if !mergeable(surface, coloring) {
+        flush(fb, batch);
+        draw_in(fb, state, surface, coloring, kernel, scratch);
+        return;
+    }
+    let flat = surface.shading == ShadeModel::Flat;
+    if !batch.fits(state, surface) {
+        flush(fb, batch);
+        batch.state = Some(*state);
+        batch.flat = flat;
+    }
+    let base = batch.vertices.len();
+    lit_vertices(surface, coloring, kernel, scratch, &mut batch.vertices);
+    let n = (batch.vertices.len() - base) as u32;
+    let mesh: &Mesh = match surface.normals {
+        NormalSource::Mesh => surface.mesh,
+        NormalSource::Face => &scratch.face,
+    };
+    // A triangle indexing past this draw's vertices is skipped, as the rasterizer skips
+    // it in a draw of its own (in the batch it would reach another draw's vertices).
+    let base = base as u32;
+    batch.triangles.extend(
+        mesh.triangles
+            .iter()
+            .filter(|t| t.iter().all(|&i| i < n))
+            .map(|t| t.map(|i| i + base)),
+    );
+}
+
+/// The front colours of a lit, one-sided, flat or smooth draw, appended to `out` as the
+/// rasterizer's vertices (what [`draw_in`] draws them with).
+fn lit_vertices(
+    surface: &Surface<'_>,
+    coloring: &Coloring<'_>,
+    kernel: Kernel,
+    scratch: &mut Scratch,
+    out: &mut Vec<Vertex<Vec4>>,
+) {
+    let Coloring::Lit(lighting) = *coloring else {
+        return;
+    };
+    let Scratch {
+        face,
+        clip,
+        eyes,
+        front,
+        fast,
+        ..
+    } = scratch;
+    let mesh: &Mesh = match surface.normals {
+        NormalSource::Mesh => surface.mesh,
+        NormalSource::Face => {
+            surface.mesh.face_normals_into(face);
+            face
+        }
+    };
+    let mvp = surface.projection * surface.modelview;
+    let n = mesh.positions.len();
+    fill(clip, n, |i| mvp * mesh.positions[i].extend(1.0));
+    let general = lighting;
+    let lighting = match kernel {
+        Kernel::General => Eval::General(lighting),
+        Kernel::Specialised | Kernel::Lanes => {
+            match fast {
+                Some(f) => f.replan(lighting),
+                None => *fast = Some(Specialised::new(lighting)),
+            }
+            match fast {
+                Some(f) => Eval::Specialised(f),
+                None => Eval::General(lighting),
+            }
+        }
+    };
+    let nm = normal_matrix(surface.modelview);
+    fill(eyes, n, |i| {
+        let p = mesh.positions[i];
+        let nrm = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
+        (
+            eye_point(surface.modelview * p.extend(1.0)),
+            transform_normal(nm, nrm, surface.normalize),
+        )
+    });
+    match (&lighting, kernel) {
+        (Eval::Specialised(fast), Kernel::Lanes) if !general.model.separate_specular => {
+            lit_lanes(fast, eyes, Face::Front, front)
+        }
+        _ => fill(front, n, |i| {
+            let (p, nrm) = eyes[i];
+            let c = lighting.eval(p, nrm, Face::Front);
+            c.primary + c.secondary
+        }),
+    }
+    out.extend(
+        clip.iter()
+            .zip(front.iter())
+            .map(|(&clip, &varying)| Vertex { clip, varying }),
+    );
+}
+
 /// [`draw`] with the lighting kernel `kernel` (the two kernels give identical pixels).
 pub fn draw_with(
     fb: &mut Framebuffer,
@@ -434,8 +650,14 @@ pub fn draw_with(
 }
 
 /// `out` cleared and refilled with `f(0..n)` on rayon's threads, in its own memory.
+///
+/// Up to [`VERTEX_CHUNK`] items (one task) are made on this thread, without rayon.
 fn fill<T: Send>(out: &mut Vec<T>, n: usize, f: impl Fn(usize) -> T + Sync + Send) {
     out.clear();
+    if n <= VERTEX_CHUNK {
+        out.extend((0..n).map(f));
+        return;
+    }
     (0..n)
         .into_par_iter()
         .with_min_len(VERTEX_CHUNK)
