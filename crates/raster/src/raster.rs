@@ -1156,17 +1156,17 @@ pub const BLOCK: usize = 4;
 const _: () = assert!(BLOCK * BLOCK == LANES);
 
 /// `k % BLOCK` in lane `k` (the column in a block).
-const BLOCK_DX: F32s = F32s::new([
+const BLOCK_DX: F32s = F32s::from_array([
     0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0,
 ]);
 /// `k / BLOCK` in lane `k` (the row in a block).
-const BLOCK_DY: F32s = F32s::new([
+const BLOCK_DY: F32s = F32s::from_array([
     0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0, 2.0, 3.0, 3.0, 3.0, 3.0,
 ]);
 /// `k % BLOCK` as integers.
-const BLOCK_COL: I32s = I32s::new([0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3]);
+const BLOCK_COL: I32s = I32s::from_array([0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3]);
 /// `k / BLOCK` as integers.
-const BLOCK_ROW: I32s = I32s::new([0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3]);
+const BLOCK_ROW: I32s = I32s::from_array([0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3]);
 
 /// [`RowPlanes::lanes`] for the block of pixels `(x + k % BLOCK, y + k / BLOCK)`: per lane
 /// the same operations in the same order (`(c + b dy) + a dx`), so each pixel gets the
@@ -1242,10 +1242,10 @@ fn cover_group<const COLS: usize>(
 }
 
 /// `k` in lane `k`.
-const LANE_INDEX: I32s = I32s::new([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]);
+const LANE_INDEX: I32s = I32s::from_array([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]);
 
 /// `1 << k` in lane `k`.
-const LANE_BIT: I32s = I32s::new([
+const LANE_BIT: I32s = I32s::from_array([
     1,
     1 << 1,
     1 << 2,
@@ -1265,7 +1265,7 @@ const LANE_BIT: I32s = I32s::new([
 ]);
 
 /// `0, 1, ..., LANES - 1`: the column offsets of a lane group.
-const STEPS: F32s = F32s::new([
+const STEPS: F32s = F32s::from_array([
     0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0,
 ]);
 
@@ -1515,7 +1515,7 @@ pub(crate) fn store<const FAST: bool>(
 fn rgba8_lanes(c: &[[f32; LANES]; 4]) -> U32s {
     let magic = F32s::splat(8_388_608.0); // 2^23, as in `rgba8`
     let byte = |i: usize| {
-        let v = clamp_unit_lanes(F32s::new(c[i]));
+        let v = clamp_unit_lanes(F32s::from_array(c[i]));
         (v * F32s::splat(255.0) + magic).to_bits() & U32s::splat(0xff)
     };
     byte(0) | (byte(1) << 8) | (byte(2) << 16) | (byte(3) << 24)
@@ -1544,7 +1544,7 @@ fn tests_lanes<const FAST: bool, const COLS: usize>(
         for (r, o) in old.chunks_exact_mut(COLS).enumerate().take(rows) {
             o.copy_from_slice(&target.depth[start + r * width..][..COLS]);
         }
-        U32s::new(old).cast_signed()
+        U32s::from_array(old).cast_signed()
     } else {
         I32s::ZERO
     };
@@ -1578,7 +1578,7 @@ fn tests_lanes<const FAST: bool, const COLS: usize>(
                     *o = i32::from(*v);
                 }
             }
-            let s = I32s::new(s);
+            let s = I32s::from_array(s);
             let stencil_pass = stencil_passes_lanes(st.func, st.reference, st.value_mask, s);
             let updated = stencil_pass.select(
                 depth_pass.select(
@@ -1747,7 +1747,7 @@ fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Shade<V>>(
                 *o = u32::from_le_bytes(*c);
             }
         }
-        let out = bit_select(pass, px.cast_signed(), U32s::new(old).cast_signed())
+        let out = bit_select(pass, px.cast_signed(), U32s::from_array(old).cast_signed())
             .cast_unsigned()
             .to_array();
         for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
@@ -1873,7 +1873,7 @@ mod tests {
                     };
                 }
             }
-            let got = depth24_lanes(F32s::new(v)).to_array();
+            let got = depth24_lanes(F32s::from_array(v)).to_array();
             for k in 0..LANES {
                 assert_eq!(got[k], depth24(v[k]), "z = {:e}", v[k]);
             }

@@ -218,7 +218,11 @@ fn combine_lanes(v: [f32; 3], w: &[F32s; 3]) -> [f32; LANES] {
 /// The span's weights in SIMD registers.
 #[inline(always)]
 fn weights(w: &[[f32; LANES]; 3]) -> [F32s; 3] {
-    [F32s::new(w[0]), F32s::new(w[1]), F32s::new(w[2])]
+    [
+        F32s::from_array(w[0]),
+        F32s::from_array(w[1]),
+        F32s::from_array(w[2]),
+    ]
 }
 
 /// `sum_i w_i[k] c_i` per channel and lane: [`illume_raster::Varying::combine`] of a `Vec4`, in lanes.
@@ -232,7 +236,7 @@ fn combine4(v: [&Vec4; 3], w: &[[f32; LANES]; 3]) -> [[f32; LANES]; 4] {
 /// `sum_i w_i[k] v_i` per component and lane: `Vec3` [`illume_raster::Varying::combine`], in lanes.
 #[inline(always)]
 fn combine3(v: [&Vec3; 3], w: &[F32s; 3]) -> [F32s; 3] {
-    let c = |i: usize| F32s::new(combine_lanes([v[0][i], v[1][i], v[2][i]], w));
+    let c = |i: usize| F32s::from_array(combine_lanes([v[0][i], v[1][i], v[2][i]], w));
     [c(0), c(1), c(2)]
 }
 
@@ -310,7 +314,7 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
             for (k, m) in keep.iter_mut().enumerate() {
                 *m = if s.is_live(k) { !0 } else { 0 };
             }
-            let keep = U32s::new(keep);
+            let keep = U32s::from_array(keep);
             for v in p.iter_mut().chain(n.iter_mut()) {
                 *v = keep.select(*v, F32s::splat(v.to_array()[live]));
             }
@@ -319,7 +323,7 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
         // root, or `normalize_or_zero` where n.n is not positive and finite.
         let len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
         let ok = len2.simd_gt(F32s::ZERO) & len2.simd_lt(F32s::splat(f32::INFINITY));
-        let rsqrt = F32s::new(illume_material::rsqrt_lanes(
+        let rsqrt = F32s::from_array(illume_material::rsqrt_lanes(
             &ok.select(len2, F32s::ONE).to_array(),
         ));
         let inv = ok.select(rsqrt, F32s::ZERO);

@@ -65,7 +65,11 @@ fn splat3(v: Vec3) -> V3 {
 
 #[inline(always)]
 fn load(a: &[FL; 3]) -> V3 {
-    [F::new(a[0]), F::new(a[1]), F::new(a[2])]
+    [
+        F::from_array(a[0]),
+        F::from_array(a[1]),
+        F::from_array(a[2]),
+    ]
 }
 
 /// `a.b`, summed left to right as `glam`'s `dot`.
@@ -185,7 +189,7 @@ fn powi_v(x: F, n: u32) -> F {
 #[inline(always)]
 #[must_use]
 pub fn pow_lanes(x: &FL, s: f32) -> FL {
-    pow_v(F::new(*x), s).to_array()
+    pow_v(F::from_array(*x), s).to_array()
 }
 
 /// `1 / sqrt(x)` per lane, for `x` positive and finite.
@@ -217,12 +221,14 @@ pub(crate) fn rsqrt_v(x: F) -> F {
     y
 }
 
-/// [`rsqrt_v`] on an array, for kernels outside this module (the Phong span shader's
-/// renormalisation).
+/// `1 / sqrt(x)` per lane as the lane kernel computes it: Lomont's estimate and three
+/// Newton steps where every lane is normal (within 4e-7, each lane
+/// [`crate::approx::rsqrt_newton3`] bit for bit), else `1 / x.sqrt()`. For kernels outside
+/// this module (the Phong span shader's renormalisation).
 #[inline(always)]
 #[must_use]
 pub fn rsqrt_lanes(x: &FL) -> FL {
-    rsqrt_v(F::new(*x)).to_array()
+    rsqrt_v(F::from_array(*x)).to_array()
 }
 
 /// `v * (1 / sqrt(v.v))` per lane ([`rsqrt_v`]), zero where `v.v` is not positive and finite.
@@ -575,7 +581,7 @@ mod tests {
                 let light = eye_light((0.0, 180.0, Vec3::NEG_Z), att, positional);
                 for chunk in d.chunks_exact(LANES) {
                     let x: FL = chunk.try_into().unwrap();
-                    let got = attenuation_v(&light, F::new(x)).to_array();
+                    let got = attenuation_v(&light, F::from_array(x)).to_array();
                     for k in 0..LANES {
                         assert_eq!(
                             got[k].to_bits(),
@@ -608,7 +614,7 @@ mod tests {
                             )
                             .normalize_or_zero(),
                         });
-                        let vp: V3 = [0, 1, 2].map(|i| F::new(v.map(|v| v[i])));
+                        let vp: V3 = [0, 1, 2].map(|i| F::from_array(v.map(|v| v[i])));
                         let got = spot_v(&light, &vp).to_array();
                         for k in 0..LANES {
                             let want = light.spot_factor(v[k]);
