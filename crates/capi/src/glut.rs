@@ -402,6 +402,16 @@ fn string(p: *const c_char) -> String {
     unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
 }
 
+/// The 3 doubles at `p` (the sponge's `offset[3]`), or `None` for null.
+fn three_doubles(p: *const f64) -> Option<[f64; 3]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: a non-null `offset` points to 3 doubles (freeglut's prototype,
+    // `double offset[3]`).
+    Some(unsafe { [*p, *p.add(1), *p.add(2)] })
+}
+
 /// freeglut's "no current window" error, which exits.
 fn no_window(function: &str) -> ! {
     eprintln!(
@@ -724,6 +734,109 @@ exports! { IMPLEMENTED;
             c.gl.glut_solid_cone(base, height, slices, stacks);
             c.refresh_enabled();
         });
+    }
+    /// `glutSolidCylinder(radius, height, slices, stacks)`: closed, from z = 0 to `height`.
+    fn glutSolidCylinder(radius: f64, height: f64, slices: c_int, stacks: c_int) {
+        with_current(|c| {
+            c.gl.glut_solid_cylinder(radius, height, slices, stacks);
+            c.refresh_enabled();
+        });
+    }
+    /// `glutWireCylinder(radius, height, slices, stacks)`.
+    fn glutWireCylinder(radius: f64, height: f64, slices: c_int, stacks: c_int) {
+        with_current(|c| {
+            wire::cylinder(&mut c.gl, radius, height, slices, stacks);
+            c.refresh_enabled();
+        });
+    }
+    /// `glutSolidTetrahedron()`: corners on the unit sphere, per-face normals.
+    fn glutSolidTetrahedron() {
+        with_current(|c| {
+            c.gl.glut_solid_tetrahedron();
+            c.refresh_enabled();
+        });
+    }
+    /// `glutWireTetrahedron()`.
+    fn glutWireTetrahedron() {
+        with_current(|c| {
+            wire::tetrahedron(&mut c.gl);
+            c.refresh_enabled();
+        });
+    }
+    /// `glutSolidOctahedron()`.
+    fn glutSolidOctahedron() {
+        with_current(|c| {
+            c.gl.glut_solid_octahedron();
+            c.refresh_enabled();
+        });
+    }
+    /// `glutWireOctahedron()`.
+    fn glutWireOctahedron() {
+        with_current(|c| {
+            wire::octahedron(&mut c.gl);
+            c.refresh_enabled();
+        });
+    }
+    /// `glutSolidDodecahedron()`: round the cube `(+-1, +-1, +-1)`.
+    fn glutSolidDodecahedron() {
+        with_current(|c| {
+            c.gl.glut_solid_dodecahedron();
+            c.refresh_enabled();
+        });
+    }
+    /// `glutWireDodecahedron()`.
+    fn glutWireDodecahedron() {
+        with_current(|c| {
+            wire::dodecahedron(&mut c.gl);
+            c.refresh_enabled();
+        });
+    }
+    /// `glutSolidIcosahedron()`.
+    fn glutSolidIcosahedron() {
+        with_current(|c| {
+            c.gl.glut_solid_icosahedron();
+            c.refresh_enabled();
+        });
+    }
+    /// `glutWireIcosahedron()`.
+    fn glutWireIcosahedron() {
+        with_current(|c| {
+            wire::icosahedron(&mut c.gl);
+            c.refresh_enabled();
+        });
+    }
+    /// `glutSolidRhombicDodecahedron()`.
+    fn glutSolidRhombicDodecahedron() {
+        with_current(|c| {
+            c.gl.glut_solid_rhombic_dodecahedron();
+            c.refresh_enabled();
+        });
+    }
+    /// `glutWireRhombicDodecahedron()`.
+    fn glutWireRhombicDodecahedron() {
+        with_current(|c| {
+            wire::rhombic_dodecahedron(&mut c.gl);
+            c.refresh_enabled();
+        });
+    }
+    /// `glutSolidSierpinskiSponge(num_levels, offset, scale)`: `offset` is 3 doubles; a
+    /// null `offset` draws nothing (freeglut would read through it).
+    fn glutSolidSierpinskiSponge(num_levels: c_int, offset: *const f64, scale: f64) {
+        if let Some(offset) = three_doubles(offset) {
+            with_current(|c| {
+                c.gl.glut_solid_sierpinski_sponge(num_levels, offset, scale);
+                c.refresh_enabled();
+            });
+        }
+    }
+    /// `glutWireSierpinskiSponge(num_levels, offset, scale)`: as the solid one.
+    fn glutWireSierpinskiSponge(num_levels: c_int, offset: *const f64, scale: f64) {
+        if let Some(offset) = three_doubles(offset) {
+            with_current(|c| {
+                wire::sierpinski_sponge(&mut c.gl, num_levels, offset, scale);
+                c.refresh_enabled();
+            });
+        }
     }
 }
 

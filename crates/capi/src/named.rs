@@ -135,14 +135,10 @@ only_named! { GLUT;
     glutReportErrors glutReshapeWindow glutSetColor glutSetCursor glutSetIconTitle
     glutSetKeyRepeat glutSetMenu glutSetMenuData glutSetMenuFont glutSetVertexAttribCoord3
     glutSetVertexAttribNormal glutSetVertexAttribTexCoord2 glutSetWindowData
-    glutSetupVideoResizing glutShowOverlay glutShowWindow glutSolidCylinder
-    glutSolidDodecahedron glutSolidIcosahedron glutSolidOctahedron
-    glutSolidRhombicDodecahedron glutSolidSierpinskiSponge glutSolidTeacup glutSolidTeaspoon
-    glutSolidTetrahedron glutSpaceballButtonFunc glutSpaceballMotionFunc
-    glutSpaceballRotateFunc glutStopVideoResizing glutStrokeCharacter glutStrokeHeight
-    glutStrokeLength glutStrokeLengthf glutStrokeString glutStrokeWidth glutStrokeWidthf
-    glutTabletButtonFunc glutTabletMotionFunc glutUseLayer glutVideoPan glutVideoResize
-    glutVideoResizeGet glutWarpPointer glutWindowStatusFunc glutWireCylinder
-    glutWireDodecahedron glutWireIcosahedron glutWireOctahedron glutWireRhombicDodecahedron
-    glutWireSierpinskiSponge glutWireTeacup glutWireTeaspoon glutWireTetrahedron
+    glutSetupVideoResizing glutShowOverlay glutShowWindow glutSolidTeacup glutSolidTeaspoon
+    glutSpaceballButtonFunc glutSpaceballMotionFunc glutSpaceballRotateFunc
+    glutStopVideoResizing glutStrokeCharacter glutStrokeHeight glutStrokeLength
+    glutStrokeLengthf glutStrokeString glutStrokeWidth glutStrokeWidthf glutTabletButtonFunc
+    glutTabletMotionFunc glutUseLayer glutVideoPan glutVideoResize glutVideoResizeGet
+    glutWarpPointer glutWindowStatusFunc glutWireTeacup glutWireTeaspoon
 }

@@ -14,7 +14,7 @@ use std::process::{Command, Output};
 use std::sync::OnceLock;
 
 /// The programs compared with Mesa (`tests/c/NAME.c`).
-const PROGRAMS: [&str; 12] = [
+const PROGRAMS: [&str; 13] = [
     "teapot",
     "spotlight",
     "attenuation",
@@ -27,6 +27,7 @@ const PROGRAMS: [&str; 12] = [
     "wire",
     "arrays",
     "styles",
+    "polyhedra",
 ];
 
 /// The names beside libGL.so.1 (as `cargo xtask capi` writes them).

@@ -384,6 +384,54 @@ pub trait Gl {
             &illume_mesh::cone(base as f32, height as f32, slices, stacks),
         );
     }
+    /// `glutSolidCylinder(radius, height, slices, stacks)`: freeglut 3's closed cylinder
+    /// from z = 0 to z = `height` ([`illume_mesh::cylinder`]: its caps and stacks as
+    /// triangle strips); nothing for negative counts.
+    fn glut_solid_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32) {
+        let (Ok(slices), Ok(stacks)) = (u32::try_from(slices), u32::try_from(stacks)) else {
+            return;
+        };
+        draw_mesh(
+            self,
+            &illume_mesh::cylinder(radius as f32, height as f32, slices, stacks),
+        );
+    }
+    /// `glutSolidTetrahedron()`: freeglut 3's tetrahedron with corners on the unit
+    /// sphere and per-face normals ([`illume_mesh::tetrahedron`]); freeglut draws it
+    /// with `glDrawArrays(GL_TRIANGLES)`, here the same triangles as elements.
+    fn glut_solid_tetrahedron(&mut self) {
+        draw_mesh(self, &illume_mesh::tetrahedron());
+    }
+    /// `glutSolidOctahedron()`: corners `(+-1, 0, 0)`, `(0, +-1, 0)`, `(0, 0, +-1)`,
+    /// per-face normals ([`illume_mesh::octahedron`]).
+    fn glut_solid_octahedron(&mut self) {
+        draw_mesh(self, &illume_mesh::octahedron());
+    }
+    /// `glutSolidDodecahedron()`: freeglut 3's dodecahedron round the cube
+    /// `(+-1, +-1, +-1)`, each pentagon as freeglut's 3 triangles, per-face normals
+    /// ([`illume_mesh::dodecahedron`]).
+    fn glut_solid_dodecahedron(&mut self) {
+        draw_mesh(self, &illume_mesh::dodecahedron());
+    }
+    /// `glutSolidIcosahedron()`: freeglut 3's icosahedron with corners on the unit
+    /// sphere and freeglut's unnormalised face normals ([`illume_mesh::icosahedron`]).
+    fn glut_solid_icosahedron(&mut self) {
+        draw_mesh(self, &illume_mesh::icosahedron());
+    }
+    /// `glutSolidRhombicDodecahedron()`: freeglut 3's rhombic dodecahedron, each rhombus
+    /// as 2 triangles, with freeglut's face normals ([`illume_mesh::rhombic_dodecahedron`]).
+    fn glut_solid_rhombic_dodecahedron(&mut self) {
+        draw_mesh(self, &illume_mesh::rhombic_dodecahedron());
+    }
+    /// `glutSolidSierpinskiSponge(num_levels, offset, scale)`: `4^num_levels`
+    /// tetrahedra ([`illume_mesh::sierpinski_sponge`], `scale` rounded to `f32` as
+    /// freeglut does); nothing for a negative level.
+    fn glut_solid_sierpinski_sponge(&mut self, num_levels: i32, offset: [f64; 3], scale: f64) {
+        draw_mesh(
+            self,
+            &illume_mesh::sierpinski_sponge(num_levels, offset, scale as f32),
+        );
+    }
 }
 
 /// Draws `mesh` as freeglut 3 draws its solids: vertex and normal arrays enabled,

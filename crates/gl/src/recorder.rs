@@ -1590,6 +1590,40 @@ impl Gl for Recorder {
         );
         self.line(&s);
     }
+    fn glut_solid_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32) {
+        if slices < 0 || stacks < 0 {
+            return self.line("/* glutSolidCylinder with a negative count: nothing to draw */");
+        }
+        let s = format!(
+            "glutSolidCylinder({}, {}, {slices}, {stacks});",
+            Self::double_literal(radius),
+            Self::double_literal(height)
+        );
+        self.line(&s);
+    }
+    fn glut_solid_tetrahedron(&mut self) {
+        self.line("glutSolidTetrahedron();");
+    }
+    fn glut_solid_octahedron(&mut self) {
+        self.line("glutSolidOctahedron();");
+    }
+    fn glut_solid_dodecahedron(&mut self) {
+        self.line("glutSolidDodecahedron();");
+    }
+    fn glut_solid_icosahedron(&mut self) {
+        self.line("glutSolidIcosahedron();");
+    }
+    fn glut_solid_rhombic_dodecahedron(&mut self) {
+        self.line("glutSolidRhombicDodecahedron();");
+    }
+    fn glut_solid_sierpinski_sponge(&mut self, num_levels: i32, offset: [f64; 3], scale: f64) {
+        let [x, y, z] = offset.map(Self::double_literal);
+        let s = format!(
+            "glutSolidSierpinskiSponge({num_levels}, (GLdouble[3]){{{x}, {y}, {z}}}, {});",
+            Self::double_literal(scale)
+        );
+        self.line(&s);
+    }
 }
 
 #[cfg(test)]

@@ -1,5 +1,6 @@
 //! freeglut 3's wire shapes (`glutWireSphere`, `glutWireCone`, `glutWireTorus`,
-//! `glutWireCube`, `glutWireTeapot`) as the GL calls freeglut makes for them: the
+//! `glutWireCube`, `glutWireTeapot`, `glutWireCylinder`, the polyhedra and the
+//! Sierpinski sponge) as the GL calls freeglut makes for them: the
 //! solid shape's vertices and normals (illume-mesh's, which are freeglut's bit for bit)
 //! as client arrays, then `glDrawElements` (or `glDrawArrays`) of line strips, loops or
 //! segments in freeglut's order, and both arrays disabled afterwards.
@@ -8,7 +9,11 @@
 //! - cone: the slices as `GL_LINES` from the base ring to the apex ring, then a line
 //!   loop per stack;
 //! - torus: a line loop per ring, then a line loop per side;
-//! - cube: a line loop per face;
+//! - cylinder: as the cone, the slices as `GL_LINES` from the lowest side ring to the
+//!   highest, then a line loop per side ring (`stacks + 1` of them);
+//! - cube, tetrahedron, octahedron, dodecahedron, icosahedron, rhombic dodecahedron,
+//!   Sierpinski sponge: a line loop per face, `glDrawArrays(GL_LINE_LOOP, k f, k)` over
+//!   the solid's face-by-face vertices (`k` corners per face);
 //! - teapot: 10 x 10 samples per patch (freeglut's wire subdivision), a line strip per
 //!   row of each patch in one direction, then in the other.
 //!
@@ -147,4 +152,79 @@ pub fn teapot<G: Gl + ?Sized>(gl: &mut G, size: f64) {
         }
         draw_parts(gl, LINE_STRIP, &idx, n as usize);
     });
+}
+
+/// `glutWireCylinder(radius, height, slices, stacks)`: nothing for `slices < 1` or
+/// `stacks < 1`.
+pub fn cylinder<G: Gl + ?Sized>(gl: &mut G, radius: f64, height: f64, slices: i32, stacks: i32) {
+    let (Ok(slices), Ok(stacks)) = (u32::try_from(slices), u32::try_from(stacks)) else {
+        return;
+    };
+    let mesh = illume_mesh::cylinder(radius as f32, height as f32, slices, stacks);
+    with_arrays(gl, &mesh, |gl| {
+        let slice_idx: Vec<u32> = (0..slices)
+            .flat_map(|i| [1 + i + slices, 1 + i + (stacks + 1) * slices])
+            .collect();
+        draw_parts(gl, LINES, &slice_idx, 2 * slices as usize);
+        let stack_idx: Vec<u32> = (0..=stacks)
+            .flat_map(|i| (0..slices).map(move |j| 1 + (i + 1) * slices + j))
+            .collect();
+        draw_parts(gl, LINE_LOOP, &stack_idx, slices as usize);
+    });
+}
+
+/// A line loop per face of a flat-faced `mesh` whose vertices run `face.corners()` per
+/// face (freeglut's `fghDrawGeometryWire` without indices).
+fn face_loops<G: Gl + ?Sized>(gl: &mut G, mesh: &Mesh, face: illume_mesh::FaceSize) {
+    let k = face.corners() as usize;
+    let Ok(faces) = i32::try_from(mesh.positions.len() / k) else {
+        return;
+    };
+    with_arrays(gl, mesh, |gl| {
+        for f in 0..faces {
+            gl.draw_arrays(LINE_LOOP, f * k as i32, k as i32);
+        }
+    });
+}
+
+/// `glutWireTetrahedron()`: 4 line loops of 3.
+pub fn tetrahedron<G: Gl + ?Sized>(gl: &mut G) {
+    let triangles = illume_mesh::FaceSize::of_triangles();
+    face_loops(gl, &illume_mesh::tetrahedron(), triangles);
+}
+
+/// `glutWireOctahedron()`: 8 line loops of 3.
+pub fn octahedron<G: Gl + ?Sized>(gl: &mut G) {
+    let triangles = illume_mesh::FaceSize::of_triangles();
+    face_loops(gl, &illume_mesh::octahedron(), triangles);
+}
+
+/// `glutWireDodecahedron()`: 12 line loops of 5.
+pub fn dodecahedron<G: Gl + ?Sized>(gl: &mut G) {
+    let pentagons = illume_mesh::FaceSize::of_dodecahedron();
+    face_loops(gl, &illume_mesh::dodecahedron(), pentagons);
+}
+
+/// `glutWireIcosahedron()`: 20 line loops of 3.
+pub fn icosahedron<G: Gl + ?Sized>(gl: &mut G) {
+    let triangles = illume_mesh::FaceSize::of_triangles();
+    face_loops(gl, &illume_mesh::icosahedron(), triangles);
+}
+
+/// `glutWireRhombicDodecahedron()`: 12 line loops of 4.
+pub fn rhombic_dodecahedron<G: Gl + ?Sized>(gl: &mut G) {
+    let rhombi = illume_mesh::FaceSize::of_rhombic_dodecahedron();
+    face_loops(gl, &illume_mesh::rhombic_dodecahedron(), rhombi);
+}
+
+/// `glutWireSierpinskiSponge(num_levels, offset, scale)`: a line loop of 3 per face of
+/// its `4^num_levels` tetrahedra; nothing for a negative level.
+pub fn sierpinski_sponge<G: Gl + ?Sized>(
+    gl: &mut G,
+    num_levels: i32,
+    offset: [f64; 3],
+    scale: f64,
+) {
+    let mesh = illume_mesh::sierpinski_sponge(num_levels, offset, scale as f32);
+    face_loops(gl, &mesh, illume_mesh::FaceSize::of_triangles());
 }

@@ -215,7 +215,35 @@ fn wire_shapes_draw_freeglut_primitives() {
     assert!(text.ends_with(
         "glDisableClientState(GL_VERTEX_ARRAY);\nglDisableClientState(GL_NORMAL_ARRAY);\n"
     ));
+    let text = recorded(|gl| wire::cylinder(gl, 1.0, 2.0, 6, 3));
+    assert_eq!(count(&text, "glDrawElements(GL_LINES, 12,"), 1);
+    assert_eq!(
+        count(&text, "glDrawElements(GL_LINE_LOOP, 6,"),
+        4,
+        "a loop per side ring, both ends included"
+    );
+    for (text, faces, corners) in [
+        (recorded(wire::tetrahedron), 4, 3),
+        (recorded(wire::octahedron), 8, 3),
+        (recorded(wire::dodecahedron), 12, 5),
+        (recorded(wire::icosahedron), 20, 3),
+        (recorded(wire::rhombic_dodecahedron), 12, 4),
+        (
+            recorded(|gl| wire::sierpinski_sponge(gl, 2, [0.0; 3], 1.0)),
+            64,
+            3,
+        ),
+    ] {
+        assert_eq!(count(&text, "glDrawArrays(GL_LINE_LOOP,"), faces, "{text}");
+        let last = format!(
+            "glDrawArrays(GL_LINE_LOOP, {}, {corners});",
+            (faces - 1) * corners
+        );
+        assert!(text.contains(&last), "{last} in {text}");
+    }
     for text in [
+        recorded(|gl| wire::sierpinski_sponge(gl, -1, [0.0; 3], 1.0)),
+        recorded(|gl| wire::cylinder(gl, 1.0, 1.0, 8, 0)),
         recorded(|gl| wire::sphere(gl, 1.0, 8, 1)),
         recorded(|gl| wire::sphere(gl, 1.0, -8, 4)),
         recorded(|gl| wire::torus(gl, 0.2, 1.0, 1, 8)),
@@ -279,4 +307,77 @@ fn draw_styles_issue_glus_lines_and_points() {
         9 * 3,
         "slices + 1 radii of loops + 1 points"
     );
+}
+
+/// The new solids cover what their wire outlines enclose: each solid, drawn unlit,
+/// covers pixels, and the solid and wire shapes agree on the bounding box of what they
+/// draw (the wire's edges are the solid's outline, within a pixel).
+#[test]
+fn solids_fill_their_wire_outlines() {
+    type Draw = fn(&mut Context);
+    let shapes: [(Draw, Draw); 7] = [
+        (|gl| gl.glut_solid_tetrahedron(), |gl| wire::tetrahedron(gl)),
+        (|gl| gl.glut_solid_octahedron(), |gl| wire::octahedron(gl)),
+        (
+            |gl| gl.glut_solid_dodecahedron(),
+            |gl| wire::dodecahedron(gl),
+        ),
+        (|gl| gl.glut_solid_icosahedron(), |gl| wire::icosahedron(gl)),
+        (
+            |gl| gl.glut_solid_rhombic_dodecahedron(),
+            |gl| wire::rhombic_dodecahedron(gl),
+        ),
+        (
+            |gl| gl.glut_solid_cylinder(0.8, 1.0, 10, 2),
+            |gl| wire::cylinder(gl, 0.8, 1.0, 10, 2),
+        ),
+        (
+            |gl| gl.glut_solid_sierpinski_sponge(1, [0.0; 3], 1.0),
+            |gl| wire::sierpinski_sponge(gl, 1, [0.0; 3], 1.0),
+        ),
+    ];
+    let bbox = |c: &[bool]| {
+        let lit: Vec<(usize, usize)> = (0..c.len())
+            .filter(|&i| c[i])
+            .map(|i| (i % 64, i / 64))
+            .collect();
+        let xs = lit.iter().map(|p| p.0);
+        let ys = lit.iter().map(|p| p.1);
+        (
+            xs.clone().min().unwrap(),
+            xs.max().unwrap(),
+            ys.clone().min().unwrap(),
+            ys.max().unwrap(),
+        )
+    };
+    for (i, (solid, outline)) in shapes.iter().enumerate() {
+        let tilted = |gl: &mut Context, draw: &Draw| {
+            gl.matrix_mode(PROJECTION);
+            gl.ortho(-2.0, 2.0, -2.0, 2.0, -3.0, 3.0);
+            gl.matrix_mode(MODELVIEW);
+            gl.rotatef(30.0, 1.0, 1.0, 0.0);
+            draw(gl);
+        };
+        let s = coverage_64(|gl| tilted(gl, solid));
+        let w = coverage_64(|gl| tilted(gl, outline));
+        let filled = s.iter().filter(|&&c| c).count();
+        let edges = w.iter().filter(|&&c| c).count();
+        assert!(
+            filled > edges,
+            "shape {i}: {filled} filled, {edges} on edges"
+        );
+        let (a, b) = (bbox(&s), bbox(&w));
+        for (p, q) in [(a.0, b.0), (a.1, b.1), (a.2, b.2), (a.3, b.3)] {
+            assert!(p.abs_diff(q) <= 1, "shape {i}: {a:?} against {b:?}");
+        }
+    }
+}
+
+/// Which pixels of a 64 x 64 context `draw` covers (unlit, white on black).
+fn coverage_64(draw: impl FnOnce(&mut Context)) -> Vec<bool> {
+    let mut gl = Context::new(64, 64);
+    draw(&mut gl);
+    let mut px = vec![0u8; 64 * 64 * 4];
+    gl.read_pixels(0, 0, 64, 64, RGBA, UNSIGNED_BYTE, &mut px);
+    px.chunks(4).map(|p| p[0] > 0).collect()
 }

@@ -31,10 +31,15 @@
 use illume_math::Vec3;
 
 pub mod obj;
+mod polyhedra;
 mod shapes;
 mod teapot;
 
-pub use shapes::{cone, cube, plane, sphere, torus};
+pub use polyhedra::{
+    FaceSize, dodecahedron, icosahedron, octahedron, rhombic_dodecahedron, sierpinski_sponge,
+    tetrahedron,
+};
+pub use shapes::{cone, cube, cylinder, plane, sphere, torus};
 pub use teapot::{TEAPOT_DATA, teapot, teapot_ccw};
 
 /// An indexed triangle mesh with one normal per vertex.

@@ -1,4 +1,4 @@
-//! The scene format's analytic shapes: sphere, plane, cube and torus.
+//! The scene format's analytic shapes (sphere, plane, cube, torus) and freeglut's cone and cylinder.
 //!
 //! [`sphere`], [`cube`] and [`torus`] reproduce freeglut 3.x's
 //! `fg_geometry.c` (`fghGenerateSphere`, `fghCube`, `fghGenerateTorus` and
@@ -361,6 +361,92 @@ pub fn cone(base: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
         strip.extend_from_slice(&[offset, offset + slices]);
         push_strip(&strip, &mut triangles);
     }
+    Mesh {
+        positions,
+        normals,
+        triangles,
+    }
+}
+
+/// A closed cylinder round the z axis from z = 0 to z = `height`, exactly
+/// `glutSolidCylinder(radius, height, slices, stacks)` of freeglut 3.x
+/// (`fghGenerateCylinder` and `fghCylinder`).
+///
+/// Layout: vertex 0 is the centre of the cap at z = 0, normal `-z`; vertices
+/// `1..=slices` that cap's ring, normal `-z`; then `stacks + 1` rings of `slices`
+/// vertices from z = 0 up (`z += height / stacks` stepped in `f32`), at
+/// `(cos t_j r, sin t_j r, z)` with the side normal `(cos t_j, sin t_j, 0)`,
+/// `t_j = -j 2PI / slices`; then the ring of the cap at the top, normal `+z`, at the
+/// last ring's z less one step (`z - height / stacks` in `f32`, as freeglut), and last
+/// the top centre `(0, 0, height)`, normal `+z`: `slices (stacks + 3) + 2` vertices.
+/// Triangles: `stacks + 2` strips of `2 (slices + 1)` indices, the bottom cap
+/// `(0, 1, 0, 2, ..., 0, 1)`, each stack `(ring_i[j], ring_i+1[j], ...)` closed on its
+/// first pair, and the top cap `(cap[j], last, ...)`, unrolled with GL's strip rule;
+/// the caps' strips alternate with their centre, so half their triangles repeat an
+/// index and are dropped (they cover nothing in GL either).
+///
+/// `slices == 0` or `stacks == 0` gives an empty mesh (as in freeglut); so does a
+/// request for more than 2^31 vertices.
+///
+/// ```
+/// let c = illume_mesh::cylinder(1.0, 2.0, 8, 3);
+/// assert_eq!(c.positions.len(), 8 * (3 + 3) + 2);
+/// assert_eq!(c.positions[c.positions.len() - 1], illume_math::Vec3::new(0.0, 0.0, 2.0));
+/// ```
+#[doc(alias = "glutSolidCylinder")]
+pub fn cylinder(radius: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
+    let n_vert = u64::from(slices) * (u64::from(stacks) + 3) + 2;
+    if slices == 0 || stacks == 0 || n_vert > MAX_VERTICES {
+        return Mesh::default();
+    }
+    let z_step = height / stacks as f32;
+    let (sint, cost) = circle_table(-i64::from(slices), false);
+    let n = slices as usize;
+    let mut positions = Vec::with_capacity(n_vert as usize);
+    let mut normals = Vec::with_capacity(n_vert as usize);
+    let ring = |positions: &mut Vec<Vec3>, z: f32| {
+        positions.extend((0..n).map(|j| Vec3::new(cost[j] * radius, sint[j] * radius, z)));
+    };
+    positions.push(Vec3::ZERO);
+    normals.push(Vec3::NEG_Z);
+    ring(&mut positions, 0.0);
+    normals.extend(std::iter::repeat_n(Vec3::NEG_Z, n));
+    let mut z = 0.0f32;
+    for _ in 0..=stacks {
+        ring(&mut positions, z);
+        normals.extend((0..n).map(|j| Vec3::new(cost[j], sint[j], 0.0)));
+        z += z_step;
+    }
+    z -= z_step;
+    ring(&mut positions, z);
+    normals.extend(std::iter::repeat_n(Vec3::Z, n));
+    positions.push(Vec3::new(0.0, 0.0, height));
+    normals.push(Vec3::Z);
+
+    let last = (n_vert - 1) as u32;
+    let mut triangles = Vec::new();
+    let mut strip: Vec<u32> = Vec::with_capacity((n + 1) * 2);
+    for j in 0..slices {
+        strip.extend_from_slice(&[0, j + 1]);
+    }
+    strip.extend_from_slice(&[0, 1]);
+    push_strip(&strip, &mut triangles);
+    for i in 0..stacks {
+        strip.clear();
+        let offset = 1 + (i + 1) * slices;
+        for j in 0..slices {
+            strip.extend_from_slice(&[offset + j, offset + j + slices]);
+        }
+        strip.extend_from_slice(&[offset, offset + slices]);
+        push_strip(&strip, &mut triangles);
+    }
+    strip.clear();
+    let offset = 1 + (stacks + 2) * slices;
+    for j in 0..slices {
+        strip.extend_from_slice(&[offset + j, last]);
+    }
+    strip.extend_from_slice(&[offset, last]);
+    push_strip(&strip, &mut triangles);
     Mesh {
         positions,
         normals,

@@ -1,7 +1,10 @@
 //! Counts, winding and normals of the analytic shapes and the teapot.
 
 use illume_math::Vec3;
-use illume_mesh::{Mesh, MeshError, cube, face_normal, plane, sphere, torus};
+use illume_mesh::{
+    Mesh, MeshError, cube, cylinder, dodecahedron, face_normal, icosahedron, octahedron, plane,
+    rhombic_dodecahedron, sierpinski_sponge, sphere, tetrahedron, torus,
+};
 
 /// Fraction of non-degenerate triangles whose geometric normal agrees with the
 /// sum of their vertex normals (counter-clockwise seen from the normal side).
@@ -262,4 +265,63 @@ fn check_reports_each_problem() {
     assert_eq!(e.to_string(), "vertex 4 has a non-finite normal");
     assert_eq!(Mesh::default().check(), Ok(()));
     assert_eq!(Mesh::default().bounds(), None);
+}
+
+#[test]
+fn cylinder_layout() {
+    let (r, h, slices, stacks) = (0.5f32, 2.0f32, 12u32, 4u32);
+    let m = cylinder(r, h, slices, stacks);
+    assert_eq!(m.positions.len(), (slices * (stacks + 3) + 2) as usize);
+    // The caps' fans and two triangles per slice and stack.
+    assert_eq!(
+        m.triangles.len(),
+        (2 * slices + 2 * slices * stacks) as usize
+    );
+    assert_eq!(m.check(), Ok(()));
+    assert_unit_normals(&m, 1e-6);
+    for (p, n) in m.positions.iter().zip(&m.normals) {
+        if n.z == 0.0 {
+            // A side vertex: on the radius, its normal the radial direction.
+            assert!((Vec3::new(p.x, p.y, 0.0).length() - r).abs() < 1e-6);
+            assert!((Vec3::new(p.x, p.y, 0.0) / r - *n).length() < 1e-6);
+        } else {
+            // A cap vertex: at z = 0 facing down or at the top facing up.
+            let want = if n.z < 0.0 { 0.0 } else { h };
+            assert!((p.z - want).abs() < 1e-6, "{p} {n}");
+        }
+    }
+    let (agree, total) = agreeing_fraction(&m);
+    assert_eq!(agree, total);
+    let vol = signed_volume(&cylinder(1.0, 1.0, 96, 2));
+    let exact = 96.0 / 2.0 * (2.0 * std::f64::consts::PI / 96.0).sin();
+    assert!((vol - exact).abs() < 1e-5, "{vol} vs {exact}");
+    assert_eq!(cylinder(1.0, 1.0, 0, 3), Mesh::default());
+    assert_eq!(cylinder(1.0, 1.0, 8, 0), Mesh::default());
+}
+
+#[test]
+fn polyhedra_enclose_their_volumes() {
+    let phi = (1.0 + 5f64.sqrt()) / 2.0;
+    // Edge lengths: tetrahedron 2 sqrt 6 / 3, octahedron sqrt 2, dodecahedron 2 / phi,
+    // icosahedron 4 / sqrt(10 + 2 sqrt 5); the rhombic dodecahedron's 3-valent corners
+    // are a unit cube, and its volume is twice the cube's.
+    let a = 2.0 * 6f64.sqrt() / 3.0;
+    let e = 2.0 / phi;
+    let i = 4.0 / (10.0 + 2.0 * 5f64.sqrt()).sqrt();
+    for (m, want) in [
+        (tetrahedron(), a.powi(3) / (6.0 * 2f64.sqrt())),
+        (octahedron(), 4.0 / 3.0),
+        (dodecahedron(), (15.0 + 7.0 * 5f64.sqrt()) / 4.0 * e.powi(3)),
+        (icosahedron(), 5.0 * (3.0 + 5f64.sqrt()) / 12.0 * i.powi(3)),
+        (rhombic_dodecahedron(), 2.0),
+    ] {
+        let v = signed_volume(&m);
+        assert!((v - want).abs() < 1e-5 * want, "{v} vs {want}");
+    }
+    // The sponge of n levels: 4^n tetrahedra of scale 2^-n, volume (1/2)^n of level 0.
+    let t = signed_volume(&tetrahedron());
+    for n in 0..4 {
+        let v = signed_volume(&sierpinski_sponge(n, [0.0; 3], 1.0));
+        assert!((v - t / 2f64.powi(n)).abs() < 1e-5, "level {n}: {v}");
+    }
 }
