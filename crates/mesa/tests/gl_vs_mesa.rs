@@ -1450,6 +1450,13 @@ log_forward! {
     fn glut_solid_torus(&mut self, inner_radius: f64, outer_radius: f64, sides: i32, rings: i32);
     fn glut_solid_cube(&mut self, size: f64);
     fn glut_solid_cone(&mut self, base: f64, height: f64, slices: i32, stacks: i32);
+    fn glut_solid_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32);
+    fn glut_solid_tetrahedron(&mut self);
+    fn glut_solid_octahedron(&mut self);
+    fn glut_solid_dodecahedron(&mut self);
+    fn glut_solid_icosahedron(&mut self);
+    fn glut_solid_rhombic_dodecahedron(&mut self);
+    fn glut_solid_sierpinski_sponge(&mut self, num_levels: i32, offset: [f64; 3], scale: f64);
 }
 
 // ---- Running and comparing ----------------------------------------------------------------

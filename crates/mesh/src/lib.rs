@@ -1,4 +1,4 @@
-//! Indexed triangle meshes and the shapes of the scene format.
+//! Indexed triangle meshes, the shapes of the scene format and GLUT's shapes.
 //!
 //! Conventions (every function in this crate follows them):
 //!
@@ -7,8 +7,11 @@
 //!    normals face** (GL's default front face), and the **last** index of a
 //!    triangle is its provoking vertex (the one `GL_FLAT` takes its colour from).
 //! 2. All arithmetic is `f32`, in the order the GL-era code it reproduces uses
-//!    (freeglut 3.x for [`teapot`], [`sphere`], [`cube`] and [`torus`]), so the
-//!    positions and normals are bit-for-bit what that code feeds to GL.
+//!    (freeglut 3.x for [`teapot`], [`sphere`], [`cube`], [`torus`], [`cone`] and
+//!    [`cylinder`]), so the positions and normals are bit-for-bit what that code feeds
+//!    to GL. freeglut's polyhedra ([`tetrahedron`], [`octahedron`], [`dodecahedron`],
+//!    [`icosahedron`], [`rhombic_dodecahedron`], [`sierpinski_sponge`]) are derived
+//!    from their geometry in `f64` and rounded once, which gives its tables' values.
 //! 3. Shapes are total: parameters that give no surface (0 slices, 0 divisions,
 //!    ...) give an empty mesh, never a panic. Range checks are the scene crate's
 //!    job. Triangles whose three indices are not distinct are never emitted
