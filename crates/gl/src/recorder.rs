@@ -690,7 +690,7 @@ impl Recorder {
 const PROLOGUE: &str = r#"/* A GL 1.x program recorded by illume (illume_gl::Recorder).
  * Build: gcc -Wall scene.c -lglut -lGLU -lGL -lm
  * Run:   ./a.out out.ppm   (draws once, writes the window as a binary PPM, exits) */
-#include <GL/glut.h>
+#include <GL/freeglut.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -159,7 +159,7 @@ fn the_program_wraps_the_calls() {
     gl.clear(COLOR_BUFFER_BIT);
     let c = gl.finish();
     for part in [
-        "#include <GL/glut.h>",
+        "#include <GL/freeglut.h>",
         "#include <math.h>",
         "static void draw(void)\n{\n    glClear(GL_COLOR_BUFFER_BIT);\n}\n",
         "glutInitDisplayMode(GLUT_RGBA | GLUT_ALPHA | GLUT_DEPTH | GLUT_STENCIL | GLUT_SINGLE);",

@@ -298,6 +298,23 @@ fn features<G: Gl>(gl: &mut G, w: i32, h: i32) {
     gl.scalef(0.5, 0.5, 0.5);
     gl.glut_solid_teapot(0.6);
     gl.pop_matrix();
+    // freeglut 3's other solids (GL/freeglut_ext.h's cylinder and sponge among them).
+    gl.push_matrix();
+    gl.translatef(-2.6, 1.5, 0.8);
+    gl.rotatef(25.0, 1.0, 1.0, 0.0);
+    gl.scalef(0.3, 0.3, 0.3);
+    gl.glut_solid_dodecahedron();
+    gl.pop_matrix();
+    gl.push_matrix();
+    gl.translatef(2.6, 1.6, 0.8);
+    gl.rotatef(40.0, 0.0, 1.0, 1.0);
+    gl.glut_solid_sierpinski_sponge(2, [0.0, 0.0, 0.0], 0.6);
+    gl.pop_matrix();
+    gl.push_matrix();
+    gl.translatef(-0.9, 0.1, 2.3);
+    gl.rotatef(-70.0, 1.0, 0.0, 0.0);
+    gl.glut_solid_cylinder(0.3, 0.6, 10, 2);
+    gl.pop_matrix();
 
     // Flat shading, a material change inside begin/end.
     gl.shade_model(FLAT);
