@@ -82,8 +82,8 @@ pub enum RsqrtApprox {
     /// [`rsqrt_newton`]: the bit-trick estimate `0x5f3759df - (bits >> 1)` and one Newton
     /// step; relative error below 1.76e-3.
     NewtonOnce,
-    /// [`rsqrt_newton3`]: the lane kernel's reciprocal square root (Lomont's constant
-    /// `0x5f375a86` and three Newton steps); within a few ulps of `1/sqrt(x)`.
+    /// [`rsqrt_newton3`]: Lomont's constant `0x5f375a86` and three Newton steps; within
+    /// 4e-7 of `1/sqrt(x)`.
     NewtonThrice,
 }
 
@@ -105,15 +105,15 @@ pub fn rsqrt_newton(x: f32) -> f32 {
     y0 * (1.5 - 0.5 * x * y0 * y0)
 }
 
-/// The lane kernel's reciprocal square root, one point at a time:
+/// A near-exact bit-trick reciprocal square root:
 /// `y0 = from_bits(0x5f375a86 - (bits(x) >> 1))` (Lomont's constant: relative error below
 /// 1.8e-3), then three Newton steps `y = y (1.5 - (0.5 x) y^2)`, each squaring the
-/// relative error until f32 rounding dominates (a few ulps; tested over every binade).
-/// The same operations in the same order as [`crate::rsqrt_lanes`] on each lane, so the
-/// same bits (tested).
+/// relative error until f32 rounding dominates: within 4e-7 of `1 / sqrt(x)` (tested
+/// over every binade). Tried in the lane kernel in place of `sqrt` and a division and
+/// measured slower there on AVX-512 (the README's speed section), so only the report
+/// times it.
 ///
-/// Precondition: `x` is a positive, normal, finite float (the lane kernel takes
-/// `1 / x.sqrt()` for a group with a denormal lane).
+/// Precondition: `x` is a positive, normal, finite float.
 ///
 /// ```
 /// let y = illume_material::approx::rsqrt_newton3(4.0);

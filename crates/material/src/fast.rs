@@ -21,7 +21,7 @@
 
 mod lanes;
 
-pub use lanes::{LANES, pow_lanes, rsqrt_lanes};
+pub use lanes::{LANES, pow_lanes};
 
 use illume_light::EyeLight;
 use illume_math::Vec3;

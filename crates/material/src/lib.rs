@@ -90,7 +90,7 @@
 pub mod approx;
 mod fast;
 
-pub use fast::{LANES, Specialised, pow_lanes, rsqrt_lanes};
+pub use fast::{LANES, Specialised, pow_lanes};
 
 use core::fmt;
 

@@ -349,3 +349,20 @@ fn a_table_for_an_unlisted_exponent_falls_back_to_powf() {
     assert_eq!(a.pow(0.5, 3.0), 0.5f32.powf(3.0));
     assert_ne!(a.pow(0.55, 8.0), 0.55f32.powf(8.0));
 }
+
+#[test]
+fn rsqrt_newton3_is_within_4e_7_of_the_reciprocal_square_root_in_every_binade() {
+    let mut worst = 0.0f64;
+    for e in -126..128 {
+        for m in 0..64 {
+            let x = 2f32.powi(e) * (1.0 + m as f32 / 64.0);
+            if !x.is_finite() {
+                continue;
+            }
+            let want = 1.0 / f64::from(x).sqrt();
+            let got = f64::from(illume_material::approx::rsqrt_newton3(x));
+            worst = worst.max(((got - want) / want).abs());
+        }
+    }
+    assert!(worst < 4e-7, "worst relative error {worst}");
+}

@@ -319,14 +319,11 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
                 *v = keep.select(*v, F32s::splat(v.to_array()[live]));
             }
         }
-        // `renormalize` in lanes: n (1 / sqrt(n.n)) with the lane kernel's reciprocal square
-        // root, or `normalize_or_zero` where n.n is not positive and finite.
+        // `renormalize` in lanes: n (1 / sqrt(n.n)), or `normalize_or_zero` where n.n is not
+        // positive and finite.
         let len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
         let ok = len2.simd_gt(F32s::ZERO) & len2.simd_lt(F32s::splat(f32::INFINITY));
-        let rsqrt = F32s::from_array(illume_material::rsqrt_lanes(
-            &ok.select(len2, F32s::ONE).to_array(),
-        ));
-        let inv = ok.select(rsqrt, F32s::ZERO);
+        let inv = ok.select(F32s::ONE / len2.sqrt(), F32s::ZERO);
         let raw = [n[0].to_array(), n[1].to_array(), n[2].to_array()];
         let mut n = [
             (n[0] * inv).to_array(),

@@ -313,7 +313,7 @@ pub fn measure(root: &Path, out: &Path, opts: &Options) -> anyhow::Result<Measur
             )?);
             rows.push(bench.run(
                 "rsqrt",
-                "rsqrt: Newton thrice (the lane kernel's)",
+                "rsqrt: Newton thrice",
                 &approx(PowApprox::Exact, RsqrtApprox::NewtonThrice),
                 opts,
             )?);

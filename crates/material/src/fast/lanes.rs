@@ -192,51 +192,16 @@ pub fn pow_lanes(x: &FL, s: f32) -> FL {
     pow_v(F::from_array(*x), s).to_array()
 }
 
-/// `1 / sqrt(x)` per lane, for `x` positive and finite.
+/// `v * (1 / sqrt(v.v))` per lane, zero where `v.v` is not positive and finite.
 ///
-/// Where every lane is at least `f32::MIN_POSITIVE` (normal): the estimate
-/// `y0 = from_bits(0x5f37_5a86 - (bits(x) >> 1))` (relative error below 1.8e-3)
-/// refined by three Newton steps `y' = y (3/2 - (x/2) y^2)`, each squaring the relative
-/// error until f32 rounding dominates: within 4e-7 of `1 / sqrt(x)` (tested over every
-/// binade), twelve multiplies and subtractions in place of a square root and a division,
-/// the two slowest instructions of the kernel (on AVX-512 each occupies one port for
-/// about ten cycles per register). Otherwise `1 / x.sqrt()`. Each lane is
-/// [`crate::approx::rsqrt_newton3`] bit for bit, and the operations are IEEE's on every
-/// target, so x86 and wasm's SIMD128 give the same bits. (Two steps leave 5e-6, which
-/// flips a rounding on flat surfaces whose exact normal has length 1: measured on the
-/// catalogue, 17 scenes byte-identical to Mesa with two steps, 31 with three, 27 with the
-/// exact square root and division.)
-#[inline(always)]
-pub(crate) fn rsqrt_v(x: F) -> F {
-    const MAGIC: U = U::splat(0x5f37_5a86);
-    const THREE_HALVES: F = F::splat(1.5);
-    if !x.simd_ge(F::MIN_POSITIVE).all() {
-        return ONE / x.sqrt();
-    }
-    let half = x * F::HALF;
-    let mut y = F::from_bits(MAGIC - (x.to_bits() >> 1));
-    for _ in 0..3 {
-        y = y * (THREE_HALVES - half * y * y);
-    }
-    y
-}
-
-/// `1 / sqrt(x)` per lane as the lane kernel computes it: Lomont's estimate and three
-/// Newton steps where every lane is normal (within 4e-7, each lane
-/// [`crate::approx::rsqrt_newton3`] bit for bit), else `1 / x.sqrt()`. For kernels outside
-/// this module (the Phong span shader's renormalisation).
-#[inline(always)]
-#[must_use]
-pub fn rsqrt_lanes(x: &FL) -> FL {
-    rsqrt_v(F::from_array(*x)).to_array()
-}
-
-/// `v * (1 / sqrt(v.v))` per lane ([`rsqrt_v`]), zero where `v.v` is not positive and finite.
+/// A square root and a division: measured faster on this machine's AVX-512 than
+/// Lomont's estimate refined by three Newton steps (`approx::rsqrt_newton3`, which the
+/// speed-against-error report times as an approximation), see the README.
 #[inline(always)]
 fn normalize_v(v: &V3) -> V3 {
     let len2 = dot(v, v);
     let ok = len2.simd_gt(ZERO) & len2.simd_lt(F::INFINITY);
-    let inv = ok.select(rsqrt_v(ok.select(len2, ONE)), ZERO);
+    let inv = ok.select(ONE / len2.sqrt(), ZERO);
     [v[0] * inv, v[1] * inv, v[2] * inv]
 }
 
@@ -331,9 +296,8 @@ impl Specialised {
                 if !normal_len2(len2) {
                     return None;
                 }
-                // len2 is normal and finite on every lane (checked above).
-                let inv = rsqrt_v(len2);
-                let len = len2 * inv;
+                let len = len2.sqrt();
+                let inv = ONE / len;
                 let vp: V3 = [d[0] * inv, d[1] * inv, d[2] * inv];
                 let a = if att {
                     attenuation_v(light, len)
@@ -508,39 +472,6 @@ mod tests {
             ..Light::gl_default(0)
         }
         .to_eye(Mat4::IDENTITY)
-    }
-
-    #[test]
-    fn rsqrt_lanes_is_within_4e_7_of_the_exact_reciprocal_square_root_and_is_rsqrt_newton3() {
-        // Every binade of the normal floats (2^-126 .. 2^127), 64 mantissas each, and
-        // denormals, which take the exact branch.
-        let mut x: Vec<f32> = (-126..128)
-            .flat_map(|e| (0..64).map(move |m| 2f32.powi(e) * (1.0 + m as f32 / 64.0)))
-            .filter(|v| v.is_finite())
-            .collect();
-        x.extend([f32::MAX, f32::MIN_POSITIVE, 1.0, 0.25, 3.0]);
-        x.truncate(x.len() / LANES * LANES);
-        let mut worst = 0.0f64;
-        for chunk in x.chunks_exact(LANES) {
-            let v: FL = chunk.try_into().unwrap();
-            let got = rsqrt_lanes(&v);
-            for k in 0..LANES {
-                let want = 1.0 / f64::from(v[k]).sqrt();
-                worst = worst.max(((f64::from(got[k]) - want) / want).abs());
-                assert_eq!(
-                    got[k].to_bits(),
-                    crate::approx::rsqrt_newton3(v[k]).to_bits(),
-                    "{}",
-                    v[k]
-                );
-            }
-        }
-        assert!(worst < 4e-7, "worst relative error {worst}");
-        let mut denormal = [1.0f32; LANES];
-        denormal[3] = 1e-40;
-        let got = rsqrt_lanes(&denormal);
-        assert_eq!(got[3], 1.0 / 1e-40f32.sqrt());
-        assert_eq!(got[0], 1.0);
     }
 
     #[test]
