@@ -13,6 +13,10 @@
 //!    count, number of lights and threads, each table varying one thing.
 //! 3. **Memory** (`--memory`): renders the dense scene once at 3840x2160 and
 //!    prints the process's peak resident set (`VmHWM`), nothing else.
+//! 4. **Floors** (`--limit`, [`limit`]): each scene's memory, lighting-arithmetic and
+//!    set-up floors, and its frame as a multiple of their sum.
+//! 5. **Idle gaps** (`--gap`, [`gap`]): the frame after gaps asleep and busy, its page
+//!    faults, and the thread pool's wake-up.
 
 use std::path::Path;
 use std::time::Instant;
