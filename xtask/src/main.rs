@@ -10,7 +10,8 @@ mod gallery;
 mod mesa;
 mod report;
 mod test;
-mod tutor;
+#[cfg(test)]
+mod tutor_tests;
 
 use std::path::PathBuf;
 
@@ -93,19 +94,6 @@ enum Task {
     Bless {
         /// Only scenes whose name contains this.
         filter: Option<String>,
-    },
-    /// Build the browser lighting tutor as a static site (index.html, tutor.js, tutor.css,
-    /// tutor.wasm; relative URLs only), and with --serve serve it on 127.0.0.1.
-    Tutor {
-        /// The directory to write.
-        #[arg(short, long, default_value = "target/tutor")]
-        output: PathBuf,
-        /// Then serve the site on 127.0.0.1 and print its address (until stopped).
-        #[arg(long)]
-        serve: bool,
-        /// The port to serve on (0: any free one).
-        #[arg(long, default_value_t = 8000)]
-        port: u16,
     },
     /// Install what the test suite needs (Mesa) and run it: fmt, clippy, cargo test.
     Test {
@@ -231,11 +219,6 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),
         Task::Test { quick } => test::run(quick),
         Task::Capi { output } => capi::run(&output),
-        Task::Tutor {
-            output,
-            serve,
-            port,
-        } => tutor::run(&workspace_root(), &output, serve, port),
         Task::Mesa {
             scene,
             output,

@@ -8,7 +8,7 @@
 //!    (xwd), libX11 and libXcursor (illume's window, which the viewer's tests in
 //!    `crates/cli/tests/view.rs` open too): installed with apt-get when missing
 //!    (`libosmesa6` when neither Mesa library is there).
-//!    For the browser tutor's end-to-end test (`xtask/src/tutor/tests.rs`), Node.js and
+//!    For the browser tutor's end-to-end test (`xtask/src/tutor_tests.rs`), Node.js and
 //!    npm (`nodejs`, `npm`), which install playwright-core into a cache directory; the
 //!    tutor's build adds the `wasm32-unknown-unknown` target with rustup when missing.
 //! 2. `cargo fmt --check`, `cargo clippy --workspace --all-targets -D warnings`,
@@ -85,7 +85,7 @@ pub fn ensure_packages() -> anyhow::Result<()> {
             missing.push(package);
         }
     }
-    crate::tutor::ensure_target()?;
+    illume_cli::tutor::ensure_target()?;
     if missing.is_empty() {
         return Ok(());
     }

@@ -18,6 +18,7 @@
 pub mod code;
 pub mod output;
 pub mod render;
+pub mod tutor;
 pub mod view;
 
 use std::path::PathBuf;
@@ -34,9 +35,10 @@ pub enum Command {
     /// Print the scene's GL program as C (`code SCENE > scene.c`; build with
     /// `gcc scene.c -lglut -lGLU -lGL -lm`, run `./a.out out.ppm`).
     Code(CodeArgs),
-    // `tutor` (issue 16's browser tutor) joins here once its branch is merged: a variant
-    // `Tutor(TutorArgs)` and its arm in `Command::run`, shared with `cargo xtask tutor`
-    // in the same way.
+    /// Build the browser lighting tutor as a static site (index.html, tutor.js, tutor.css,
+    /// tutor.wasm; relative URLs only) from the illume sources, and with --serve serve it
+    /// on 127.0.0.1.
+    Tutor(TutorArgs),
 }
 
 impl Command {
@@ -53,8 +55,23 @@ impl Command {
             ),
             Command::View(a) => view::run(&a),
             Command::Code(a) => code::run(&a.scene, a.width, a.height),
+            Command::Tutor(a) => tutor::run(&tutor::source_root()?, &a.output, a.serve, a.port),
         }
     }
+}
+
+/// The options of `tutor`.
+#[derive(Debug, clap::Args)]
+pub struct TutorArgs {
+    /// The directory to write.
+    #[arg(short, long, default_value = "target/tutor")]
+    pub output: PathBuf,
+    /// Then serve the site on 127.0.0.1 and print its address (until stopped).
+    #[arg(long)]
+    pub serve: bool,
+    /// The port to serve on (0: any free one).
+    #[arg(long, default_value_t = 8000)]
+    pub port: u16,
 }
 
 /// The options of `render`.

@@ -1,5 +1,5 @@
 // The tutor's end-to-end run in headless Chromium, driven by playwright-core
-// (xtask/src/tutor/tests.rs installs it and checks what this writes).
+// (xtask/src/tutor_tests.rs installs it and checks what this writes).
 //
 // node e2e.cjs URL CHROMIUM OUT_DIR, with PLAYWRIGHT_CORE the package's directory,
 // TUTOR_STATES the states to check and TUTOR_CATALOGUE a JSON file of scene texts.

@@ -120,7 +120,7 @@ fn the_page_in_chromium_draws_what_render_draws_and_exports_a_c_program() {
     let out = target_dir().join("tutor-e2e");
     let _ = std::fs::remove_dir_all(&out);
     let site = out.join("site");
-    super::build(&root(), &site).expect("the site builds");
+    illume_cli::tutor::build(&root(), &site).expect("the site builds");
     let chromium =
         crate::gallery::find_chromium().expect("chromium (cargo xtask test installs it)");
     let playwright = playwright_core().expect("playwright-core");
@@ -148,9 +148,9 @@ fn the_page_in_chromium_draws_what_render_draws_and_exports_a_c_program() {
         .to_string(),
     )
     .expect("writes the catalogue");
-    let server = super::Server::start(&site, 0).expect("the server starts");
+    let server = illume_cli::tutor::Server::start(&site, 0).expect("the server starts");
     let mut child = Command::new("node")
-        .arg(root().join("xtask/src/tutor/e2e.cjs"))
+        .arg(root().join("xtask/src/tutor_e2e.cjs"))
         .arg(&server.url)
         .arg(&chromium)
         .arg(&out)
@@ -282,7 +282,7 @@ fn the_server_serves_the_site_files_and_nothing_else() {
     let dir = target_dir().join("tutor-serve-test");
     std::fs::create_dir_all(&dir).expect("mkdir");
     std::fs::write(dir.join("index.html"), "<p>hi</p>").expect("write");
-    let server = super::Server::start(&dir, 0).expect("starts");
+    let server = illume_cli::tutor::Server::start(&dir, 0).expect("starts");
     let get = |path: &str| {
         use std::io::{Read, Write};
         let addr = server

@@ -1,5 +1,9 @@
-//! `cargo xtask tutor -o DIR`: the browser lighting tutor as a static site;
-//! `cargo xtask tutor --serve` serves it on 127.0.0.1.
+//! `illume tutor -o DIR` (and `cargo xtask tutor`): the browser lighting tutor as a static
+//! site; `--serve` serves it on 127.0.0.1.
+//!
+//! The module is compiled from illume's sources when the page is built, so the command
+//! needs them: `cargo xtask tutor` finds them in its workspace, and the installed
+//! `illume tutor` in the checkout it was installed from ([`source_root`]).
 //!
 //! The site is four files, all referred to by relative URLs, so that it works from any
 //! static host under any path and needs no network once loaded: `index.html`,
@@ -196,7 +200,24 @@ fn respond(dir: &Path, url: &str) -> tiny_http::Response<std::io::Cursor<Vec<u8>
     }
 }
 
-/// The `tutor` task.
+/// The illume checkout this crate was built from (`cargo install --path crates/cli`
+/// builds it in place), which `illume tutor` compiles the page's module from; an error
+/// naming it when it is gone or is not an illume workspace.
+pub fn source_root() -> anyhow::Result<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let manifest = root.join("crates/tutor-wasm/Cargo.toml");
+    anyhow::ensure!(
+        manifest.is_file(),
+        "illume tutor compiles the page from the illume sources it was installed from, but \
+         {} is not there any more; run it from a checkout with `cargo xtask tutor`, or \
+         reinstall with `cargo install --path crates/cli`",
+        manifest.display()
+    );
+    Ok(root.canonicalize().unwrap_or(root))
+}
+
+/// The `tutor` task: builds the site from the sources in `root` into `out_dir`, prints
+/// its `index.html`, and with `serve` serves it on 127.0.0.1 until stopped.
 pub fn run(root: &Path, out_dir: &Path, serve: bool, port: u16) -> anyhow::Result<()> {
     let index = build(root, out_dir)?;
     println!("{}", index.display());
@@ -209,4 +230,19 @@ pub fn run(root: &Path, out_dir: &Path, serve: bool, port: u16) -> anyhow::Resul
 }
 
 #[cfg(test)]
-mod tests;
+mod tests {
+    #[test]
+    fn the_sources_are_found_from_this_checkout() {
+        let root = super::source_root().expect("built from a checkout");
+        assert!(root.join("crates/tutor-wasm/src/lib.rs").is_file());
+    }
+
+    #[test]
+    fn the_page_names_only_relative_urls() {
+        for (name, text) in super::PAGE {
+            for attr in ["src=\"/", "href=\"/", "http://", "https://"] {
+                assert!(!text.contains(attr), "{name} has {attr}");
+            }
+        }
+    }
+}
