@@ -292,6 +292,33 @@ pub fn torus(inner: f32, outer: f32, sides: u32, rings: u32) -> Mesh {
     }
 }
 
+/// The strips `glutSolidCone` and `glutSolidCylinder` share: the base cap, a strip from
+/// vertex 0 to the base ring `1..=slices`, then `stacks` side strips between ring
+/// `1 + (i + 1) slices` and the next, each closed by repeating its first pair; `strip` is
+/// scratch.
+fn base_and_side_strips(
+    slices: u32,
+    stacks: u32,
+    strip: &mut Vec<u32>,
+    triangles: &mut Vec<[u32; 3]>,
+) {
+    strip.clear();
+    for j in 0..slices {
+        strip.extend_from_slice(&[0, j + 1]);
+    }
+    strip.extend_from_slice(&[0, 1]);
+    push_strip(strip, triangles);
+    for i in 0..stacks {
+        strip.clear();
+        let offset = 1 + (i + 1) * slices;
+        for j in 0..slices {
+            strip.extend_from_slice(&[offset + j, offset + j + slices]);
+        }
+        strip.extend_from_slice(&[offset, offset + slices]);
+        push_strip(strip, triangles);
+    }
+}
+
 /// A cone with its base on the plane z = 0 and its apex at `(0, 0, height)`, exactly
 /// `glutSolidCone(base, height, slices, stacks)` of freeglut 3.x (`fghGenerateCone` and
 /// `fghCone`).
@@ -347,20 +374,7 @@ pub fn cone(base: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
     }
     let mut triangles = Vec::new();
     let mut strip: Vec<u32> = Vec::with_capacity((n + 1) * 2);
-    for j in 0..slices {
-        strip.extend_from_slice(&[0, j + 1]);
-    }
-    strip.extend_from_slice(&[0, 1]);
-    push_strip(&strip, &mut triangles);
-    for i in 0..stacks {
-        strip.clear();
-        let offset = 1 + (i + 1) * slices;
-        for j in 0..slices {
-            strip.extend_from_slice(&[offset + j, offset + j + slices]);
-        }
-        strip.extend_from_slice(&[offset, offset + slices]);
-        push_strip(&strip, &mut triangles);
-    }
+    base_and_side_strips(slices, stacks, &mut strip, &mut triangles);
     Mesh {
         positions,
         normals,
@@ -426,20 +440,7 @@ pub fn cylinder(radius: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
     let last = (n_vert - 1) as u32;
     let mut triangles = Vec::new();
     let mut strip: Vec<u32> = Vec::with_capacity((n + 1) * 2);
-    for j in 0..slices {
-        strip.extend_from_slice(&[0, j + 1]);
-    }
-    strip.extend_from_slice(&[0, 1]);
-    push_strip(&strip, &mut triangles);
-    for i in 0..stacks {
-        strip.clear();
-        let offset = 1 + (i + 1) * slices;
-        for j in 0..slices {
-            strip.extend_from_slice(&[offset + j, offset + j + slices]);
-        }
-        strip.extend_from_slice(&[offset, offset + slices]);
-        push_strip(&strip, &mut triangles);
-    }
+    base_and_side_strips(slices, stacks, &mut strip, &mut triangles);
     strip.clear();
     let offset = 1 + (stacks + 2) * slices;
     for j in 0..slices {

@@ -585,16 +585,8 @@ fn lit_vertices(
         fast,
         ..
     } = scratch;
-    let mesh: &Mesh = match surface.normals {
-        NormalSource::Mesh => surface.mesh,
-        NormalSource::Face => {
-            surface.mesh.face_normals_into(face);
-            face
-        }
-    };
-    let mvp = surface.projection * surface.modelview;
+    let mesh = clip_space(surface, face, clip);
     let n = mesh.positions.len();
-    fill(clip, n, |i| mvp * mesh.positions[i].extend(1.0));
     let general = lighting;
     let lighting = match kernel {
         Kernel::General => Eval::General(lighting),
@@ -653,6 +645,23 @@ pub fn draw_with(
     );
 }
 
+/// The mesh a draw uses (`surface.mesh`, or its face-normal copy built in `face`) and its
+/// vertices in clip space, `projection * modelview * p`, written into `clip`.
+fn clip_space<'a>(surface: &Surface<'a>, face: &'a mut Mesh, clip: &mut Vec<Vec4>) -> &'a Mesh {
+    let mesh: &Mesh = match surface.normals {
+        NormalSource::Mesh => surface.mesh,
+        NormalSource::Face => {
+            surface.mesh.face_normals_into(face);
+            face
+        }
+    };
+    let mvp = surface.projection * surface.modelview;
+    fill(clip, mesh.positions.len(), |i| {
+        mvp * mesh.positions[i].extend(1.0)
+    });
+    mesh
+}
+
 /// `out` cleared and refilled with `f(0..n)` on rayon's threads, in its own memory.
 ///
 /// Up to [`VERTEX_CHUNK`] items (one task) are made on this thread, without rayon.
@@ -695,16 +704,8 @@ pub fn draw_in(
         bins_two_sided,
         bins_phong,
     } = scratch;
-    let mesh: &Mesh = match surface.normals {
-        NormalSource::Mesh => surface.mesh,
-        NormalSource::Face => {
-            surface.mesh.face_normals_into(face);
-            face
-        }
-    };
-    let mvp = surface.projection * surface.modelview;
+    let mesh = clip_space(surface, face, clip);
     let n = mesh.positions.len();
-    fill(clip, n, |i| mvp * mesh.positions[i].extend(1.0));
     let clip = &clip[..];
     let tris = &mesh.triangles;
     let lighting = match *coloring {
