@@ -119,13 +119,16 @@ fn on_illume(exe: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
 
 /// Runs `script` (sh) in an Xvfb server of its own with a 1280x1024x24 screen, on a
 /// display number Xvfb picks itself (`-displayfd`: never shared with, or raced for by,
-/// another test's server, as `xvfb-run -a` can).
+/// another test's server, as `xvfb-run -a` can), never reset between programs
+/// (`-noreset`: a program connecting while the server resets after its last client left
+/// fails to open it).
 fn in_xvfb(script: &str) -> Output {
     use std::io::BufRead;
     let mut server = Command::new("Xvfb")
         .args([
             "-displayfd",
             "1",
+            "-noreset",
             "-screen",
             "0",
             "1280x1024x24",

@@ -70,6 +70,7 @@ impl Display {
             .args([
                 "-displayfd",
                 "1",
+                "-noreset",
                 "-screen",
                 "0",
                 "320x240x24",

@@ -41,9 +41,11 @@ fn build(dir: &Path, name: &str, source: &str) -> PathBuf {
     exe
 }
 
-/// Runs every `(program, ppm)` in one Xvfb server of its own (a 1280x1024x24 screen on a
-/// display number Xvfb picks itself, `-displayfd`: tests running at the same time never
-/// share or race for one, as `xvfb-run -a` can); returns each program's stderr.
+/// Runs every `(program, ppm)` in one Xvfb server of its own, a 1280x1024x24 screen;
+/// returns each program's stderr. The server picks a free display number itself
+/// (`-displayfd`: tests running at the same time never share or race for one, as
+/// `xvfb-run -a` can) and never resets between programs (`-noreset`: a program
+/// connecting while the server resets after its last client left fails to open it).
 fn run_in_xvfb(runs: &[(PathBuf, PathBuf)]) -> Vec<String> {
     use std::io::BufRead;
     let mut script = String::from("set -e\n");
@@ -63,6 +65,7 @@ fn run_in_xvfb(runs: &[(PathBuf, PathBuf)]) -> Vec<String> {
         .args([
             "-displayfd",
             "1",
+            "-noreset",
             "-screen",
             "0",
             "1280x1024x24",
