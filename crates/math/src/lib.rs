@@ -59,6 +59,8 @@
 //! assert_eq!(normalize_or_zero(Vec3::new(f32::NAN, 0.0, 1.0)), Vec3::ZERO);
 //! ```
 
+pub mod lanes;
+
 pub use glam::{DMat3, DMat4, DQuat, DVec3, DVec4, Mat3, Mat4, Quat, Vec2, Vec3, Vec4};
 
 /// Generates the vector functions for one scalar type (f32 at the root, f64 in [`f64`]).
