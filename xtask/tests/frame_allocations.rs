@@ -1,6 +1,7 @@
 //! Repeated frames allocate nothing: a program drawing the same scene again on one
 //! `illume::gl::Context` makes no heap allocation of its own after the first frame
-//! (issue 14).
+//! (issue 14), whether it draws the catalogue's scenes or goes through every draw path
+//! of the context (immediate mode, client arrays, the GLUT solids).
 //!
 //! The counting allocator below counts every allocation of the process, on every
 //! thread (the context's pool included), so this test is its own binary (in xtask, the
@@ -71,8 +72,13 @@ fn allocations(f: impl FnOnce()) -> usize {
 /// Frames counted after the first.
 const FRAMES: usize = 4;
 
+/// Held by each test for its whole run: the counter sees every thread, so the tests of
+/// this binary must not run side by side.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 #[test]
 fn frames_after_the_first_allocate_nothing_but_rayons_injector_blocks() {
+    let _alone = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
     let entries = illume::scene::catalogue(&root).expect("the catalogue");
     assert!(entries.len() >= 10, "the catalogue: {}", entries.len());
@@ -117,5 +123,167 @@ fn frames_after_the_first_allocate_nothing_but_rayons_injector_blocks() {
         over.is_empty(),
         "scenes whose later frames allocate more than rayon's injector blocks \
          (name, allocations, allowed): {over:?}"
+    );
+}
+
+/// One frame through every draw path of the context: immediate mode (every primitive,
+/// per-vertex colours and normals, a material change between begin and end, `w != 1`,
+/// two-sided lighting, flat shading, `ILLUME_PHONG`), `glDrawArrays` and
+/// `glDrawElements` (with a colour array under `GL_COLOR_MATERIAL`), every GLUT solid
+/// (the borrowed-mesh path, and the client-array path under `GL_RESCALE_NORMAL`), the
+/// integer calls, a partial clear and the read. Returns how many draws it hands to the
+/// context's pool (an upper bound).
+fn every_path(gl: &mut Context, pixels: &mut Vec<[u8; 4]>) -> usize {
+    use illume::gl::*;
+    gl.clear_color(0.1, 0.1, 0.2, 1.0);
+    gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT | STENCIL_BUFFER_BIT);
+    gl.enable(DEPTH_TEST);
+    gl.enable(LIGHTING);
+    gl.enable(LIGHT0);
+    gl.enable(LIGHT1);
+    gl.lightfv(LIGHT1, POSITION, &[1.0, 2.0, 3.0, 1.0]);
+    gl.lightiv(LIGHT1, DIFFUSE, &[i32::MAX / 2, i32::MAX / 3, 0, i32::MAX]);
+    gl.materialiv(FRONT, SPECULAR, &[i32::MAX, i32::MAX, i32::MAX, i32::MAX]);
+    gl.light_modeliv(LIGHT_MODEL_AMBIENT, &[0, 0, i32::MAX / 8, i32::MAX]);
+    gl.matrix_mode(PROJECTION);
+    gl.load_identity();
+    gl.glu_perspective(40.0, 1.0, 1.0, 20.0);
+    gl.matrix_mode(MODELVIEW);
+    gl.load_identity();
+    gl.glu_look_at(0.0, 1.0, 6.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+    let mut draws = 0;
+    let strip = |gl: &mut Context, mode: u32, w: f32| {
+        gl.begin(mode);
+        for i in 0..8 {
+            let (x, y) = ((i / 2) as f32 * 0.5 - 1.0, (i % 2) as f32 * 0.7 - 0.3);
+            gl.normal3f(0.1 * i as f32, 0.3, 1.0);
+            gl.color3f(0.1 * i as f32, 0.5, 1.0 - 0.1 * i as f32);
+            if i == 4 {
+                gl.materialfv(FRONT_AND_BACK, DIFFUSE, &[0.8, 0.2, 0.2, 1.0]);
+            }
+            gl.vertex4f(x * w, y * w, 0.2, w);
+        }
+        gl.end();
+    };
+    for mode in [
+        POINTS,
+        LINES,
+        LINE_STRIP,
+        LINE_LOOP,
+        TRIANGLES,
+        TRIANGLE_STRIP,
+        TRIANGLE_FAN,
+        QUADS,
+        QUAD_STRIP,
+        POLYGON,
+    ] {
+        strip(gl, mode, 1.0);
+        draws += 1;
+    }
+    gl.disable(LIGHTING);
+    strip(gl, TRIANGLE_STRIP, 2.0); // w != 1, unlit
+    gl.enable(LIGHTING);
+    gl.light_modeli(LIGHT_MODEL_TWO_SIDE, 1);
+    gl.front_face(CW);
+    strip(gl, QUAD_STRIP, 1.0); // two-sided, clockwise fronts
+    gl.front_face(CCW);
+    gl.light_modeli(LIGHT_MODEL_TWO_SIDE, 0);
+    gl.shade_model(FLAT);
+    strip(gl, TRIANGLE_FAN, 1.0);
+    gl.shade_model(ILLUME_PHONG);
+    strip(gl, TRIANGLES, 1.0);
+    gl.shade_model(SMOOTH);
+    draws += 4;
+    // Client arrays.
+    let positions: Vec<f32> = (0..12)
+        .flat_map(|i| [(i % 4) as f32 * 0.4 - 0.6, (i / 4) as f32 * 0.4 - 1.2, 0.5])
+        .collect();
+    let normals: Vec<f32> = (0..12).flat_map(|i| [0.0, 0.1 * i as f32, 1.0]).collect();
+    let colors: Vec<f32> = (0..12)
+        .flat_map(|i| [0.08 * i as f32, 0.4, 0.9, 1.0])
+        .collect();
+    gl.enable_client_state(VERTEX_ARRAY);
+    gl.enable_client_state(NORMAL_ARRAY);
+    gl.vertex_pointer(3, FLOAT, 0, &positions);
+    gl.normal_pointer(FLOAT, 0, &normals);
+    gl.draw_arrays(TRIANGLE_STRIP, 0, 8);
+    gl.draw_arrays(LINE_LOOP, 4, 8);
+    gl.draw_elements(TRIANGLES, 6, UNSIGNED_INT, &[0, 1, 4, 1, 5, 4]);
+    gl.enable(COLOR_MATERIAL);
+    gl.enable_client_state(COLOR_ARRAY);
+    gl.color_pointer(4, FLOAT, 0, &colors);
+    gl.draw_elements(QUADS, 8, UNSIGNED_INT, &[4, 5, 9, 8, 6, 7, 11, 10]);
+    gl.draw_arrays(POINTS, 0, 12);
+    gl.disable_client_state(COLOR_ARRAY);
+    gl.disable(COLOR_MATERIAL);
+    draws += 5;
+    // The GLUT solids, through the borrowed mesh and through the client arrays.
+    for rescale in [false, true] {
+        if rescale {
+            gl.enable(RESCALE_NORMAL);
+        }
+        gl.push_matrix();
+        gl.translatef(-1.5, 0.8, 0.0);
+        gl.glut_solid_teapot(0.4);
+        gl.translatef(1.0, 0.0, 0.0);
+        gl.glut_solid_sphere(0.4, 16, 8);
+        gl.translatef(1.0, 0.0, 0.0);
+        gl.glut_solid_torus(0.1, 0.3, 8, 16);
+        gl.translatef(1.0, 0.0, 0.0);
+        gl.glut_solid_cube(0.5);
+        gl.translatef(-3.0, -1.0, 0.0);
+        gl.glut_solid_cone(0.3, 0.6, 12, 3);
+        gl.translatef(0.6, 0.0, 0.0);
+        gl.glut_solid_cylinder(0.3, 0.6, 12, 3);
+        gl.scalef(0.3, 0.3, 0.3);
+        gl.translatef(2.0, 0.0, 0.0);
+        gl.glut_solid_tetrahedron();
+        gl.translatef(2.0, 0.0, 0.0);
+        gl.glut_solid_octahedron();
+        gl.translatef(2.0, 0.0, 0.0);
+        gl.glut_solid_dodecahedron();
+        gl.translatef(2.0, 0.0, 0.0);
+        gl.glut_solid_icosahedron();
+        gl.translatef(2.0, 0.0, 0.0);
+        gl.glut_solid_rhombic_dodecahedron();
+        gl.translatef(2.0, 0.0, 0.0);
+        gl.glut_solid_sierpinski_sponge(2, [0.0; 3], 1.0);
+        gl.pop_matrix();
+        gl.disable(RESCALE_NORMAL);
+        draws += 12;
+    }
+    // A partial clear, and the picture.
+    gl.enable(SCISSOR_TEST);
+    gl.scissor(0, 0, 8, 8);
+    gl.clear(COLOR_BUFFER_BIT);
+    gl.disable(SCISSOR_TEST);
+    gl.read_top_down(pixels);
+    draws + 2
+}
+
+#[test]
+fn every_draw_path_allocates_nothing_after_the_first_frame() {
+    let _alone = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let mut gl = Context::new(96, 96);
+    let mut pixels = Vec::new();
+    let jobs = every_path(&mut gl, &mut pixels);
+    let first = pixels.clone();
+    assert_eq!(gl.get_error(), illume::gl::NO_ERROR);
+    let n = allocations(|| {
+        for _ in 0..FRAMES {
+            every_path(&mut gl, &mut pixels);
+        }
+    });
+    assert_eq!(gl.get_error(), illume::gl::NO_ERROR);
+    assert!(pixels == first, "a later frame differs");
+    assert!(
+        first.iter().filter(|p| **p != first[0]).count() > 96 * 96 / 4,
+        "the frame draws something"
+    );
+    let allowed = (FRAMES * jobs).div_ceil(63);
+    assert!(
+        n <= allowed,
+        "{n} allocations in {FRAMES} frames after the first (rayon's injector blocks \
+         allowed: {allowed})"
     );
 }

@@ -283,7 +283,14 @@ pub trait Gl {
     /// illume's extension, not a GL call: draws `mesh` as
     /// `glDrawElements(GL_TRIANGLES)` over client arrays of its positions, its normals
     /// (when `normals`) and, when `color` is given, a colour array of that one colour;
-    /// the client arrays are disabled afterwards, as freeglut leaves them.
+    /// afterwards the vertex and normal arrays are disabled, and the colour array when
+    /// `color` set it, as freeglut's solids leave them (`fghDrawGeometrySolid11` enables,
+    /// draws and disables `GL_VERTEX_ARRAY` and `GL_NORMAL_ARRAY`, and leaves
+    /// `GL_COLOR_ARRAY` as it was: a colour array left enabled colours the draw). The
+    /// current normal and colour do not change, and an empty mesh changes nothing.
+    /// The array pointers afterwards are unspecified (freeglut frees the arrays of its
+    /// sphere, cone, cylinder and torus when it returns): set them again before drawing
+    /// client arrays.
     ///
     /// The provided method makes exactly those GL calls (so Mesa and the recorder see
     /// plain GL); illume's [`crate::Context`] draws the borrowed mesh directly, without
@@ -471,5 +478,7 @@ pub(crate) fn draw_mesh_arrays<G: Gl + ?Sized>(
     gl.draw_elements(TRIANGLES, count, UNSIGNED_INT, &indices);
     gl.disable_client_state(VERTEX_ARRAY);
     gl.disable_client_state(NORMAL_ARRAY);
-    gl.disable_client_state(COLOR_ARRAY);
+    if color.is_some() {
+        gl.disable_client_state(COLOR_ARRAY);
+    }
 }

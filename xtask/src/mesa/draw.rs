@@ -106,8 +106,9 @@ fn emit_mesh(gl: &Gl, object: &Object, normals: bool, color: Option<Vec4>) {
     gl.glEnd();
 }
 
-/// Everything a scene draw keeps between steps.
-struct Frame3 {
+/// What a scene draw keeps between its steps: the camera's modelview and the linked
+/// phong programs.
+struct SceneDrawState {
     /// The camera's modelview (`gluLookAt`) as GL holds it.
     view: [f64; 16],
     /// Linked phong programs, by `normalize`.
@@ -215,7 +216,7 @@ pub(crate) fn draw_scene_keeping(
     gl.glEnable(c::LIGHTING);
     gl.check("setting up the lights")?;
 
-    let mut frame = Frame3 {
+    let mut frame = SceneDrawState {
         view,
         phong: *phong,
     };
@@ -271,7 +272,12 @@ fn load_light_frame(gl: &Gl, view: &[f64; 16], scene: &Scene, frame: Frame) {
 }
 
 /// Draws object `index` with its own transform, state and material.
-fn draw_object(mesa: &Mesa, scene: &Scene, frame: &mut Frame3, index: usize) -> anyhow::Result<()> {
+fn draw_object(
+    mesa: &Mesa,
+    scene: &Scene,
+    frame: &mut SceneDrawState,
+    index: usize,
+) -> anyhow::Result<()> {
     let gl = mesa.fns();
     let o = &scene.objects[index];
     gl.load_matrix_d(&frame.view);
@@ -398,7 +404,7 @@ pub(crate) fn shadow_matrix(plane: DVec4, light: DVec4) -> Option<[f64; 16]> {
 fn draw_shadow(
     mesa: &Mesa,
     scene: &Scene,
-    frame: &Frame3,
+    frame: &SceneDrawState,
     s: &Shadow,
     tag: u32,
 ) -> anyhow::Result<()> {

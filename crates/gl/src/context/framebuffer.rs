@@ -1,0 +1,143 @@
+//! The buffers: the merged draws and the pending full clear resolved, `glClear`,
+//! `glPixelStorei` and `glReadPixels`.
+
+use super::*;
+
+impl Context {
+    /// Draws the merged draws waiting in the batch now.
+    pub(super) fn flush_batch(&mut self) {
+        if !self.merged.is_empty() {
+            let (fb, batch) = (&mut self.fb, &mut self.merged);
+            install(self.pool.as_ref(), || illume_shade::flush(fb, batch));
+        }
+    }
+
+    /// Does the waiting draws and a pending full clear now, in that order (before anything
+    /// reads or partly writes the buffers, or draws otherwise).
+    pub(super) fn resolve_clear(&mut self) {
+        self.flush_batch();
+        if let Some(c) = self.pending_clear.take() {
+            let fb = &mut self.fb;
+            match &self.pool {
+                Some(p) => p.install(|| fb.clear_rgba8(c)),
+                None => fb.clear_rgba8(c),
+            }
+        }
+    }
+
+    /// `glClear(mask)`: a full clear of every buffer is kept pending (done by the next draw's threads); any other is done now.
+    pub(super) fn clear_buffers(&mut self, mask: u32) {
+        if !self.outside() {
+            return;
+        }
+        if mask & !(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT | STENCIL_BUFFER_BIT | ACCUM_BUFFER_BIT)
+            != 0
+        {
+            self.error(INVALID_VALUE);
+            return;
+        }
+        let color = mask & COLOR_BUFFER_BIT != 0;
+        let depth = mask & DEPTH_BUFFER_BIT != 0;
+        let stencil = mask & STENCIL_BUFFER_BIT != 0;
+        let c8 = illume_raster::rgba8(self.clear_color);
+        let rect = self.scissor_rect();
+        let whole = rect.is_none_or(|r| r.intersect(&self.fb.rect()) == self.fb.rect());
+        let everything = color
+            && depth
+            && stencil
+            && whole
+            && self.color_mask == [true; 4]
+            && self.depth_mask
+            && self.clear_depth == 1.0
+            && self.clear_stencil & 0xFF == 0
+            && self.stencil.write_mask & 0xFF == 0xFF;
+        if everything {
+            self.pending_clear = Some(c8);
+            return;
+        }
+        self.resolve_clear();
+        let rect = rect.unwrap_or(self.fb.rect());
+        self.fb.clear_region(
+            rect,
+            color.then_some((c8, self.color_mask)),
+            (depth && self.depth_mask).then(|| illume_raster::depth24(self.clear_depth as f32)),
+            stencil.then_some((self.clear_stencil as u8, self.stencil.write_mask as u8)),
+        );
+    }
+
+    /// `glPixelStorei(pname, param)`: the pack and unpack alignments.
+    pub(super) fn set_pixel_store(&mut self, pname: u32, param: i32) {
+        if !self.outside() {
+            return;
+        }
+        if !matches!(pname, PACK_ALIGNMENT | UNPACK_ALIGNMENT) {
+            self.error(INVALID_ENUM);
+            return;
+        }
+        if ![1, 2, 4, 8].contains(&param) {
+            self.error(INVALID_VALUE);
+            return;
+        }
+        if pname == PACK_ALIGNMENT {
+            self.pack_alignment = param;
+        } else {
+            self.unpack_alignment = param;
+        }
+    }
+
+    /// `glReadPixels` of RGBA or RGB bytes, rows `PACK_ALIGNMENT`-aligned; pixels outside the framebuffer left as they are.
+    pub(super) fn read_pixels_into(
+        &mut self,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        format: u32,
+        type_: u32,
+        pixels: &mut [u8],
+    ) {
+        if !self.outside() {
+            return;
+        }
+        let bpp = match format {
+            RGBA => 4,
+            RGB => 3,
+            _ => return self.error(INVALID_ENUM),
+        };
+        if type_ != UNSIGNED_BYTE {
+            return self.error(INVALID_ENUM);
+        }
+        if width < 0 || height < 0 {
+            return self.error(INVALID_VALUE);
+        }
+        let (w, h) = (width as usize, height as usize);
+        if w == 0 || h == 0 {
+            return;
+        }
+        let align = self.pack_alignment as usize;
+        let row = w * bpp;
+        let stride = row.div_ceil(align) * align;
+        let need = stride * (h - 1) + row;
+        if pixels.len() < need {
+            return self.error(INVALID_VALUE);
+        }
+        self.resolve_clear();
+        let (fw, fh) = (i64::from(self.fb.width()), i64::from(self.fb.height()));
+        let color = self.fb.color();
+        for r in 0..h {
+            let gy = i64::from(y) + r as i64;
+            if !(0..fh).contains(&gy) {
+                continue;
+            }
+            let out = &mut pixels[r * stride..r * stride + row];
+            for c in 0..w {
+                let gx = i64::from(x) + c as i64;
+                if !(0..fw).contains(&gx) {
+                    continue;
+                }
+                let px = color[(gy * fw + gx) as usize];
+                out[c * bpp..(c + 1) * bpp].copy_from_slice(&px[..bpp]);
+            }
+        }
+    }
+}

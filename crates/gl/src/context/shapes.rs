@@ -1,0 +1,268 @@
+//! `Gl::illume_draw_mesh` on [`Context`]: a borrowed mesh drawn straight through
+//! illume-shade's tiled path, with no copy into client arrays; and the GLUT solids,
+//! whose meshes the context keeps ([`Shapes`]).
+
+use illume_material::Material;
+use illume_mesh::Mesh;
+use illume_shade::{Coloring, NormalSource, ShadeModel, Surface};
+
+use super::{Context, Shading, clamp4, install};
+use crate::Gl;
+use crate::consts::{INVALID_OPERATION, TRIANGLES, UNSIGNED_INT};
+
+/// A GLUT solid and the arguments its mesh is built from (floats by their bits).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Shape {
+    Teapot(u32),
+    Sphere(u32, u32, u32),
+    Torus(u32, u32, u32, u32),
+    Cube(u32),
+    Cone(u32, u32, u32, u32),
+    Cylinder(u32, u32, u32, u32),
+    Tetrahedron,
+    Octahedron,
+    Dodecahedron,
+    Icosahedron,
+    RhombicDodecahedron,
+    SierpinskiSponge(i32, [u64; 3], u32),
+}
+
+impl Shape {
+    /// The shape's mesh, as the `Gl` trait's provided `glut_solid_*` method builds it.
+    fn mesh(self) -> Mesh {
+        let f = f32::from_bits;
+        match self {
+            Shape::Teapot(size) => illume_mesh::teapot(f(size), 8),
+            Shape::Sphere(r, slices, stacks) => illume_mesh::sphere(f(r), slices, stacks),
+            Shape::Torus(inner, outer, sides, rings) => {
+                illume_mesh::torus(f(inner), f(outer), sides, rings)
+            }
+            Shape::Cube(size) => illume_mesh::cube(f(size)),
+            Shape::Cone(base, height, slices, stacks) => {
+                illume_mesh::cone(f(base), f(height), slices, stacks)
+            }
+            Shape::Cylinder(r, height, slices, stacks) => {
+                illume_mesh::cylinder(f(r), f(height), slices, stacks)
+            }
+            Shape::Tetrahedron => illume_mesh::tetrahedron(),
+            Shape::Octahedron => illume_mesh::octahedron(),
+            Shape::Dodecahedron => illume_mesh::dodecahedron(),
+            Shape::Icosahedron => illume_mesh::icosahedron(),
+            Shape::RhombicDodecahedron => illume_mesh::rhombic_dodecahedron(),
+            Shape::SierpinskiSponge(levels, offset, scale) => {
+                illume_mesh::sierpinski_sponge(levels, offset.map(f64::from_bits), f(scale))
+            }
+        }
+    }
+}
+
+/// The meshes of the last [`Shapes::KEPT`] distinct GLUT solids drawn, so that a frame
+/// drawing the same solids again builds and allocates none of them.
+#[derive(Debug, Default)]
+pub(super) struct Shapes {
+    meshes: Vec<(Shape, Mesh)>,
+    /// The slot the next new shape replaces once all are taken.
+    next: usize,
+}
+
+impl Shapes {
+    /// How many meshes are kept.
+    const KEPT: usize = 32;
+
+    /// The slot of `shape`'s mesh, built now unless kept.
+    fn slot(&mut self, shape: Shape) -> usize {
+        if let Some(i) = self.meshes.iter().position(|(s, _)| *s == shape) {
+            return i;
+        }
+        if self.meshes.len() < Self::KEPT {
+            self.meshes.push((shape, shape.mesh()));
+            return self.meshes.len() - 1;
+        }
+        let i = self.next;
+        self.next = (i + 1) % Self::KEPT;
+        self.meshes[i] = (shape, shape.mesh());
+        i
+    }
+}
+
+impl Context {
+    /// [`crate::Gl::illume_draw_mesh`]: the same pixels as the client-array calls it
+    /// stands for (the colour under `GL_COLOR_MATERIAL` as the material's tracked colour,
+    /// or unlit as the colour of every vertex), drawn from the borrowed mesh. What the
+    /// shade path does not cover (no normals while lit, `GL_RESCALE_NORMAL`, two-sided
+    /// lighting with `GL_CW` fronts) goes through the client arrays.
+    ///
+    /// With `face`, the mesh is drawn with face normals
+    /// ([`crate::Gl::illume_draw_mesh_face_normals`]): illume-shade builds the unshared copy
+    /// in the context's memory.
+    pub(super) fn draw_borrowed_mesh(
+        &mut self,
+        mesh: &Mesh,
+        normals: bool,
+        face: bool,
+        color: Option<[f32; 4]>,
+    ) {
+        if mesh.triangles.is_empty() {
+            // As the client-array calls (and freeglut): nothing drawn, no state changed.
+            return;
+        }
+        if self.begin.is_some() {
+            self.error(INVALID_OPERATION);
+            return;
+        }
+        let lit = self.caps.lighting;
+        let two_side = lit && self.model.two_side;
+        // A colour array the program left enabled colours the client-array draw (as
+        // freeglut's solids leave it), so only a draw with its own colour ignores it.
+        let covered = (normals || !lit)
+            && (face || mesh.normals.len() == mesh.positions.len())
+            && (!self.caps.rescale_normal || self.caps.normalize)
+            && (!two_side || self.front_ccw)
+            && (color.is_some() || !self.color_array.enabled);
+        if !covered {
+            if face {
+                crate::api::draw_mesh_arrays(self, &mesh.with_face_normals(), true, color);
+            } else {
+                self.draw_mesh_arrays(mesh, normals, color);
+            }
+            return;
+        }
+        // The client state the client-array calls leave: the arrays they enabled, and
+        // the normal array, disabled (freeglut's fghDrawGeometrySolid11).
+        self.vertex_array.enabled = false;
+        self.normal_array.enabled = false;
+        if color.is_some() {
+            self.color_array.enabled = false;
+        }
+        let Some(cull) = self.cull() else {
+            return;
+        };
+        let color = color.map(illume_math::Vec4::from_array);
+        let materials: [Material; 2] = match color {
+            Some(c) => self.tracked(self.material, c),
+            None => self.material,
+        };
+        let state = illume_raster::DrawState {
+            cull,
+            ..self.draw_state()
+        };
+        let source = if face {
+            NormalSource::Face
+        } else {
+            NormalSource::Mesh
+        };
+        self.shade_mesh(mesh, source, state, materials, color.unwrap_or(self.color));
+    }
+}
+
+impl Context {
+    /// `glutSolid*`: `shape`'s mesh, kept between draws, drawn as
+    /// [`crate::api::draw_mesh`] draws it.
+    pub(super) fn glut_solid(&mut self, shape: Shape) {
+        let i = self.shapes.slot(shape);
+        let mesh = std::mem::take(&mut self.shapes.meshes[i].1);
+        self.draw_borrowed_mesh(&mesh, true, false, None);
+        self.shapes.meshes[i].1 = mesh;
+    }
+
+    /// The client-array calls of [`crate::api::draw_mesh_arrays`] (the same state changes,
+    /// errors and pixels), with the arrays filled in the context's own memory rather than
+    /// copied from temporary ones: the same draw again allocates nothing.
+    fn draw_mesh_arrays(&mut self, mesh: &Mesh, normals: bool, color: Option<[f32; 4]>) {
+        let Ok(count) = i32::try_from(mesh.triangles.len() * 3) else {
+            return;
+        };
+        if count == 0 {
+            return;
+        }
+        // Outside begin/end (checked by the caller), so every call below succeeds: these
+        // are their effects.
+        let set = |a: &mut super::Array, size: usize, data: &mut dyn Iterator<Item = f32>| {
+            a.enabled = true;
+            a.data.clear();
+            a.data.extend(data);
+            a.size = size;
+            a.stride = size;
+        };
+        set(
+            &mut self.vertex_array,
+            3,
+            &mut mesh.positions.iter().flat_map(|p| p.to_array()),
+        );
+        if normals {
+            set(
+                &mut self.normal_array,
+                3,
+                &mut mesh.normals.iter().flat_map(|n| n.to_array()),
+            );
+        }
+        if let Some(c) = color {
+            set(
+                &mut self.color_array,
+                4,
+                &mut (0..mesh.positions.len()).flat_map(|_| c),
+            );
+        }
+        let mut indices = std::mem::take(&mut self.work.mesh_indices);
+        indices.clear();
+        indices.extend(mesh.triangles.iter().flatten().copied());
+        self.draw_elements(TRIANGLES, count, UNSIGNED_INT, &indices);
+        self.work.mesh_indices = indices;
+        self.vertex_array.enabled = false;
+        self.normal_array.enabled = false;
+        if color.is_some() {
+            self.color_array.enabled = false;
+        }
+    }
+
+    /// The shade model of a triangle draw: `ILLUME_PHONG` lights per pixel only when
+    /// lighting is on (unlit, it is smooth shading).
+    pub(super) fn shade_model_of_draw(&self) -> ShadeModel {
+        match self.shading {
+            Shading::Phong if self.caps.lighting => ShadeModel::Phong,
+            Shading::Phong | Shading::Smooth => ShadeModel::Smooth,
+            Shading::Flat => ShadeModel::Flat,
+        }
+    }
+
+    /// Draws `mesh` (w = 1 positions, per-vertex normals) through illume-shade's tiled
+    /// path under the current matrices, lights and `state`: lit with the front and back
+    /// `material` when lighting is on, else in the clamped colour `unlit` everywhere.
+    pub(super) fn shade_mesh(
+        &mut self,
+        mesh: &Mesh,
+        normals: NormalSource,
+        state: illume_raster::DrawState,
+        material: [Material; 2],
+        unlit: illume_math::Vec4,
+    ) {
+        let projection = self.viewport_matrix() * self.projection_top();
+        let surface = Surface {
+            mesh,
+            normals,
+            normalize: self.caps.normalize,
+            shading: self.shade_model_of_draw(),
+            modelview: self.modelview_top(),
+            projection,
+        };
+        self.update_lighting();
+        self.lit.front = material[0];
+        self.lit.back = material[1];
+        let coloring = if self.caps.lighting {
+            Coloring::Lit(&self.lit)
+        } else {
+            Coloring::Unlit(clamp4(unlit))
+        };
+        let kernel = self.kernel;
+        let (fb, scratch, batch) = (&mut self.fb, &mut self.scratch, &mut self.merged);
+        // A small draw that only joins the waiting ones is lit on this thread: handing it
+        // to the pool would cost more than its vertices.
+        if batch.joins_on_this_thread(&state, &surface, &coloring) {
+            illume_shade::draw_batched(fb, &state, &surface, &coloring, kernel, scratch, batch);
+            return;
+        }
+        install(self.pool.as_ref(), || {
+            illume_shade::draw_batched(fb, &state, &surface, &coloring, kernel, scratch, batch);
+        });
+    }
+}
