@@ -141,10 +141,19 @@ fn every_path(gl: &mut Context, pixels: &mut Vec<[u8; 4]>) -> usize {
     gl.enable(LIGHTING);
     gl.enable(LIGHT0);
     gl.enable(LIGHT1);
+    gl.matrix_mode(MODELVIEW);
+    gl.load_identity();
     gl.lightfv(LIGHT1, POSITION, &[1.0, 2.0, 3.0, 1.0]);
     gl.lightiv(LIGHT1, DIFFUSE, &[i32::MAX / 2, i32::MAX / 3, 0, i32::MAX]);
     gl.materialiv(FRONT, SPECULAR, &[i32::MAX, i32::MAX, i32::MAX, i32::MAX]);
     gl.light_modeliv(LIGHT_MODEL_AMBIENT, &[0, 0, i32::MAX / 8, i32::MAX]);
+    // The state the frame changes, set again: every frame starts from the same.
+    gl.materialfv(FRONT_AND_BACK, AMBIENT, &[0.2, 0.2, 0.2, 1.0]);
+    gl.materialfv(FRONT_AND_BACK, DIFFUSE, &[0.8, 0.8, 0.8, 1.0]);
+    gl.materialfv(FRONT_AND_BACK, EMISSION, &[0.0, 0.0, 0.0, 1.0]);
+    gl.materialf(FRONT_AND_BACK, SHININESS, 20.0);
+    gl.color3f(1.0, 1.0, 1.0);
+    gl.normal3f(0.0, 0.0, 1.0);
     gl.matrix_mode(PROJECTION);
     gl.load_identity();
     gl.glu_perspective(40.0, 1.0, 1.0, 20.0);
@@ -195,13 +204,23 @@ fn every_path(gl: &mut Context, pixels: &mut Vec<[u8; 4]>) -> usize {
     gl.shade_model(SMOOTH);
     draws += 4;
     // Client arrays.
-    let positions: Vec<f32> = (0..12)
-        .flat_map(|i| [(i % 4) as f32 * 0.4 - 0.6, (i / 4) as f32 * 0.4 - 1.2, 0.5])
-        .collect();
-    let normals: Vec<f32> = (0..12).flat_map(|i| [0.0, 0.1 * i as f32, 1.0]).collect();
-    let colors: Vec<f32> = (0..12)
-        .flat_map(|i| [0.08 * i as f32, 0.4, 0.9, 1.0])
-        .collect();
+    // The program's arrays, on the stack (a frame of the program allocates nothing).
+    let positions: [f32; 36] = std::array::from_fn(|k| match (k / 3, k % 3) {
+        (i, 0) => (i % 4) as f32 * 0.4 - 0.6,
+        (i, 1) => (i / 4) as f32 * 0.4 - 1.2,
+        _ => 0.5,
+    });
+    let normals: [f32; 36] = std::array::from_fn(|k| match (k / 3, k % 3) {
+        (i, 1) => 0.1 * i as f32,
+        (_, 0) => 0.0,
+        _ => 1.0,
+    });
+    let colors: [f32; 48] = std::array::from_fn(|k| match (k / 4, k % 4) {
+        (i, 0) => 0.08 * i as f32,
+        (_, 1) => 0.4,
+        (_, 2) => 0.9,
+        _ => 1.0,
+    });
     gl.enable_client_state(VERTEX_ARRAY);
     gl.enable_client_state(NORMAL_ARRAY);
     gl.vertex_pointer(3, FLOAT, 0, &positions);

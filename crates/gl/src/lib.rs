@@ -11,6 +11,12 @@
 //! - [`glu`] holds GLU's matrix formulas and [`matrix`] Mesa's, each with the precision
 //!   of the real call.
 //!
+//! Inside, [`Context`] and [`Recorder`] are each a directory of modules by idea
+//! (`context/`: state and errors, the `Gl` calls, capabilities and raster state,
+//! lighting, matrices, vertices and client arrays, draws, shapes, framebuffer, queries;
+//! `recorder/`: the calls, enum names, literals, arrays, queries, matrices, the C
+//! program around them); the README has the table.
+//!
 //! The lecture's lighting example, line by line:
 //!
 //! ```

@@ -54,11 +54,11 @@ impl Gl for Context {
     }
 
     fn lightiv(&mut self, light: u32, pname: u32, params: &[i32]) {
-        let f: Vec<f32> = match pname {
+        let f: Vals<f32> = match pname {
             AMBIENT | DIFFUSE | SPECULAR => params.iter().map(|&c| int_color(c)).collect(),
             _ => params.iter().map(|&c| c as f32).collect(),
         };
-        self.lightfv(light, pname, &f);
+        self.lightfv(light, pname, f.as_slice());
     }
 
     fn light_modelf(&mut self, pname: u32, param: f32) {
@@ -121,8 +121,8 @@ impl Gl for Context {
     fn light_modeliv(&mut self, pname: u32, params: &[i32]) {
         match (pname, params) {
             (LIGHT_MODEL_AMBIENT, p) => {
-                let f: Vec<f32> = p.iter().map(|&c| int_color(c)).collect();
-                self.light_modelfv(pname, &f);
+                let f: Vals<f32> = p.iter().map(|&c| int_color(c)).collect();
+                self.light_modelfv(pname, f.as_slice());
             }
             (_, [p, ..]) => self.light_modeli(pname, *p),
             (_, []) => {
@@ -152,11 +152,11 @@ impl Gl for Context {
     }
 
     fn materialiv(&mut self, face: u32, pname: u32, params: &[i32]) {
-        let f: Vec<f32> = match pname {
+        let f: Vals<f32> = match pname {
             SHININESS => params.iter().map(|&c| c as f32).collect(),
             _ => params.iter().map(|&c| int_color(c)).collect(),
         };
-        self.materialfv(face, pname, &f);
+        self.materialfv(face, pname, f.as_slice());
     }
 
     fn color_material(&mut self, face: u32, mode: u32) {

@@ -369,6 +369,6 @@ mod vertices;
 use capabilities::{Caps, Stencil, blend_factor, depth_func, stencil_func, stencil_op};
 use draw::DrawWork;
 use matrices::matrix_f32;
-use query::Value;
+use query::{Vals, Value};
 use shapes::Shape;
 use vertices::{Array, QuadSplit, Vtx, Work, triangles};

@@ -19,6 +19,11 @@ impl<T: Copy + Default> Vals<T> {
     pub(super) fn len(&self) -> usize {
         self.len
     }
+
+    /// The values, as a slice.
+    pub(super) fn as_slice(&self) -> &[T] {
+        &self.buf[..self.len]
+    }
 }
 
 impl<T: Copy + Default> FromIterator<T> for Vals<T> {
