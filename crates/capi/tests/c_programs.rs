@@ -393,6 +393,36 @@ no error left: 0x0000
     );
 }
 
+/// Every GLUT shape leaves the client arrays, the error and the current normal and colour
+/// as freeglut on Mesa leaves them (`tests/c/glutstate.c`, the same binary on both):
+/// freeglut enables, draws and disables `GL_VERTEX_ARRAY` and `GL_NORMAL_ARRAY`, and
+/// leaves `GL_COLOR_ARRAY` alone.
+#[test]
+fn glut_shapes_leave_freeglut_s_state() {
+    let exe = binary("glutstate");
+    let on_mesa = in_xvfb(&format!("'{}'", exe.display()));
+    assert!(on_mesa.status.success(), "on Mesa: {on_mesa:?}");
+    let run = on_illume(&exe, &[], &[]);
+    assert!(run.status.success(), "on illume: {run:?}");
+    let (mesa, ours) = (
+        String::from_utf8_lossy(&on_mesa.stdout),
+        String::from_utf8_lossy(&run.stdout),
+    );
+    assert_eq!(mesa.lines().count(), 51, "{mesa}");
+    assert!(
+        mesa.contains("glutSolidSphere(0.5, 8, 4): arrays 0 0 0, error 0x0000"),
+        "{mesa}"
+    );
+    assert!(
+        mesa.contains("glutSolidSphere(0.5, 8, 4) (colour array): arrays 0 0 1, error 0x0000"),
+        "{mesa}"
+    );
+    for (m, o) in mesa.lines().zip(ours.lines()) {
+        assert_eq!(o, m, "illume, then freeglut on Mesa");
+    }
+    assert_eq!(ours.lines().count(), mesa.lines().count(), "{ours}");
+}
+
 /// Every function of the system's GL 1.0-1.5, GLU and freeglut headers is exported, so
 /// that any program built against them loads.
 #[test]

@@ -20,8 +20,12 @@
 //!    compiling programs) and [`GlFns`] (the C entry points) are public too, for callers
 //!    that need what the trait does not offer (a float colour buffer, GLSL).
 //!
-//! This is the only crate of the workspace with `unsafe` code: every block says why it
-//! is sound.
+//! The files: `loader` and `ffi` load Mesa and its entry points, `context` is
+//! [`MesaContext`], `gl/` is [`MesaGl`] (`mod.rs` its state and error merging,
+//! `calls.rs` the `Gl` calls, `client_arrays.rs`, `per_pixel.rs` for `ILLUME_PHONG`,
+//! `queries.rs`), [`phong`] and `programs` the per-pixel lighting and its GLSL.
+//!
+//! Every `unsafe` block of this crate (the FFI) says why it is sound.
 
 mod context;
 mod ffi;
