@@ -658,3 +658,38 @@ fn merged_draws_give_the_bytes_of_separate_ones() {
         "second frame"
     );
 }
+
+/// A primitive with an element past an enabled array's end is skipped whole (a quad both
+/// of its triangles, a polygon all of them), as `Gl::draw_elements` documents; the other
+/// primitives of the draw are drawn.
+#[test]
+fn a_primitive_reaching_past_the_arrays_is_skipped_whole() {
+    let positions = [
+        -1.0f32, -1.0, 0.0, 1.0, -1.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, // the lower half
+        -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, // three corners of the upper half
+    ];
+    let draw = |mode: u32, indices: &[u32]| {
+        let mut gl = Context::with_threads(8, 8, Some(1));
+        gl.enable_client_state(VERTEX_ARRAY);
+        gl.vertex_pointer(3, FLOAT, 0, &positions);
+        gl.draw_elements(mode, indices.len() as i32, UNSIGNED_INT, indices);
+        assert_eq!(gl.get_error(), NO_ERROR);
+        pixels(&mut gl)
+    };
+    let lower = draw(QUADS, &[0, 1, 2, 3]);
+    assert!(
+        lower[..32].iter().all(|p| p[0] == 255),
+        "the lower half is drawn"
+    );
+    assert!(lower[32..].iter().all(|p| p[0] == 0));
+    // The upper quad's first corner is element 7 of 7: none of it is drawn (its triangle
+    // (4, 5, 6) does not use element 7, and is not drawn either).
+    assert_eq!(draw(QUADS, &[0, 1, 2, 3, 7, 4, 5, 6]), lower);
+    assert_eq!(draw(POLYGON, &[4, 5, 6, 7]), draw(POLYGON, &[]));
+    // Through glDrawArrays too.
+    let mut gl = Context::with_threads(8, 8, Some(1));
+    gl.enable_client_state(VERTEX_ARRAY);
+    gl.vertex_pointer(3, FLOAT, 0, &positions);
+    gl.draw_arrays(QUADS, 0, 8);
+    assert_eq!(pixels(&mut gl), lower);
+}

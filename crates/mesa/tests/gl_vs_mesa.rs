@@ -28,7 +28,8 @@
 //! `GL_VS_MESA_SEED=N cargo test -p illume-mesa --test gl_vs_mesa`; add
 //! `GL_VS_MESA_TRACE=1` for a checkpoint and a picture after every step (which step
 //! differs), `GL_VS_MESA_LOG=1` to print illume's calls, `GL_VS_MESA_DUMP=1` to print
-//! what illume observed.
+//! what illume observed, `GL_VS_MESA_OPEN=1` to compare the pictures of the seeds of
+//! `PIXELS_OPEN` too.
 //!
 //! 400 seeds, each 6 to 15 steps (some hundreds of GL calls, a few thousand triangles
 //! with the GLUT solids), run in about 5 s on two cores.
@@ -45,23 +46,64 @@ const H: i32 = 48;
 const BAD: u32 = 0x1234;
 
 // Differences the programs found that Context does not match yet: the generator leaves
-// these out until they are fixed (each found by the seeds named).
-/// The planar-shadow step (tag, occluder, shadow through the stencil buffer): the shadow
-/// and the floor differ in some pixels (seeds 17, 31, 41, 64, 67, 69, 77, 83, 85, 91).
+// these out until they are fixed. Each was measured with `GL_VS_MESA_HELD_OUT=NAME` (the
+// part back in; every seed then makes another program), `GL_VS_MESA_TRACE=1` (the first
+// step that differs) and the pictures.
+/// The planar-shadow step (tag, occluder, shadow through the stencil buffer). With it in,
+/// 14 of the 400 seeds differ (17 31 38 41 67 69 77 81 83 85 123 146 150 160), each first
+/// at a shadow step, in 4 to 174 pixels, with the depth test on or off: rows of the
+/// flattened occluder's sliver triangles (faces nearly edge-on to the light, projected
+/// through the singular shadow matrix) that one side rasterizes and the other does not
+/// (seed 83: horizontal dark runs across the floor at other rows). Not yet attributed:
+/// the slivers' coverage depends on the last bits of the clip-space positions under a
+/// singular, projective modelview (Mesa multiplies `P M S` in float in its own order and
+/// clips with llvmpipe's clipper), which illume does not reproduce bit for bit.
 const OPEN_SHADOWS: bool = true;
-/// `glMaterial` between begin and end with two-sided lighting (seed 81: a strip whose
-/// later triangles take other colours).
+/// `glMaterial` between begin and end. With it in, 9 seeds differ (8 28 81 85 121 133
+/// 148 158 195); 81 and 85 first at an immediate-mode step with two-sided lighting, the
+/// others first at a client-array step of the `PIXELS_OPEN` kind (their programs change
+/// with the step). Seed 81: a triangle strip of 8 vertices with `glMaterial` at vertices
+/// 3, 4 and 6 (clockwise fronts), whose triangles after the second change take other
+/// colours. Suspected, not confirmed: Mesa's vbo ends the draw where a `glMaterial` adds a
+/// per-vertex attribute and continues the strip from copied vertices, whose material is
+/// not the one illume gives them.
 const OPEN_MATERIAL_IN_BEGIN: bool = true;
 
-/// Seeds whose pictures still differ from Mesa's in more than 0.1% of the pixels (their
-/// errors and queried state must still agree): open, under investigation. Most draw
-/// twisted or overlapping primitives through client arrays, or use two-sided lighting
-/// (seed 88: 4 pixels of a lit fan take the other face's colour). The test
-/// `the_open_seeds_still_differ` fails once one of them agrees, so that it leaves
-/// this list.
-const PIXELS_OPEN: [u64; 22] = [
-    23, 32, 57, 88, 102, 103, 106, 114, 119, 140, 154, 169, 170, 179, 182, 186, 205, 212, 218, 235,
-    243, 299,
+/// Whether a held-out part of the generator (`open`, named `name`) stays out:
+/// `GL_VS_MESA_HELD_OUT=shadows,material` puts those parts back in (every seed then makes
+/// another program), to study them.
+fn held_out(open: bool, name: &str) -> bool {
+    let back = std::env::var("GL_VS_MESA_HELD_OUT").unwrap_or_default();
+    open && !back.split(',').any(|n| n.trim() == name)
+}
+
+/// Seeds whose pictures differ from Mesa's in more than 0.1% of the pixels (their errors
+/// and queried state must still agree). The test `the_open_seeds_still_differ` fails once
+/// one of them agrees, so that it leaves this list; `GL_VS_MESA_OPEN=1` compares them.
+///
+/// - 32, a Mesa (llvmpipe) bug that illume does not reproduce:
+///   `glColorMaterial(GL_BACK, mode)` with two-sided lighting lights back faces with a
+///   wrong back material. Probed with one back-facing triangle lit by `GL_LIGHT0`'s
+///   defaults (`n.L < 0`: only the ambient term): with `GL_DIFFUSE` or `GL_SPECULAR`
+///   tracked, GL's `(0.04, 0.04, 0.04)` (10, 10, 10 in bytes, illume's) comes out
+///   (10, 0, 0); with `GL_AMBIENT_AND_DIFFUSE` and the colour (0.2, 0.8, 0.1), GL's
+///   (10, 42, 5) comes out (10, 177, 177). `GL_FRONT` and `GL_FRONT_AND_BACK` agree.
+/// - The other 18 first differ at a client-array step (88 102 103 106 119 140 154
+///   170 179 182 186 205 243 299: 14 of them) or an immediate-mode step (57 169 212
+///   218), in 4 to 46 pixels, along primitives that fold over themselves (twisted quads
+///   and strips, repeated vertices). Seed 106: a triangle strip of 2 triangles folding over
+///   its shared edge, where single pixels of the overlap are won by the other triangle;
+///   seed 182: a quad strip of twisted quads (with `GL_RESCALE_NORMAL` and two-sided
+///   lighting) whose diagonals differ; seed 140: 45 pixels off by at most 4 levels.
+///   Suspected, not confirmed: depth ties between the overlapping triangles of one
+///   primitive, decided by the last bits of the interpolated depth (illume-raster's, not
+///   llvmpipe's bit for bit), and the order of the two triangles of a twisted quad.
+///
+/// Seeds 23, 114 and 235 left the list when `Context` skipped a primitive reaching past
+/// an enabled array's end whole (a quad, a polygon) rather than triangle by triangle, as
+/// `Gl::draw_elements` documents and the Mesa backend draws.
+const PIXELS_OPEN: [u64; 19] = [
+    32, 57, 88, 102, 103, 106, 119, 140, 154, 169, 170, 179, 182, 186, 205, 212, 218, 243, 299,
 ];
 
 // ---- A small deterministic generator ------------------------------------------------
@@ -595,9 +637,8 @@ impl<G: Gl> Gen<'_, G> {
                 let done: Vec<String> = (0..n).map(|_| self.state_change().to_string()).collect();
                 return format!("state changes {done:?}");
             }
-            73..78 if !OPEN_SHADOWS => {
-                self.shadow();
-                return "shadow".into();
+            73..78 if !held_out(OPEN_SHADOWS, "shadows") => {
+                return self.shadow();
             }
             78..83 => {
                 self.partial_clear();
@@ -793,7 +834,10 @@ impl<G: Gl> Gen<'_, G> {
             if per_vertex_color {
                 self.color(Some(four));
             }
-            if material_changes && !OPEN_MATERIAL_IN_BEGIN && self.r.chance(0.4) {
+            if material_changes
+                && !held_out(OPEN_MATERIAL_IN_BEGIN, "material")
+                && self.r.chance(0.4)
+            {
                 let face = self.r.pick(&[FRONT, BACK, FRONT_AND_BACK]);
                 let pname =
                     self.r
@@ -1110,7 +1154,8 @@ impl<G: Gl> Gen<'_, G> {
     /// A planar shadow on the floor y = -1: tag the floor in the stencil buffer, draw an
     /// occluder, then its shadow (unlit, blended) where the stencil holds the tag, with
     /// INVERT, INCR or ZERO so that each pixel darkens once.
-    fn shadow(&mut self) {
+    /// Returns what it drew (the trace's step name).
+    fn shadow(&mut self) -> String {
         let tag = self.r.int(1, 200);
         self.gl.enable(STENCIL_TEST);
         if self.r.chance(0.5) {
@@ -1183,6 +1228,12 @@ impl<G: Gl> Gen<'_, G> {
         if self.lighting {
             self.gl.enable(LIGHTING);
         }
+        let occluder = ["cube", "sphere", "torus"][occluder];
+        let test = if depth { "off" } else { "as it was" };
+        format!(
+            "shadow ({occluder}, depth test {test}, light w {})",
+            light[3]
+        )
     }
 
     fn partial_clear(&mut self) {
@@ -1626,7 +1677,8 @@ fn run_seeds(seeds: std::ops::Range<u64>) {
                 eprintln!("{o:?}");
             }
         }
-        let wrong = compare_with(seed, &a, &b, !PIXELS_OPEN.contains(&seed));
+        let open = PIXELS_OPEN.contains(&seed) && std::env::var_os("GL_VS_MESA_OPEN").is_none();
+        let wrong = compare_with(seed, &a, &b, !open);
         if !wrong.is_empty() {
             let _ = writeln!(
                 failures,

@@ -263,19 +263,11 @@ impl Context {
             return;
         }
         let mut work = std::mem::take(&mut self.work);
-        work.elements.clear();
-        work.elements
-            .extend(first as u32..first as u32 + count as u32);
-        self.gather(&work.elements, &mut work.gathered);
-        let g = &work.gathered;
-        self.draw(
-            mode,
-            &g.verts,
-            &g.indices,
-            &g.materials,
-            false,
-            &mut work.draw,
-        );
+        let mut elements = std::mem::take(&mut work.elements);
+        elements.clear();
+        elements.extend(first as u32..first as u32 + count as u32);
+        self.draw_elements_of(mode, &elements, false, &mut work);
+        work.elements = elements;
         self.work = work;
     }
 
@@ -297,17 +289,56 @@ impl Context {
             return;
         }
         let mut work = std::mem::take(&mut self.work);
-        self.gather(&indices[..count as usize], &mut work.gathered);
+        self.draw_elements_of(mode, &indices[..count as usize], true, &mut work);
+        self.work = work;
+    }
+
+    /// The elements every enabled client array holds (so that a draw may read them).
+    fn readable(&self) -> usize {
+        [&self.vertex_array, &self.normal_array, &self.color_array]
+            .into_iter()
+            .filter(|a| a.enabled)
+            .map(|a| crate::arrays::element_count(a.data.len(), a.size, a.stride))
+            .min()
+            .unwrap_or(usize::MAX)
+    }
+
+    /// Draws the elements `indices` of the enabled arrays as `mode` (`indexed` for
+    /// `glDrawElements`). When an index reaches past an enabled array's end, the
+    /// primitives using it are skipped whole, as [`crate::Gl::draw_elements`] documents
+    /// and the Mesa backend draws ([`crate::arrays::primitives_within`]: a quad or a
+    /// polygon whole, a strip's or fan's own triangles, a loop's segments); the others are
+    /// drawn as `glDrawElements` of them, as there.
+    fn draw_elements_of(&mut self, mode: u32, indices: &[u32], indexed: bool, work: &mut Work) {
+        let n = self.readable();
+        if indices.iter().any(|&i| i as usize >= n) {
+            for (mode, kept) in crate::arrays::primitives_within(mode, indices, n) {
+                if kept.is_empty() {
+                    continue;
+                }
+                self.gather(&kept, &mut work.gathered);
+                let g = &work.gathered;
+                self.draw(
+                    mode,
+                    &g.verts,
+                    &g.indices,
+                    &g.materials,
+                    true,
+                    &mut work.draw,
+                );
+            }
+            return;
+        }
+        self.gather(indices, &mut work.gathered);
         let g = &work.gathered;
         self.draw(
             mode,
             &g.verts,
             &g.indices,
             &g.materials,
-            true,
+            indexed,
             &mut work.draw,
         );
-        self.work = work;
     }
 
     /// `glEnableClientState`/`glDisableClientState`.
