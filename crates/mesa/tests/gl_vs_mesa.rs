@@ -84,10 +84,11 @@ fn held_out(open: bool, name: &str) -> bool {
 /// - 32, a Mesa (llvmpipe) bug that illume does not reproduce:
 ///   `glColorMaterial(GL_BACK, mode)` with two-sided lighting lights back faces with a
 ///   wrong back material. Probed with one back-facing triangle lit by `GL_LIGHT0`'s
-///   defaults (`n.L < 0`: only the ambient term): with `GL_DIFFUSE` or `GL_SPECULAR`
-///   tracked, GL's `(0.04, 0.04, 0.04)` (10, 10, 10 in bytes, illume's) comes out
-///   (10, 0, 0); with `GL_AMBIENT_AND_DIFFUSE` and the colour (0.2, 0.8, 0.1), GL's
-///   (10, 42, 5) comes out (10, 177, 177). `GL_FRONT` and `GL_FRONT_AND_BACK` agree.
+///   defaults (`n.L < 0`: only the ambient term) and a colour per vertex: with
+///   `GL_DIFFUSE` or `GL_SPECULAR` tracked, GL's `(0.04, 0.04, 0.04)` (10, 10, 10 in
+///   bytes, illume's) comes out (10, 0, 0) or (10, 255, 255) from run to run; with
+///   `GL_AMBIENT_AND_DIFFUSE`, GL's (10, 42, 5) came out (10, 177, 177).
+///   `GL_FRONT` and `GL_FRONT_AND_BACK` agree (tests/mesa_quirks.rs).
 /// - The other 18 first differ at a client-array step (88 102 103 106 119 140 154
 ///   170 179 182 186 205 243 299: 14 of them) or an immediate-mode step (57 169 212
 ///   218), in 4 to 46 pixels, along primitives that fold over themselves (twisted quads
