@@ -86,6 +86,7 @@ impl Context {
     }
 
     /// `glReadPixels` of RGBA or RGB bytes, rows `PACK_ALIGNMENT`-aligned; pixels outside the framebuffer left as they are.
+    #[allow(clippy::too_many_arguments)] // GL's arguments, as the call takes them
     pub(super) fn read_pixels_into(
         &mut self,
         x: i32,

@@ -30,6 +30,7 @@ impl Recorder {
     }
 
     /// `gluLookAt`: written as itself, the tracked modelview multiplied by GLU's matrix.
+    #[allow(clippy::too_many_arguments)] // GL's arguments, as the call takes them
     pub(super) fn record_look_at(
         &mut self,
         eye_x: f64,

@@ -34,6 +34,12 @@
 //! What has no GL 1.x equivalent: [`ILLUME_PHONG`] is written as `glShadeModel(GL_SMOOTH)`
 //! with a comment (real GL lights per vertex, so the C program's picture is Gouraud's),
 //! and [`ILLUME_SPECULAR_MODEL`] as a comment only (GL's `(n.h)^s` stays).
+//!
+//! This file holds the recorder's state, its statements and refused calls; `gl` is
+//! `impl Gl for Recorder` (each call's C statement), `names` the C names of enums and
+//! integers (a table), `literals` floats and `static const` arrays, `arrays` the client
+//! arrays and draws, `queries` the queries, `matrices` the tracked stacks, `program` the
+//! GLUT program around the calls ([`Recorder::finish`]).
 
 use std::collections::HashMap;
 use std::fmt::Write as _;

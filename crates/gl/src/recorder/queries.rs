@@ -61,6 +61,7 @@ impl Recorder {
     }
 
     /// `glReadPixels` into a buffer of the C program (the slice is left as it is).
+    #[allow(clippy::too_many_arguments)] // GL's arguments, as the call takes them
     pub(super) fn record_read_pixels(
         &mut self,
         x: i32,
