@@ -95,10 +95,17 @@ fn held_out(open: bool, name: &str) -> bool {
 ///   and strips, repeated vertices). Seed 106: a triangle strip of 2 triangles folding over
 ///   its shared edge, where single pixels of the overlap are won by the other triangle;
 ///   seed 182: a quad strip of twisted quads (with `GL_RESCALE_NORMAL` and two-sided
-///   lighting) whose diagonals differ; seed 140: 45 pixels off by at most 4 levels.
-///   Suspected, not confirmed: depth ties between the overlapping triangles of one
-///   primitive, decided by the last bits of the interpolated depth (illume-raster's, not
-///   llvmpipe's bit for bit), and the order of the two triangles of a twisted quad.
+///   lighting) whose diagonals differ; seed 140: a flat-shaded, lit strip over the
+///   elements 7, 8, 4, 7, 8, 0, 4, 4, which draws the triangle (7, 8, 4) twice with its
+///   vertices in other orders, and 45 pixels of it in a regular pattern (every other row
+///   and column) take the other copy's flat colour (at most 4 levels away) under
+///   `GL_LESS`. What these show: where two triangles of one primitive lie at (nearly) equal
+///   depth, which one passes the depth test is decided by the last bits of the
+///   interpolated depth, and illume-raster's depth plane is not llvmpipe's bit for bit
+///   when the same triangle comes with its vertices in another order (illume-raster's
+///   arithmetic, not this crate's). Seed 140's pattern fits this best (one triangle
+///   drawn twice, a regular pattern inside it); for the others it is suspected, not
+///   confirmed.
 ///
 /// Seeds 23, 114 and 235 left the list when `Context` skipped a primitive reaching past
 /// an enabled array's end whole (a quad, a polygon) rather than triangle by triangle, as
