@@ -394,6 +394,22 @@ fn main_loop() {
 }
 
 /// The string at `p`, or `""` for null.
+/// A `glutSolid*` call on the context. freeglut leaves `GL_COLOR_ARRAY` alone, so that a
+/// colour array the program left enabled colours the shape, reading as many of its
+/// elements as the shape has vertices (past the array's end when it is shorter): the
+/// context only holds the elements the program's last draw read, so here the shape is
+/// drawn in the current colour instead, and the colour array stays enabled.
+fn solid(c: &mut state::Current, draw: impl FnOnce(&mut Context)) {
+    let colors = c.enabled[2];
+    if colors {
+        c.gl.disable_client_state(illume_gl::COLOR_ARRAY);
+    }
+    draw(&mut c.gl);
+    if colors {
+        c.gl.enable_client_state(illume_gl::COLOR_ARRAY);
+    }
+}
+
 fn string(p: *const c_char) -> String {
     if p.is_null() {
         return String::new();
@@ -668,28 +684,28 @@ exports! { IMPLEMENTED;
     /// `glutSolidTeapot(size)`: freeglut 3's teapot.
     fn glutSolidTeapot(size: f64) {
         with_current(|c| {
-            c.gl.glut_solid_teapot(size);
+            solid(c, |gl| gl.glut_solid_teapot(size));
             c.refresh_enabled();
         });
     }
     /// `glutSolidSphere(radius, slices, stacks)`.
     fn glutSolidSphere(radius: f64, slices: c_int, stacks: c_int) {
         with_current(|c| {
-            c.gl.glut_solid_sphere(radius, slices, stacks);
+            solid(c, |gl| gl.glut_solid_sphere(radius, slices, stacks));
             c.refresh_enabled();
         });
     }
     /// `glutSolidTorus(inner, outer, sides, rings)`.
     fn glutSolidTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
         with_current(|c| {
-            c.gl.glut_solid_torus(inner, outer, sides, rings);
+            solid(c, |gl| gl.glut_solid_torus(inner, outer, sides, rings));
             c.refresh_enabled();
         });
     }
     /// `glutSolidCube(size)`.
     fn glutSolidCube(size: f64) {
         with_current(|c| {
-            c.gl.glut_solid_cube(size);
+            solid(c, |gl| gl.glut_solid_cube(size));
             c.refresh_enabled();
         });
     }
@@ -731,14 +747,14 @@ exports! { IMPLEMENTED;
     /// `glutSolidCone(base, height, slices, stacks)`.
     fn glutSolidCone(base: f64, height: f64, slices: c_int, stacks: c_int) {
         with_current(|c| {
-            c.gl.glut_solid_cone(base, height, slices, stacks);
+            solid(c, |gl| gl.glut_solid_cone(base, height, slices, stacks));
             c.refresh_enabled();
         });
     }
     /// `glutSolidCylinder(radius, height, slices, stacks)`: closed, from z = 0 to `height`.
     fn glutSolidCylinder(radius: f64, height: f64, slices: c_int, stacks: c_int) {
         with_current(|c| {
-            c.gl.glut_solid_cylinder(radius, height, slices, stacks);
+            solid(c, |gl| gl.glut_solid_cylinder(radius, height, slices, stacks));
             c.refresh_enabled();
         });
     }
@@ -752,7 +768,7 @@ exports! { IMPLEMENTED;
     /// `glutSolidTetrahedron()`: corners on the unit sphere, per-face normals.
     fn glutSolidTetrahedron() {
         with_current(|c| {
-            c.gl.glut_solid_tetrahedron();
+            solid(c, |gl| gl.glut_solid_tetrahedron());
             c.refresh_enabled();
         });
     }
@@ -766,7 +782,7 @@ exports! { IMPLEMENTED;
     /// `glutSolidOctahedron()`.
     fn glutSolidOctahedron() {
         with_current(|c| {
-            c.gl.glut_solid_octahedron();
+            solid(c, |gl| gl.glut_solid_octahedron());
             c.refresh_enabled();
         });
     }
@@ -780,7 +796,7 @@ exports! { IMPLEMENTED;
     /// `glutSolidDodecahedron()`: round the cube `(+-1, +-1, +-1)`.
     fn glutSolidDodecahedron() {
         with_current(|c| {
-            c.gl.glut_solid_dodecahedron();
+            solid(c, |gl| gl.glut_solid_dodecahedron());
             c.refresh_enabled();
         });
     }
@@ -794,7 +810,7 @@ exports! { IMPLEMENTED;
     /// `glutSolidIcosahedron()`.
     fn glutSolidIcosahedron() {
         with_current(|c| {
-            c.gl.glut_solid_icosahedron();
+            solid(c, |gl| gl.glut_solid_icosahedron());
             c.refresh_enabled();
         });
     }
@@ -808,7 +824,7 @@ exports! { IMPLEMENTED;
     /// `glutSolidRhombicDodecahedron()`.
     fn glutSolidRhombicDodecahedron() {
         with_current(|c| {
-            c.gl.glut_solid_rhombic_dodecahedron();
+            solid(c, |gl| gl.glut_solid_rhombic_dodecahedron());
             c.refresh_enabled();
         });
     }
@@ -824,7 +840,7 @@ exports! { IMPLEMENTED;
     fn glutSolidSierpinskiSponge(num_levels: c_int, offset: *const f64, scale: f64) {
         if let Some(offset) = three_doubles(offset) {
             with_current(|c| {
-                c.gl.glut_solid_sierpinski_sponge(num_levels, offset, scale);
+                solid(c, |gl| gl.glut_solid_sierpinski_sponge(num_levels, offset, scale));
                 c.refresh_enabled();
             });
         }
