@@ -32,7 +32,7 @@ fn save(path: &Path, width: u32, height: u32, pixels: &[[u8; 4]]) {
 /// `render` of the entry's scene against Mesa's reference picture: `None` when it passes.
 fn check(
     entry: &illume::scene::CatalogueEntry,
-    render: &dyn Fn(&illume::scene::Scene) -> illume::render::Frame,
+    render: &dyn Fn(&illume::scene::Scene) -> illume::render::Image,
 ) -> Option<String> {
     let (name, scene_path) = (&entry.name, entry.path.as_path());
     let scene = match illume::scene::load(scene_path) {
@@ -119,7 +119,7 @@ fn every_catalogue_scene_matches_mesa() {
 
 /// The scene as GL calls (`illume::render::draw_scene`) on illume's GL context as a
 /// program keeps it (its own pool, its working memory kept): the second of two frames.
-fn render_through_gl(scene: &illume::scene::Scene) -> illume::render::Frame {
+fn render_through_gl(scene: &illume::scene::Scene) -> illume::render::Image {
     use illume::gl::Gl;
     let (width, height) = (scene.output.width, scene.output.height);
     let mut gl = illume::gl::Context::new(width, height);
@@ -133,7 +133,7 @@ fn render_through_gl(scene: &illume::scene::Scene) -> illume::render::Frame {
         illume::gl::NO_ERROR,
         "the scene's calls are valid GL"
     );
-    illume::render::Frame {
+    illume::render::Image {
         width,
         height,
         pixels,

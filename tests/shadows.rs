@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use illume::raster::blend_src_alpha;
-use illume::render::{Frame, render};
+use illume::render::{Image, render};
 
 const BASE: &str = r#"
 [output]
@@ -38,7 +38,7 @@ mesh = { shape = "sphere", radius = 0.7, slices = 24, stacks = 12 }
 transform = [{ translate = [0.0, 1.2, 0.0] }]
 "#;
 
-fn render_text(text: &str) -> Frame {
+fn render_text(text: &str) -> Image {
     let scene = illume::scene::parse(text, Path::new("shadows.toml")).expect("valid scene");
     render(&scene)
 }
@@ -154,7 +154,7 @@ fn receivers_are_drawn_in_file_order_not_shadow_order() {
             "\n[[shadow]]\nreceiver = \"{r}\"\nlight = 0\ncolor = [0.0, 0.0, 0.2, 0.5]\ncasters = [\"ball\"]\n"
         )
     };
-    let differing = |x: &Frame, y: &Frame| {
+    let differing = |x: &Image, y: &Image| {
         x.pixels
             .iter()
             .zip(&y.pixels)

@@ -30,7 +30,7 @@ use std::time::{Duration, Instant, SystemTime};
 
 use anyhow::Context as _;
 use illume::math::{Quat, Vec3};
-use illume::scene::{Frame, Scene};
+use illume::scene::{LightSpace, Scene};
 use illume::shade::{NormalSource, ShadeModel};
 
 /// How often the viewer looks at its files' modification times and sizes.
@@ -93,7 +93,7 @@ pub enum Action {
     /// `GL_LIGHT_MODEL_LOCAL_VIEWER` toggled (L).
     ToggleLocalViewer,
     /// Every light placed in this frame (E, W, O; O is object 0's frame).
-    LightFrame(Frame),
+    LightSpace(LightSpace),
     /// The file's settings and camera again (R).
     Reset,
 }
@@ -105,7 +105,7 @@ pub struct View {
     shading: Option<ShadeModel>,
     normals: Option<NormalSource>,
     local_viewer: Option<bool>,
-    frame: Option<Frame>,
+    frame: Option<LightSpace>,
     /// Degrees about the camera's up vector (dragging sideways).
     yaw: f32,
     /// Degrees about the camera's right vector (dragging up and down).
@@ -131,7 +131,7 @@ impl View {
 
     /// Replaces the file's scene (a good save), keeping the keys' settings and the camera.
     pub fn reload(&mut self, scene: Scene) {
-        if let Some(Frame::Object(i)) = self.frame
+        if let Some(LightSpace::Object(i)) = self.frame
             && i >= scene.objects.len()
         {
             self.frame = None;
@@ -157,10 +157,10 @@ impl View {
             Action::ToggleLocalViewer => {
                 self.local_viewer = Some(!self.local_viewer_now());
             }
-            Action::LightFrame(Frame::Object(i)) if i >= self.file.objects.len() => {
+            Action::LightSpace(LightSpace::Object(i)) if i >= self.file.objects.len() => {
                 return false;
             }
-            Action::LightFrame(f) => self.frame = Some(f),
+            Action::LightSpace(f) => self.frame = Some(f),
             Action::Reset => *self = View::new(self.file.clone()),
         }
         true
@@ -270,9 +270,9 @@ impl View {
             .frame
             .or_else(|| agreed(self.file.lights.iter().map(|l| l.frame)))
         {
-            Some(Frame::Eye) => "lights in the eye frame".to_owned(),
-            Some(Frame::World) => "lights in the world frame".to_owned(),
-            Some(Frame::Object(i)) => format!("lights in object {i}'s frame"),
+            Some(LightSpace::Eye) => "lights in the eye frame".to_owned(),
+            Some(LightSpace::World) => "lights in the world frame".to_owned(),
+            Some(LightSpace::Object(i)) => format!("lights in object {i}'s frame"),
             None if self.file.lights.is_empty() => "no lights".to_owned(),
             None => "lights in mixed frames".to_owned(),
         };
@@ -508,9 +508,9 @@ pub fn run(args: &crate::ViewArgs) -> anyhow::Result<()> {
                 Key::P => Action::Shading(ShadeModel::Phong),
                 Key::N => Action::ToggleNormals,
                 Key::L => Action::ToggleLocalViewer,
-                Key::E => Action::LightFrame(Frame::Eye),
-                Key::W => Action::LightFrame(Frame::World),
-                Key::O => Action::LightFrame(Frame::Object(0)),
+                Key::E => Action::LightSpace(LightSpace::Eye),
+                Key::W => Action::LightSpace(LightSpace::World),
+                Key::O => Action::LightSpace(LightSpace::Object(0)),
                 Key::R => Action::Reset,
                 Key::Q | Key::Escape => return Ok(()),
                 _ => continue,
@@ -592,8 +592,8 @@ mod tests {
             Action::Shading(ShadeModel::Phong),
             Action::ToggleNormals,
             Action::ToggleLocalViewer,
-            Action::LightFrame(Frame::Eye),
-            Action::LightFrame(Frame::Object(0)),
+            Action::LightSpace(LightSpace::Eye),
+            Action::LightSpace(LightSpace::Object(0)),
         ] {
             let mut view = View::new(file.clone());
             assert!(view.act(action));
@@ -606,7 +606,7 @@ mod tests {
         }
         let mut view = View::new(file.clone());
         assert!(
-            !view.act(Action::LightFrame(Frame::Object(1))),
+            !view.act(Action::LightSpace(LightSpace::Object(1))),
             "no object 1"
         );
         view.act(Action::ToggleNormals);
@@ -646,14 +646,14 @@ mod tests {
     fn a_reload_keeps_the_keys_and_forgets_a_missing_object_frame() {
         let mut view = View::new(scene(POT));
         view.act(Action::Shading(ShadeModel::Flat));
-        view.act(Action::LightFrame(Frame::Object(0)));
+        view.act(Action::LightSpace(LightSpace::Object(0)));
         view.reload(scene(
             &POT.replace("[[object]]", "[[object]]\nname = \"pot\""),
         ));
         assert_eq!(view.scene().objects[0].shading, ShadeModel::Flat);
-        assert_eq!(view.scene().lights[0].frame, Frame::Object(0));
+        assert_eq!(view.scene().lights[0].frame, LightSpace::Object(0));
         view.reload(scene("[[light]]\nid = 0\n"));
-        assert_eq!(view.scene().lights[0].frame, Frame::World);
+        assert_eq!(view.scene().lights[0].frame, LightSpace::World);
         assert_eq!(
             view.describe(),
             "flat, mixed normals, infinite viewer, lights in the world frame"

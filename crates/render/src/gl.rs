@@ -6,7 +6,7 @@ use illume_gl::*;
 use illume_material::{ColorMaterial, Material};
 use illume_math::{DMat4, DVec4, Mat4, Vec4};
 use illume_raster::CullFace;
-use illume_scene::{Frame as LightFrame, Object, Projection, Scene, SceneLight, Shadow, Transform};
+use illume_scene::{LightSpace, Object, Projection, Scene, SceneLight, Shadow, Transform};
 use illume_shade::{NormalSource, ShadeModel};
 
 /// Stencil bit 7 marks "already darkened by the current shadow"; bits 0..=6 hold the
@@ -196,12 +196,12 @@ fn load_light_frame<G: Gl + ?Sized>(
     gl: &mut G,
     view: &[f32; 16],
     scene: &Scene,
-    frame: LightFrame,
+    frame: LightSpace,
 ) {
     match frame {
-        LightFrame::Eye => gl.load_identity(),
-        LightFrame::World => gl.load_matrixf(view),
-        LightFrame::Object(i) => {
+        LightSpace::Eye => gl.load_identity(),
+        LightSpace::World => gl.load_matrixf(view),
+        LightSpace::Object(i) => {
             gl.load_matrixf(view);
             apply_transform(gl, &scene.objects[i].transform);
         }
@@ -307,9 +307,9 @@ fn draw_object<G: Gl + ?Sized>(gl: &mut G, view: &[f32; 16], scene: &Scene, inde
 pub(crate) fn light_world_position(view: Mat4, scene: &Scene, light: &SceneLight) -> DVec4 {
     let p = light.light.position.as_dvec4();
     match light.frame {
-        LightFrame::World => p,
-        LightFrame::Eye => view.as_dmat4().inverse() * p,
-        LightFrame::Object(i) => {
+        LightSpace::World => p,
+        LightSpace::Eye => view.as_dmat4().inverse() * p,
+        LightSpace::Object(i) => {
             crate::transform::object_matrix(&scene.objects[i].transform).as_dmat4() * p
         }
     }

@@ -37,7 +37,7 @@ use illume_scene::Scene;
 
 /// A rendered frame: `width * height` RGBA8 pixels, row 0 at the top (PNG order).
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Frame {
+pub struct Image {
     /// Width in pixels.
     pub width: u32,
     /// Height in pixels.
@@ -65,7 +65,7 @@ pub use illume_shade::Kernel;
 /// The same as [`render_with`] with [`RenderOptions::default`]: [`draw_scene`] on a new
 /// [`illume_gl::Context`], read back top row first. There is one way to draw a scene; a
 /// program drawing many frames keeps the context (see [`render_into_with`]).
-pub fn render(scene: &Scene) -> Frame {
+pub fn render(scene: &Scene) -> Image {
     render_with(scene, &RenderOptions::default())
 }
 
@@ -88,7 +88,7 @@ pub fn render(scene: &Scene) -> Frame {
 /// let lanes = render_with(&scene, &RenderOptions::default());
 /// assert!(lanes.pixels.iter().zip(&one.pixels).all(|(a, b)| (0..4).all(|i| a[i].abs_diff(b[i]) <= 1)));
 /// ```
-pub fn render_with(scene: &Scene, options: &RenderOptions) -> Frame {
+pub fn render_with(scene: &Scene, options: &RenderOptions) -> Image {
     with_threads(options.threads, || render_frame(scene, options.kernel))
 }
 
@@ -113,14 +113,14 @@ pub fn with_threads<R: Send>(threads: Option<usize>, f: impl FnOnce() -> R + Sen
     }
 }
 
-fn render_frame(scene: &Scene, kernel: Kernel) -> Frame {
+fn render_frame(scene: &Scene, kernel: Kernel) -> Image {
     let (width, height) = (scene.output.width, scene.output.height);
     let mut gl = Context::from_framebuffer(Framebuffer::new(width, height));
     gl.set_kernel(kernel);
     draw_scene(&mut gl, scene);
     let mut pixels = Vec::new();
     gl.read_top_down(&mut pixels);
-    Frame {
+    Image {
         width,
         height,
         pixels,

@@ -150,7 +150,7 @@ pub const MAX_SCENE_BYTES: u64 = 16 << 20;
 ///
 /// ```
 /// use std::path::Path;
-/// use illume_scene::{parse, Frame, Projection};
+/// use illume_scene::{parse, LightSpace, Projection};
 ///
 /// let scene = parse(
 ///     "[[light]]\nid = 1\nframe = \"eye\"\nspot_cutoff = 30\n",
@@ -158,7 +158,7 @@ pub const MAX_SCENE_BYTES: u64 = 16 << 20;
 /// )
 /// .unwrap();
 /// assert_eq!(scene.output.width, 640);
-/// assert_eq!(scene.lights[0].frame, Frame::Eye);
+/// assert_eq!(scene.lights[0].frame, LightSpace::Eye);
 /// assert_eq!(scene.lights[0].light.spot_cutoff, 30.0);
 /// assert_eq!(scene.camera.projection, Projection::Perspective { fovy: 60.0, near: 0.1, far: 100.0 });
 ///

@@ -117,15 +117,16 @@ pub enum Projection {
     },
 }
 
-/// One `[[light]]`: GL light `id` with its state and the frame it is specified in.
+/// One `[[light]]`: GL light `id` with its state and the space it is specified in.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SceneLight {
     /// 0..=7: `GL_LIGHT0 + id`.
     pub id: u8,
     /// The light's state, GL defaults for `id` applied, ranges checked.
     pub light: Light,
-    /// The modelview under which position and spot direction are specified.
-    pub frame: Frame,
+    /// The space its position and spot direction are given in: the modelview current
+    /// when `glLight` is called (the file's `frame` key).
+    pub frame: LightSpace,
     /// `glEnable(GL_LIGHT0 + id)`; default true.
     pub enabled: bool,
 }
@@ -177,21 +178,23 @@ impl Default for Camera {
 impl SceneLight {
     /// `GL_LIGHT0 + id` with GL's defaults for that light (`Light::gl_default(id)`: light 0
     /// white, the others black but for ambient), enabled, specified in the
-    /// [`Frame::World`] frame (the format's defaults); `None` when `id > 7`.
+    /// [`LightSpace::World`] space (the format's defaults); `None` when `id > 7`.
     #[must_use]
     pub fn new(id: u8) -> Option<SceneLight> {
         (id <= 7).then(|| SceneLight {
             id,
             light: Light::gl_default(id),
-            frame: Frame::World,
+            frame: LightSpace::World,
             enabled: true,
         })
     }
 }
 
-/// Which modelview a light is specified under (the seed's three cases).
+/// The space a light's position and spot direction are given in: the modelview under
+/// which its `glLight` calls are made (the file's `frame = "eye" | "world" | NAME`; the
+/// seed's three cases).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Frame {
+pub enum LightSpace {
     /// Identity: fixed relative to the camera (a headlight).
     Eye,
     /// The camera's `gluLookAt` matrix: fixed in the scene.

@@ -7,7 +7,7 @@ use illume_light::Light;
 use illume_material::{ColorMaterial, LightModel, Material};
 use illume_math::{Vec3, Vec4};
 use illume_raster::CullFace;
-use illume_scene::{Frame, MeshSource, Projection, Shape, Transform, load, parse};
+use illume_scene::{LightSpace, MeshSource, Projection, Shape, Transform, load, parse};
 use illume_shade::{NormalSource, ShadeModel};
 
 fn data(name: &str) -> std::path::PathBuf {
@@ -45,7 +45,7 @@ fn the_format_example_gives_its_documented_values() {
 
     assert_eq!(scene.lights.len(), 2);
     let l0 = &scene.lights[0];
-    assert_eq!((l0.id, l0.frame, l0.enabled), (0, Frame::World, true));
+    assert_eq!((l0.id, l0.frame, l0.enabled), (0, LightSpace::World, true));
     assert_eq!(
         l0.light,
         Light {
@@ -54,7 +54,7 @@ fn the_format_example_gives_its_documented_values() {
         }
     );
     let l1 = &scene.lights[1];
-    assert_eq!((l1.id, l1.frame, l1.enabled), (1, Frame::World, true));
+    assert_eq!((l1.id, l1.frame, l1.enabled), (1, LightSpace::World, true));
     let expected = Light {
         ambient: Vec4::new(0.0, 0.0, 0.0, 1.0),
         diffuse: Vec4::new(0.9, 0.8, 0.3, 1.0),
@@ -187,7 +187,7 @@ fn light_defaults_depend_on_the_id() {
             ),
             (1.0, 0.0, 0.0)
         );
-        assert_eq!(l.frame, Frame::World);
+        assert_eq!(l.frame, LightSpace::World);
     }
     assert!(scene.lights[0].enabled);
     assert!(!scene.lights[1].enabled);
@@ -305,8 +305,8 @@ casters = ["box", "ring"]
     assert_eq!(*b.mesh, illume_mesh::cube(2.0));
     assert_eq!(*scene.objects[1].mesh, illume_mesh::torus(0.5, 2.0, 5, 7));
     assert_eq!(scene.objects[1].cull, CullFace::Front);
-    assert_eq!(scene.lights[0].frame, Frame::Object(1));
-    assert_eq!(scene.lights[1].frame, Frame::Eye);
+    assert_eq!(scene.lights[0].frame, LightSpace::Object(1));
+    assert_eq!(scene.lights[1].frame, LightSpace::Eye);
     assert_eq!(
         (
             scene.lights[1].light.spot_cutoff,
@@ -405,5 +405,5 @@ fn obj_meshes_are_read_relative_to_the_scene_file_and_shared() {
 fn eye_and_world_frames_win_over_object_names() {
     let text = "[[object]]\nname = \"eye\"\nmesh = { shape = \"cube\" }\n[[light]]\nid = 0\nframe = \"eye\"\n";
     let scene = parse(text, Path::new("f.toml")).unwrap();
-    assert_eq!(scene.lights[0].frame, Frame::Eye);
+    assert_eq!(scene.lights[0].frame, LightSpace::Eye);
 }

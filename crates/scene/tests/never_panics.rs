@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use illume_scene::{ErrorKind, Frame, Scene, SceneError, parse};
+use illume_scene::{ErrorKind, LightSpace, Scene, SceneError, parse};
 use proptest::prelude::*;
 
 fn data_dir() -> PathBuf {
@@ -46,7 +46,7 @@ fn check_scene(scene: &Scene) {
         assert!(l.id <= 7);
         assert!(scene.lights[..i].iter().all(|m| m.id != l.id));
         assert!(l.light.validate().is_ok());
-        if let Frame::Object(k) = l.frame {
+        if let LightSpace::Object(k) = l.frame {
             assert!(k < n);
         }
     }

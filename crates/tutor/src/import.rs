@@ -6,7 +6,7 @@
 //! the lights, the first object that is one of its models, a plane as the floor, the
 //! first shadow) and says in its notes what it left out or changed.
 
-use illume_scene::{Frame, MeshSource, Projection, Scene, Transform};
+use illume_scene::{LightSpace, MeshSource, Projection, Scene, Transform};
 use illume_shade::{NormalSource, ShadeModel};
 
 use crate::state::{LightFrame, LightState, MaterialState, Model, Shading, State};
@@ -200,10 +200,10 @@ fn read_scene(scene: &Scene, table: &toml::Table, s: &mut State, notes: &mut Vec
             ],
         };
         let f = match l.frame {
-            Frame::Eye => LightFrame::Eye,
-            Frame::World => LightFrame::World,
-            Frame::Object(i) if Some(i) == object => LightFrame::Object,
-            Frame::Object(_) => {
+            LightSpace::Eye => LightFrame::Eye,
+            LightSpace::World => LightFrame::World,
+            LightSpace::Object(i) if Some(i) == object => LightFrame::Object,
+            LightSpace::Object(_) => {
                 notes.push(format!(
                     "light {}: its object's frame replaced by the world's",
                     l.id

@@ -38,7 +38,7 @@ use illume::raster::{
     CullFace, DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex, VertexTable,
 };
 use illume::render::transform;
-use illume::scene::{Frame as LightFrame, Scene};
+use illume::scene::{LightSpace, Scene};
 use illume::shade::{NormalSource, ShadeModel};
 use rayon::prelude::*;
 
@@ -163,9 +163,9 @@ fn draws(scene: &Scene) -> Vec<Draw> {
             let mut lighting = Lighting::new(scene.light_model, front, back);
             for l in &lights {
                 let modelview = match l.frame {
-                    LightFrame::Eye => Mat4::IDENTITY,
-                    LightFrame::World => view,
-                    LightFrame::Object(k) => view * objects[k],
+                    LightSpace::Eye => Mat4::IDENTITY,
+                    LightSpace::World => view,
+                    LightSpace::Object(k) => view * objects[k],
                 };
                 lighting.add_light(&l.light, modelview);
             }

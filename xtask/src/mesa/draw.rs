@@ -5,7 +5,7 @@ use illume::light::Light;
 use illume::material::{ColorMaterial, Material};
 use illume::math::{DMat4, DVec4, Vec4};
 use illume::raster::CullFace;
-use illume::scene::{Frame, Object, Projection, Scene, Shadow, Transform};
+use illume::scene::{LightSpace, Object, Projection, Scene, Shadow, Transform};
 use illume::shade::{NormalSource, ShadeModel};
 
 use illume_mesa::{GLuint, GlFns as Gl, MesaContext as Mesa};
@@ -259,11 +259,11 @@ pub(crate) fn draw_scene_keeping(
 }
 
 /// Loads the modelview a light of `frame` is specified under.
-fn load_light_frame(gl: &Gl, view: &[f64; 16], scene: &Scene, frame: Frame) {
+fn load_light_frame(gl: &Gl, view: &[f64; 16], scene: &Scene, frame: LightSpace) {
     match frame {
-        Frame::Eye => gl.glLoadIdentity(),
-        Frame::World => gl.load_matrix_d(view),
-        Frame::Object(i) => {
+        LightSpace::Eye => gl.glLoadIdentity(),
+        LightSpace::World => gl.load_matrix_d(view),
+        LightSpace::Object(i) => {
             gl.load_matrix_d(view);
             apply_transform(gl, &scene.objects[i].transform);
         }
@@ -360,9 +360,9 @@ fn light_world_position(
 ) -> DVec4 {
     let p = light.light.position.as_dvec4();
     match light.frame {
-        Frame::World => p,
-        Frame::Eye => dmat(view).inverse() * p,
-        Frame::Object(i) => {
+        LightSpace::World => p,
+        LightSpace::Eye => dmat(view).inverse() * p,
+        LightSpace::Object(i) => {
             let gl = mesa.fns();
             gl.glLoadIdentity();
             apply_transform(gl, &scene.objects[i].transform);

@@ -6,7 +6,7 @@ use illume::material::{ColorMaterial, LightModel, Material};
 use illume::math::{DVec4, Vec3, Vec4};
 use illume::mesh::Mesh;
 use illume::scene::{
-    Camera, Frame, MeshSource, Object, Output, Projection, Scene, SceneLight, Shadow, Transform,
+    Camera, LightSpace, MeshSource, Object, Output, Projection, Scene, SceneLight, Shadow, Transform,
 };
 use illume::shade::ShadeModel;
 
@@ -71,7 +71,7 @@ fn floor_scene(w: u32, h: u32, diffuse: Vec4) -> Scene {
         lights: vec![SceneLight {
             id: 0,
             light: Light::gl_default(0),
-            frame: Frame::Eye,
+            frame: LightSpace::Eye,
             enabled: true,
         }],
         objects: vec![object("floor", illume::mesh::plane(4.0, 4), material)],
@@ -186,7 +186,7 @@ fn phong_shader_compiles_with_every_feature() {
     s.lights.push(SceneLight {
         id: 3,
         light: spot,
-        frame: Frame::World,
+        frame: LightSpace::World,
         enabled: true,
     });
     for normalize in [false, true] {
@@ -208,7 +208,7 @@ fn shadow_darkens_each_receiver_pixel_once() {
             position: Vec4::new(0.0, 1.0, 0.0, 0.0),
             ..Light::gl_default(1)
         },
-        frame: Frame::World,
+        frame: LightSpace::World,
         enabled: true,
     });
     // A cube above the middle: its top and bottom faces both project onto the same pixels.

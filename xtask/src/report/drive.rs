@@ -15,7 +15,7 @@ use illume::math::{Mat4, Vec3, Vec4};
 use illume::mesh::Mesh;
 use illume::raster::{CullFace, DrawState, Framebuffer, Vertex};
 use illume::render::transform;
-use illume::scene::{Frame as LightFrame, Scene};
+use illume::scene::{LightSpace, Scene};
 use illume::shade::{NormalSource, normal_matrix, transform_normal};
 
 /// One object ready to draw: eye-space lighting with its materials applied, matrices, mesh.
@@ -61,9 +61,9 @@ impl PreparedScene {
         lights.sort_by_key(|l| l.id);
         for l in lights {
             let mv = match l.frame {
-                LightFrame::Eye => Mat4::IDENTITY,
-                LightFrame::World => view,
-                LightFrame::Object(i) => view * objects[i],
+                LightSpace::Eye => Mat4::IDENTITY,
+                LightSpace::World => view,
+                LightSpace::Object(i) => view * objects[i],
             };
             base.add_light(&l.light, mv);
         }

@@ -11,7 +11,7 @@ use toml::de::DeValue;
 use super::objects::Names;
 use super::values::{Ctx, Result, Table, Value, integer, join, non_negative};
 use crate::error::ErrorKind;
-use crate::model::{Frame, SceneLight};
+use crate::model::{LightSpace, SceneLight};
 
 /// A light before its frame is resolved.
 pub(super) struct PendingLight<'t> {
@@ -215,7 +215,7 @@ fn parse_light<'t>(
         light: SceneLight {
             id,
             light,
-            frame: Frame::World,
+            frame: LightSpace::World,
             enabled,
         },
         path: t.path.clone(),
@@ -258,10 +258,10 @@ pub(super) fn resolve(
         let mut light = pending.light;
         if let Some((name, span)) = &pending.frame {
             light.frame = match *name {
-                "eye" => Frame::Eye,
-                "world" => Frame::World,
+                "eye" => LightSpace::Eye,
+                "world" => LightSpace::World,
                 _ => match names.index(name) {
-                    Some(index) => Frame::Object(index),
+                    Some(index) => LightSpace::Object(index),
                     None => {
                         return Err(names.unknown(
                             ctx,
