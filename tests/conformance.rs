@@ -140,9 +140,9 @@ fn render_through_gl(scene: &illume::scene::Scene) -> illume::render::Image {
     }
 }
 
-/// `render` is `draw_scene` on a new `Context` drawing in the caller's pool; a program's
-/// context (its own pool, the second frame, in memory kept from the first) gives the
-/// same bytes for every catalogue scene, so it matches Mesa as `render` does.
+/// `render` is the first frame of a new `Renderer` (`draw_scene` on a new `Context`); a
+/// program's context (the second frame, in memory kept from the first) gives the same
+/// bytes for every catalogue scene, so it matches Mesa as `render` does.
 #[test]
 fn every_catalogue_scene_drawn_again_on_one_context_equals_render() {
     let scenes = catalogue();

@@ -38,13 +38,11 @@ fn the_seed_program_draws_the_seed_scene() {
         assert_eq!(gl.get_error(), illume::gl::NO_ERROR);
         let mut ours = Vec::new();
         gl.read_top_down(&mut ours);
-        let rendered = illume::render::render_with(
-            &scene,
-            &illume::render::RenderOptions {
-                threads: None,
-                kernel,
-            },
-        );
+        let mut renderer = illume::render::Renderer::new(illume::render::RenderOptions {
+            threads: None,
+            kernel,
+        });
+        let rendered = renderer.render(&scene);
         assert!(
             ours == rendered.pixels,
             "{kernel:?}: the GL program and the scene file differ"

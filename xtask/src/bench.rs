@@ -1,8 +1,8 @@
 //! `cargo xtask bench`: illume against Mesa's llvmpipe, side by side, on the scenes of `benches/scenes/`.
 //!
 //! 1. **Side by side.** Each scene is rendered at its size (1920x1080) by
-//!    illume ([`render_into_options`] into one framebuffer, all cores, the default lane
-//!    kernel, then copied out) and by Mesa through the project's GL backend
+//!    illume ([`Renderer`]: one GL context and one image kept, all cores, the default
+//!    lane kernel, read back top-down) and by Mesa through the project's GL backend
 //!    ([`MesaTimer`]: one context, warm-up frame, `glFinish` per frame)
 //!    in the same run. Each times `--frames` frames in a row after one warm-up (the
 //!    steady state of a program drawing frame after frame), and the speed-up is the
@@ -22,8 +22,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use anyhow::Context as _;
-use illume::raster::Framebuffer;
-use illume::render::{Kernel, RenderOptions, render_into_options, render_with, with_threads};
+use illume::render::{Kernel, RenderOptions, Renderer};
 use illume::scene::Scene;
 
 use crate::mesa::MesaTimer;
@@ -34,26 +33,20 @@ mod limit;
 /// Frames of one scene drawn by illume the way [`MesaTimer`] draws them with Mesa.
 ///
 /// Like Mesa's timing (one context, its buffers allocated once), every frame is
-/// drawn into one framebuffer allocated before the clock starts
-/// ([`render_into_options`]: clear, all passes) and then copied out top-down into
-/// one reused RGBA buffer ([`Framebuffer::read_top_down`], rows on all cores), as OSMesa copies
-/// its frame into the caller's buffer.
+/// drawn by one [`Renderer`] made before the clock starts (its GL context, buffers and
+/// pool made at the warm-up frame): clear, all passes, then read back top-down into its
+/// one image (rows on all cores), as OSMesa copies its frame into the caller's buffer.
 struct IllumeTimer<'a> {
     scene: &'a Scene,
-    options: RenderOptions,
-    fb: Framebuffer,
-    out: Vec<[u8; 4]>,
+    renderer: Renderer,
 }
 
 impl<'a> IllumeTimer<'a> {
     /// Buffers for `scene`, after one untimed warm-up frame.
     fn new(scene: &'a Scene, options: RenderOptions) -> Self {
-        let (w, h) = (scene.output.width, scene.output.height);
         let mut timer = IllumeTimer {
             scene,
-            options,
-            fb: Framebuffer::new(w, h),
-            out: vec![[0; 4]; w as usize * h as usize],
+            renderer: Renderer::new(options),
         };
         timer.frame();
         timer
@@ -62,13 +55,8 @@ impl<'a> IllumeTimer<'a> {
     /// The ms one frame takes, copy-out included.
     fn frame(&mut self) -> f64 {
         let start = Instant::now();
-        render_into_options(
-            std::hint::black_box(self.scene),
-            &mut self.fb,
-            &self.options,
-        );
-        self.fb.read_top_down(&mut self.out);
-        std::hint::black_box(&self.out);
+        let image = self.renderer.render(std::hint::black_box(self.scene));
+        std::hint::black_box(image);
         start.elapsed().as_secs_f64() * 1e3
     }
 }
@@ -118,19 +106,11 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// The median ms/frame of `frames` renders of `scene` with `options`, after one warm-up ([`IllumeTimer`]).
 ///
-/// With `options.threads` set, the frames run in one rayon pool of that many threads, built
-/// before the clock starts (`render_into_options` would build one per frame).
+/// With `options.threads` set, the frames run in the renderer's own pool of that many
+/// threads, built at the warm-up frame, before the clock starts.
 pub fn time_illume(scene: &Scene, options: &RenderOptions, frames: u32) -> f64 {
-    let run = |options: RenderOptions| {
-        let mut timer = IllumeTimer::new(scene, options);
-        median((0..frames.max(1)).map(|_| timer.frame()).collect())
-    };
-    with_threads(options.threads, || {
-        run(RenderOptions {
-            threads: None,
-            ..*options
-        })
-    })
+    let mut timer = IllumeTimer::new(scene, *options);
+    median((0..frames.max(1)).map(|_| timer.frame()).collect())
 }
 
 /// illume (default kernel) and Mesa frame by frame, alternately, so that both see the same
@@ -191,7 +171,7 @@ pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
     if memory {
         let mut scene = crate::render::load_scene(&dir.join("dense.toml"), Some(3840), Some(2160))?;
         scene.output.width = 3840;
-        let frame = render_with(&scene, &RenderOptions::default());
+        let frame = illume::render::render(&scene);
         let status =
             std::fs::read_to_string("/proc/self/status").context("reading /proc/self/status")?;
         let peak = status

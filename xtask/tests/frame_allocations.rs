@@ -1,5 +1,6 @@
 //! Repeated frames allocate nothing: a program drawing the same scene again on one
-//! `illume::gl::Context` makes no heap allocation of its own after the first frame
+//! `illume::gl::Context` (`illume::render::draw_scene`), or with one
+//! `illume::render::Renderer`, makes no heap allocation of its own after the first frame
 //! (issue 14).
 //!
 //! The counting allocator below counts every allocation of the process, on every
@@ -19,6 +20,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use illume::gl::{Context, Gl};
+use illume::render::{RenderOptions, Renderer};
 
 /// The system allocator, counting allocations and reallocations while `COUNTING` is set.
 struct Counting;
@@ -80,6 +82,7 @@ fn frames_after_the_first_allocate_nothing_but_rayons_injector_blocks() {
     // Every context lives to the end: a dropped pool's threads would free memory (and
     // their epoch handles allocate) while a later scene is counted.
     let mut contexts = Vec::new();
+    let mut renderers = Vec::new();
     for entry in &entries {
         let scene = illume::scene::load(&entry.path).expect("catalogue scenes load");
         let (w, h) = (scene.output.width, scene.output.height);
@@ -98,15 +101,32 @@ fn frames_after_the_first_allocate_nothing_but_rayons_injector_blocks() {
         });
         assert_eq!(gl.get_error(), illume::gl::NO_ERROR, "{}", entry.name);
         assert!(pixels == first, "{}: a later frame differs", entry.name);
+        // The same frames from a renderer: its context and image kept between frames.
+        let mut renderer = Renderer::new(RenderOptions::default());
+        assert!(renderer.render(&scene).pixels == first, "{}", entry.name);
+        let by_renderer = allocations(|| {
+            for _ in 0..FRAMES {
+                renderer.render(&scene);
+            }
+        });
+        assert!(
+            renderer.render(&scene).pixels == first,
+            "{}: a later frame of the renderer differs",
+            entry.name
+        );
         let casters: usize = scene.shadows.iter().map(|s| s.casters.len()).sum();
         let jobs = scene.objects.len() + casters + scene.shadows.len() + 2;
         let allowed = (FRAMES * jobs).div_ceil(63);
         if n > allowed {
             over.push((entry.name.clone(), n, allowed));
         }
-        total += n;
-        allowed_total += allowed;
+        if by_renderer > allowed {
+            over.push((format!("{} (Renderer)", entry.name), by_renderer, allowed));
+        }
+        total += n + by_renderer;
+        allowed_total += 2 * allowed;
         contexts.push(gl);
+        renderers.push(renderer);
     }
     eprintln!(
         "{} scenes, {FRAMES} frames each after the first: {total} allocations in all \

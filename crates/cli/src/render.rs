@@ -473,25 +473,20 @@ pub fn run(
     let target = crate::output::Target::prepare(out, &["png"], &read)?;
     let frame = illume::render::render(&scene);
     if let Some(n) = time.filter(|&n| n > 0) {
-        // As a program draws frame after frame: one GL context (its buffers and threads
-        // made once), the scene's GL calls, the frame read back into one buffer.
-        let mut gl = illume::gl::Context::new(frame.width, frame.height);
-        let mut pixels = Vec::with_capacity(frame.pixels.len());
-        illume::render::draw_scene(&mut gl, &scene);
-        gl.read_top_down(&mut pixels);
+        // As a program draws frame after frame: one renderer (its GL context, buffers and
+        // image made at the first frame), the scene's GL calls, the frame read back.
+        let mut renderer = illume::render::Renderer::new(illume::render::RenderOptions::default());
         anyhow::ensure!(
-            pixels == frame.pixels,
-            "the GL context's frame differs from render()'s"
+            *renderer.render(&scene) == frame,
+            "the renderer's second frame differs from its first"
         );
         let start = Instant::now();
         for _ in 0..n {
-            illume::render::draw_scene(&mut gl, std::hint::black_box(&scene));
-            gl.read_top_down(&mut pixels);
-            std::hint::black_box(&pixels);
+            std::hint::black_box(renderer.render(std::hint::black_box(&scene)));
         }
         let ms = start.elapsed().as_secs_f64() * 1e3 / f64::from(n);
         println!(
-            "{}: {}x{}, {n} frames through the GL context: {ms:.3} ms/frame",
+            "{}: {}x{}, {n} frames through one renderer: {ms:.3} ms/frame",
             scene_path.display(),
             frame.width,
             frame.height

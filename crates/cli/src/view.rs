@@ -1,8 +1,9 @@
 //! `illume view SCENE` (also `cargo xtask view`): a window drawing a scene file with
 //! illume, redrawn whenever the file is saved.
 //!
-//! 1. **The same picture as `render`.** Each frame is [`illume::render::render`] of the
-//!    scene (the function `illume render` writes to PNG), put in the window unscaled at
+//! 1. **The same picture as `render`.** Each frame is drawn by one
+//!    [`illume::render::Renderer`] kept for the window (the pictures of
+//!    [`illume::render::render`], the function `illume render` writes to PNG), put in the window unscaled at
 //!    the scene's `[output]` size: with the file's own settings and camera, the window's
 //!    pixels are the PNG's colour channels byte for byte (the window has no alpha; the
 //!    Xvfb test in `tests/view.rs` compares them). Keys and the mouse change a copy of the
@@ -413,6 +414,8 @@ struct Screen {
     size: (usize, usize),
     buffer: Vec<u32>,
     presses: Presses,
+    /// Draws every frame: its GL context and image are kept between frames.
+    renderer: illume::render::Renderer,
 }
 
 impl Screen {
@@ -439,6 +442,7 @@ impl Screen {
             size,
             buffer: Vec::new(),
             presses,
+            renderer: illume::render::Renderer::new(illume::render::RenderOptions::default()),
         })
     }
 
@@ -448,8 +452,8 @@ impl Screen {
         if self.size != (w as usize, h as usize) {
             *self = Screen::open(w, h, "illume view: (drawing)")?;
         }
-        let frame = illume::render::render(scene);
-        to_window(&frame.pixels, &mut self.buffer);
+        let image = self.renderer.render(scene);
+        to_window(&image.pixels, &mut self.buffer);
         self.window
             .update_with_buffer(&self.buffer, self.size.0, self.size.1)
             .context("drawing into the window")?;

@@ -20,23 +20,32 @@
 //!      [camera]\neye = [0.0, 0.0, 4.0]\ncenter = [0.0, 0.0, 0.0]\n",
 //!     std::path::Path::new("inline.toml"),
 //! ).unwrap();
-//! let frame = illume_render::render(&scene);
-//! assert_eq!((frame.width, frame.height, frame.pixels.len()), (64, 48, 64 * 48));
-//! assert_ne!(frame.pixels[24 * 64 + 32], [0, 0, 0, 255], "the sphere is lit in the middle");
+//! let image = illume_render::render(&scene);
+//! assert_eq!((image.width, image.height, image.pixels.len()), (64, 48, 64 * 48));
+//! assert_ne!(image.pixels[24 * 64 + 32], [0, 0, 0, 255], "the sphere is lit in the middle");
 //! ```
+//!
+//! The API is three entry points on one program ([`draw_scene`]):
+//!
+//! - [`render`]: one picture of a scene, on all cores with the default kernel;
+//! - [`Renderer`]: frame after frame with [`RenderOptions`] (kernel, threads), its GL
+//!   context and its image kept between frames, so that a frame after the first
+//!   allocates nothing;
+//! - [`draw_scene`]: the scene's GL calls on any [`illume_gl::Gl`] (illume's context,
+//!   Mesa, a recorder that prints C).
 
 pub mod compare;
 mod gl;
 pub mod transform;
 
 pub use gl::draw_scene;
+pub use illume_shade::Kernel;
 
 use illume_gl::Context;
-use illume_raster::Framebuffer;
 use illume_scene::Scene;
 
-/// A rendered frame: `width * height` RGBA8 pixels, row 0 at the top (PNG order).
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// A rendered image: `width * height` RGBA8 pixels, row 0 at the top (PNG order).
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
 pub struct Image {
     /// Width in pixels.
     pub width: u32,
@@ -48,136 +57,103 @@ pub struct Image {
 
 /// How to render: how many threads and which shading kernel.
 ///
-/// The output is the same bytes for every thread count; the two kernels are
-/// tested to agree (see [`Kernel`]).
+/// The output is the same bytes for every thread count; the two scalar kernels give the
+/// same bytes and the default lane kernel is within one level of them (see [`Kernel`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct RenderOptions {
-    /// Worker threads; `None`: all cores (rayon's global pool).
+    /// Worker threads of the renderer's own pool: `Some(n)`, `n` threads (0 is taken as
+    /// 1); `None`, one per core. Where no thread can start (WebAssembly), frames are
+    /// drawn on the calling thread.
     pub threads: Option<usize>,
     /// The shading kernel.
     pub kernel: Kernel,
 }
 
-pub use illume_shade::Kernel;
-
-/// Renders `scene` at its `[output]` size, on all cores with the default (lane) kernel.
+/// Renders `scene` at its `[output]` size, on all cores with the default (lane) kernel:
+/// a new [`Renderer`] with [`RenderOptions::default`], its one frame.
 ///
-/// The same as [`render_with`] with [`RenderOptions::default`]: [`draw_scene`] on a new
-/// [`illume_gl::Context`], read back top row first. There is one way to draw a scene; a
-/// program drawing many frames keeps the context (see [`render_into_with`]).
+/// For many frames keep a [`Renderer`]: this allocates the buffers for each call.
 pub fn render(scene: &Scene) -> Image {
-    render_with(scene, &RenderOptions::default())
+    let mut renderer = Renderer::new(RenderOptions::default());
+    renderer.render(scene);
+    renderer.image
 }
 
-/// Renders `scene` at its `[output]` size with `options`.
+/// Renders frame after frame: [`draw_scene`] on one [`illume_gl::Context`] kept from
+/// frame to frame ([`illume_gl::Context::with_threads`]: its buffers, working memory and
+/// thread pool made at the first frame),
+/// read back top row first into one kept [`Image`].
 ///
-/// With `threads: Some(n)` the frame is rendered in a rayon pool of `n`
-/// threads (`n = 0` is taken as 1); the pixels do not depend on `n`.
+/// A frame of a scene the size of the previous one allocates nothing of its own; a scene
+/// of another `[output]` size makes a new context at that size. Every frame starts from
+/// the scene's clear, so nothing of an earlier frame shows. This is what `cargo xtask
+/// bench` times.
 ///
 /// ```
-/// use illume_render::{Kernel, RenderOptions, render_with};
+/// use illume_render::{Kernel, RenderOptions, Renderer};
 /// let scene = illume_scene::parse(
 ///     "[output]\nwidth = 40\nheight = 30\n[[light]]\nid = 0\n[[object]]\nmesh = { shape = \"sphere\" }\n\
 ///      shading = \"phong\"\n[camera]\neye = [0.0, 0.0, 4.0]\ncenter = [0.0, 0.0, 0.0]\n",
 ///     std::path::Path::new("inline.toml"),
 /// ).unwrap();
-/// let one = render_with(&scene, &RenderOptions { threads: Some(1), kernel: Kernel::General });
-/// let all = render_with(&scene, &RenderOptions { threads: None, kernel: Kernel::Specialised });
-/// assert_eq!(one, all);
+/// let mut one = Renderer::new(RenderOptions { threads: Some(1), kernel: Kernel::General });
+/// let mut all = Renderer::new(RenderOptions { threads: None, kernel: Kernel::Specialised });
+/// let first = one.render(&scene).clone();
+/// assert_eq!(&first, all.render(&scene));
+/// assert_eq!(&first, one.render(&scene), "the same frame again");
 /// // The default lane kernel differs from them only by its lane `pow`.
-/// let lanes = render_with(&scene, &RenderOptions::default());
-/// assert!(lanes.pixels.iter().zip(&one.pixels).all(|(a, b)| (0..4).all(|i| a[i].abs_diff(b[i]) <= 1)));
+/// let lanes = illume_render::render(&scene);
+/// assert!(lanes.pixels.iter().zip(&first.pixels).all(|(a, b)| (0..4).all(|i| a[i].abs_diff(b[i]) <= 1)));
 /// ```
-pub fn render_with(scene: &Scene, options: &RenderOptions) -> Image {
-    with_threads(options.threads, || render_frame(scene, options.kernel))
+pub struct Renderer {
+    options: RenderOptions,
+    /// The context of the last frame's size; `None` before the first frame.
+    gl: Option<Context>,
+    image: Image,
 }
 
-/// Runs `f` in a new rayon pool of `threads` threads (at least 1), or in the current pool
-/// for `None`. When no thread can be started, `f` runs on this one: the pixels do not
-/// depend on the thread count.
-///
-/// ```
-/// let n = illume_render::with_threads(Some(3), rayon::current_num_threads);
-/// assert_eq!(n, 3);
-/// ```
-pub fn with_threads<R: Send>(threads: Option<usize>, f: impl FnOnce() -> R + Send) -> R {
-    match threads {
-        None => f(),
-        Some(n) => match rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
-            .build()
-        {
-            Ok(pool) => pool.install(f),
-            Err(_) => f(),
-        },
+impl Renderer {
+    /// A renderer drawing with `options`; its context is made at the first frame.
+    #[must_use]
+    pub fn new(options: RenderOptions) -> Renderer {
+        Renderer {
+            options,
+            gl: None,
+            image: Image::default(),
+        }
     }
-}
 
-fn render_frame(scene: &Scene, kernel: Kernel) -> Image {
-    let (width, height) = (scene.output.width, scene.output.height);
-    let mut gl = Context::from_framebuffer(Framebuffer::new(width, height));
-    gl.set_kernel(kernel);
-    draw_scene(&mut gl, scene);
-    let mut pixels = Vec::new();
-    gl.read_top_down(&mut pixels);
-    Image {
-        width,
-        height,
-        pixels,
+    /// The options it draws with.
+    #[must_use]
+    pub fn options(&self) -> RenderOptions {
+        self.options
     }
-}
 
-/// [`render_into_with`] with `options`: the kernel, and the frame drawn in a rayon pool of
-/// `options.threads` threads when set (the pixels do not depend on the count).
-///
-/// For drawing many frames into one framebuffer (benchmarks, animation) without
-/// allocating one per frame as [`render_with`] does.
-///
-/// ```
-/// use illume_raster::Framebuffer;
-/// use illume_render::{RenderOptions, render_into_options, render_with};
-/// let scene = illume_scene::parse(
-///     "[output]\nwidth = 24\nheight = 16\n[[light]]\nid = 0\n[[object]]\nmesh = { shape = \"sphere\" }\n\
-///      [camera]\neye = [0.0, 0.0, 4.0]\ncenter = [0.0, 0.0, 0.0]\n",
-///     std::path::Path::new("inline.toml"),
-/// ).unwrap();
-/// let mut fb = Framebuffer::new(24, 16);
-/// let one = RenderOptions { threads: Some(1), ..RenderOptions::default() };
-/// render_into_options(&scene, &mut fb, &one);
-/// render_into_options(&scene, &mut fb, &one); // the same frame again: the buffer is cleared first
-/// assert_eq!(fb.to_rgba8_top_down(), render_with(&scene, &RenderOptions::default()).pixels.concat());
-/// ```
-pub fn render_into_options(scene: &Scene, fb: &mut Framebuffer, options: &RenderOptions) {
-    with_threads(options.threads, || {
-        render_into_with(scene, fb, options.kernel)
-    });
-}
-
-/// Renders `scene` into `fb` with the default (lane) kernel: [`render_into_with`].
-pub fn render_into(scene: &Scene, fb: &mut Framebuffer) {
-    render_into_with(scene, fb, Kernel::default());
-}
-
-/// [`draw_scene`] on an [`illume_gl::Context`] drawing into `fb` (whose contents are
-/// replaced: the program clears first), with the shading kernel `kernel`, in the current
-/// rayon pool. The viewport and the projection's aspect ratio are the scene's `[output]`
-/// size, as for every implementation of the program; `fb` is normally that size.
-///
-/// A new context per call: its working memory is allocated for each frame. A program
-/// drawing frame after frame keeps one [`illume_gl::Context`] and calls [`draw_scene`]
-/// on it, which allocates nothing after the first frame.
-pub fn render_into_with(scene: &Scene, fb: &mut Framebuffer, kernel: Kernel) {
-    let mut gl = Context::from_framebuffer(std::mem::replace(fb, Framebuffer::new(0, 0)));
-    gl.set_kernel(kernel);
-    draw_scene(&mut gl, scene);
-    *fb = gl.into_framebuffer();
+    /// Draws `scene` at its `[output]` size ([`draw_scene`]) and reads it back: the
+    /// image, valid until the next frame.
+    pub fn render(&mut self, scene: &Scene) -> &Image {
+        let (width, height) = (scene.output.width, scene.output.height);
+        if (self.gl.as_ref()).is_some_and(|gl| (gl.width(), gl.height()) != (width, height)) {
+            self.gl = None;
+        }
+        let threads = self.options.threads;
+        let gl = self
+            .gl
+            .get_or_insert_with(|| Context::with_threads(width, height, threads));
+        gl.set_kernel(self.options.kernel);
+        draw_scene(gl, scene);
+        gl.read_top_down(&mut self.image.pixels);
+        self.image.width = width;
+        self.image.height = height;
+        &self.image
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use illume_math::Vec4;
-    use illume_raster::{DrawState, StencilFunc, StencilOp, StencilState};
+    use illume_raster::{DrawState, Framebuffer, StencilFunc, StencilOp, StencilState};
 
     /// A framebuffer as a previous frame may leave it: every pixel coloured, at depth 0
     /// (nothing passes `GL_LESS`), with stencil 0x5A.
@@ -222,48 +198,37 @@ mod tests {
         let mut differing = 0usize;
         for path in &paths {
             let scene = illume_scene::load(path).expect("catalogue scenes are valid");
-            let general = render_with(
-                &scene,
-                &RenderOptions {
-                    threads: Some(1),
-                    kernel: Kernel::General,
-                },
-            );
-            let one = render_with(
-                &scene,
-                &RenderOptions {
-                    threads: Some(1),
-                    kernel: Kernel::Lanes,
-                },
-            );
+            let render_with = |threads, kernel| {
+                Renderer::new(RenderOptions { threads, kernel })
+                    .render(&scene)
+                    .clone()
+            };
+            let general = render_with(Some(1), Kernel::General);
+            let one = render_with(Some(1), Kernel::Lanes);
             // Into a framebuffer left dirty by an earlier frame (colour, depth 0, stencil
             // set everywhere): the frame's clear must reach every pixel.
-            let mut fb = dirty(scene.output.width, scene.output.height);
-            render_into_options(
-                &scene,
-                &mut fb,
-                &RenderOptions {
-                    threads: Some(2),
-                    kernel: Kernel::Lanes,
-                },
-            );
-            let mut again = Vec::new();
-            fb.read_top_down(&mut again);
+            let mut renderer = Renderer::new(RenderOptions {
+                threads: None,
+                kernel: Kernel::Lanes,
+            });
+            renderer.gl = Some(Context::from_framebuffer(dirty(
+                scene.output.width,
+                scene.output.height,
+            )));
             assert!(
-                again == one.pixels,
+                *renderer.render(&scene) == one,
                 "{}: rendering into a dirty framebuffer differs",
                 path.display()
             );
+            assert!(
+                *renderer.render(&scene) == one,
+                "{}: the second frame of a renderer differs",
+                path.display()
+            );
             for threads in [2, 3] {
-                let frame = render_with(
-                    &scene,
-                    &RenderOptions {
-                        threads: Some(threads),
-                        kernel: Kernel::Lanes,
-                    },
-                );
+                let image = render_with(Some(threads), Kernel::Lanes);
                 assert!(
-                    frame == one,
+                    image == one,
                     "{}: {threads} threads differ from one",
                     path.display()
                 );

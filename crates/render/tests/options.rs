@@ -1,6 +1,10 @@
 //! Every catalogue scene (`illume_scene::catalogue`: examples/ and its gallery) gives the same bytes on 1, 2 or 3 threads and with either kernel.
 
-use illume_render::{Kernel, RenderOptions, render_with};
+use illume_render::{Image, Kernel, RenderOptions, Renderer};
+
+fn render_with(scene: &illume_scene::Scene, options: &RenderOptions) -> Image {
+    Renderer::new(*options).render(scene).clone()
+}
 
 #[test]
 fn thread_count_and_kernel_do_not_change_a_pixel() {

@@ -22,8 +22,8 @@
 //!
 //! Addresses stay valid until the next call. The module is single-threaded: on
 //! `wasm32-unknown-unknown` no thread can start, and illume's rayon pools run on this one
-//! (`rayon`'s global pool falls back to the calling thread, `illume_gl::Context` and
-//! `illume_render::with_threads` to no pool).
+//! (`rayon`'s global pool falls back to the calling thread, and `illume_gl::Context`'s own
+//! pools to none).
 
 use std::cell::RefCell;
 

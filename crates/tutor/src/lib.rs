@@ -6,7 +6,7 @@
 //!
 //! 1. **The page draws the scene file it exports.** The tutor's [`State`] is written as
 //!    a scene file ([`State::to_toml`]), parsed by illume-scene and drawn by
-//!    [`illume_render::render_into`], exactly as `cargo xtask render` draws that file: the
+//!    an [`illume_render::Renderer`] kept from frame to frame, exactly as `cargo xtask render` draws that file: the
 //!    page's pixels for a state are `cargo xtask render`'s of the exported file, byte for
 //!    byte (the same text, the same parser, the same arithmetic; the lane code gives the
 //!    same bytes on WebAssembly's SIMD128 as on x86, which the tutor's end-to-end test
@@ -40,7 +40,6 @@ pub use presets::{material as preset, names as preset_names};
 pub use state::*;
 pub use world::{Probe, WorldView, probe, world_view};
 
-use illume_raster::Framebuffer;
 use serde::{Deserialize, Serialize};
 
 /// The tutor: its state, the page of the panel, and the frame last drawn.
@@ -48,8 +47,7 @@ pub struct Tutor {
     state: State,
     page: Page,
     scene: Option<illume_scene::Scene>,
-    fb: Framebuffer,
-    pixels: Vec<[u8; 4]>,
+    renderer: illume_render::Renderer,
     bytes: Vec<u8>,
 }
 
@@ -135,11 +133,10 @@ impl Tutor {
     /// The tutor showing `state`.
     pub fn with_state(state: State) -> Tutor {
         Tutor {
-            fb: Framebuffer::new(state.width, state.height),
+            renderer: illume_render::Renderer::new(illume_render::RenderOptions::default()),
             state,
             page: Page::Material,
             scene: None,
-            pixels: Vec::new(),
             bytes: Vec::new(),
         }
     }
@@ -173,17 +170,12 @@ impl Tutor {
     /// Draws the state and returns the frame: `width * height` RGBA8 pixels, row 0 at
     /// the top, as `illume_render::render` draws the exported scene file.
     pub fn render(&mut self) -> &[u8] {
-        let (w, h) = (self.state.width, self.state.height);
-        if self.fb.width() != w || self.fb.height() != h {
-            self.fb = Framebuffer::new(w, h);
-        }
         self.scene();
         if let Some(scene) = &self.scene {
-            illume_render::render_into(scene, &mut self.fb);
+            let image = self.renderer.render(scene);
+            self.bytes.clear();
+            self.bytes.extend(image.pixels.iter().flatten());
         }
-        self.fb.read_top_down(&mut self.pixels);
-        self.bytes.clear();
-        self.bytes.extend(self.pixels.iter().flatten());
         &self.bytes
     }
 

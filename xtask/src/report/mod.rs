@@ -29,7 +29,7 @@ use std::time::Instant;
 use anyhow::Context as _;
 use illume::material::SpecularModel;
 use illume::material::approx::{PowApprox, RsqrtApprox};
-use illume::render::{Kernel, RenderOptions};
+use illume::render::{Kernel, RenderOptions, Renderer};
 
 use drive::{Capture, Interp, PreparedScene, Shading};
 use metrics::Errors;
@@ -185,7 +185,7 @@ pub struct Measured {
     /// Per scene: the fitted reflection exponent ratio `k` (`s_reflect = s_half / k`) and
     /// the mean error it leaves.
     pub fits: Vec<(&'static str, f32, f64)>,
-    /// Per scene: whether our phong f32 frame equals `illume_render::render`'s byte for byte.
+    /// Per scene: whether our phong f32 frame equals `illume_render::Renderer`'s (general kernel) byte for byte.
     pub same_as_render: Vec<(&'static str, bool)>,
 }
 
@@ -336,18 +336,19 @@ pub fn measure(root: &Path, out: &Path, opts: &Options) -> anyhow::Result<Measur
             // The pipeline itself, both kernels, one thread, rounded to 8 bits.
             let ours = drive::draw(&bench.prepared, &Shading::phong());
             for (name, kernel) in [
-                ("render_with: general kernel", Kernel::General),
-                ("render_with: specialised kernel", Kernel::Specialised),
-                ("render_with: lane kernel", Kernel::Lanes),
+                ("Renderer: general kernel", Kernel::General),
+                ("Renderer: specialised kernel", Kernel::Specialised),
+                ("Renderer: lane kernel", Kernel::Lanes),
             ] {
                 let options = RenderOptions {
                     threads: Some(1),
                     kernel,
                 };
-                let frame = illume::render::render_with(&scene, &options);
-                // (render_with builds its one-thread pool per call: ~0.1 ms, included.)
+                let mut renderer = Renderer::new(options);
+                let frame = renderer.render(&scene).clone();
+                // One renderer for every run (its one-thread pool made at the first frame).
                 let ms = time_ms(opts.runs, || {
-                    std::hint::black_box(illume::render::render_with(&scene, &options));
+                    std::hint::black_box(renderer.render(&scene));
                 });
                 let mut gl_order = Vec::with_capacity(frame.pixels.len());
                 let w = frame.width as usize;
@@ -509,12 +510,12 @@ pub fn findings(m: &Measured) -> String {
             );
         }
         if let (Some(g), Some(k)) = (
-            find(scene, "render_with: general kernel"),
-            find(scene, "render_with: specialised kernel"),
+            find(scene, "Renderer: general kernel"),
+            find(scene, "Renderer: specialised kernel"),
         ) {
             let _ = writeln!(
                 s,
-                "  kernels (illume_render::render_with, one thread): general {:.2} ms, specialised \
+                "  kernels (illume_render::Renderer, one thread): general {:.2} ms, specialised \
                  {:.2} ms ({:.2}x), the same error (max 8-bit {} and {}).",
                 g.ms,
                 k.ms,
@@ -610,10 +611,10 @@ pub fn run(root: &Path, out: &Path, opts: &Options) -> anyhow::Result<()> {
     let _ = writeln!(md, "## Findings\n\n{}", findings(&m));
     let _ = writeln!(
         md,
-        "The `kernel` rows time `illume_render::render_with` on one thread, with the general \
+        "The `kernel` rows time an `illume_render::Renderer` on one thread, with the general \
          kernel (`Lighting::eval` per pixel) and the specialised one; their output is the 8-bit \
          frame, so their error includes the half-level rounding. Our own driver's phong f32 \
-         frame equals `render_with`'s byte for byte: {}.\n",
+         frame equals the `Renderer`'s byte for byte: {}.\n",
         m.same_as_render
             .iter()
             .map(|(s, same)| format!("{s} {}", if *same { "yes" } else { "NO" }))

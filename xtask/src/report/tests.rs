@@ -164,17 +164,16 @@ fn our_phong_driver_draws_what_the_pipeline_draws() {
         scene.output.height = 96;
         let ours = drive::draw(&PreparedScene::new(&scene), &Shading::phong());
         let top_down = ours.fb.to_rgba8_top_down();
-        let exact = illume::render::render_with(
-            &scene,
-            &illume::render::RenderOptions {
-                threads: None,
-                kernel: Kernel::Specialised,
-            },
-        );
+        let exact = illume::render::Renderer::new(illume::render::RenderOptions {
+            threads: None,
+            kernel: Kernel::Specialised,
+        })
+        .render(&scene)
+        .clone();
         let theirs: Vec<u8> = exact.pixels.iter().flatten().copied().collect();
         assert!(
             top_down == theirs,
-            "{}: our driver differs from render_with(Specialised)",
+            "{}: our driver differs from the Renderer (Specialised)",
             spec.name
         );
         let lanes = illume::render::render(&scene);
