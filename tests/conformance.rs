@@ -9,7 +9,7 @@
 
 use std::path::{Path, PathBuf};
 
-use illume::render::compare::{Tolerance, compare, difference_image};
+use illume_testkit::compare::{Tolerance, compare, difference_image};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

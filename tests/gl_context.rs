@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use illume::gl::{Context, Gl, Kernel};
-use illume::render::compare::{Tolerance, compare};
+use illume_testkit::compare::{Tolerance, compare};
 
 #[path = "../examples/seed.rs"]
 #[allow(dead_code)]

@@ -10,7 +10,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use illume::render::compare::{Tolerance, compare, difference_image};
+use illume_testkit::compare::{Tolerance, compare, difference_image};
 
 /// A small deterministic generator (SplitMix64).
 struct Rng(u64);

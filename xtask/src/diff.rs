@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use anyhow::Context as _;
-use illume::render::compare::{Tolerance, compare, difference_image};
+use illume_testkit::compare::{Tolerance, compare, difference_image};
 
 fn pixels(path: &Path) -> anyhow::Result<(u32, u32, Vec<[u8; 4]>)> {
     let img = image::open(path)

@@ -34,7 +34,6 @@
 //! - [`draw_scene`]: the scene's GL calls on any [`illume_gl::Gl`] (illume's context,
 //!   Mesa, a recorder that prints C).
 
-pub mod compare;
 mod gl;
 pub mod transform;
 

@@ -7,7 +7,10 @@
 //! - [`Rng`]: SplitMix64, the one deterministic generator of the random tests,
 //!   the conformance case generators and the held-out seeds (a seed names the
 //!   same case on every machine and in every version).
+//! - [`compare`]: two RGBA8 images judged the way the conformance tests judge them
+//!   (per-pixel difference, share within a tolerance, mean), and a difference image.
 
+pub mod compare;
 mod rng;
 
 pub use rng::Rng;

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use illume::gl::*;
-use illume::render::compare::{Comparison, Tolerance, compare};
+use illume_testkit::compare::{Comparison, Tolerance, compare};
 use illume::shade::ShadeModel;
 
 /// A scratch directory under `target/` for this test's files.

@@ -1,10 +1,10 @@
-//! Comparing two RGBA8 frames the way the conformance tests judge them.
+//! Comparing two RGBA8 images the way the conformance tests judge them.
 //!
 //! A pixel's difference is the largest absolute difference of its four channels, in 8-bit
-//! levels. A frame passes when at least [`Tolerance::min_share_within`] of its pixels differ
+//! levels. An image passes when at least [`Tolerance::min_share_within`] of its pixels differ
 //! by at most [`Tolerance::levels`] and the mean difference is under [`Tolerance::max_mean`].
 
-/// What two frames' differences add up to.
+/// What two images' differences add up to.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Comparison {
     /// Pixels compared.
