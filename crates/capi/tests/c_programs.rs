@@ -117,40 +117,16 @@ fn on_illume(exe: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
     cmd.output().expect("the program runs")
 }
 
-/// Runs `script` (sh) in an Xvfb server of its own with a 1280x1024x24 screen, on a
-/// display number Xvfb picks itself (`-displayfd`: never shared with, or raced for by,
-/// another test's server, as `xvfb-run -a` can), never reset between programs
-/// (`-noreset`: a program connecting while the server resets after its last client left
-/// fails to open it).
+/// Runs `script` (sh) in an Xvfb server of its own ([`illume_testkit::xvfb::Display`]:
+/// a 1280x1024x24 screen on a free display, never reset between programs).
 fn in_xvfb(script: &str) -> Output {
-    use std::io::BufRead;
-    let mut server = Command::new("Xvfb")
-        .args([
-            "-displayfd",
-            "1",
-            "-noreset",
-            "-screen",
-            "0",
-            "1280x1024x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .expect("Xvfb runs (cargo xtask test installs xvfb)");
-    let mut display = String::new();
-    std::io::BufReader::new(server.stdout.take().expect("Xvfb's stdout"))
-        .read_line(&mut display)
-        .expect("Xvfb prints its display number");
-    let out = Command::new("sh")
+    let display = illume_testkit::xvfb::Display::start();
+    Command::new("sh")
         .args(["-c", script])
         .env_remove("LD_LIBRARY_PATH")
-        .env("DISPLAY", format!(":{}", display.trim()))
-        .output();
-    let _ = server.kill();
-    let _ = server.wait();
-    out.expect("sh runs")
+        .env("DISPLAY", display.name())
+        .output()
+        .expect("sh runs")
 }
 
 /// A binary PPM (P6, maxval 255): width, height, RGB bytes top-down.

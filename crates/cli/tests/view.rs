@@ -6,7 +6,6 @@
 //! Needs `Xvfb` (Debian's `xvfb`; `cargo xtask test` installs it) and libX11 and
 //! libXcursor, which minifb loads at run time.
 
-use std::io::BufRead as _;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -55,38 +54,19 @@ impl Drop for Reaped {
     }
 }
 
-/// An Xvfb server of our own (a free display number chosen by Xvfb: `-displayfd`) and a
+/// An Xvfb server of our own ([`illume_testkit::xvfb::Display`], a 320x240 screen) and a
 /// connection to it.
 struct Display {
     name: String,
     conn: RustConnection,
     root: xproto::Window,
-    _server: Reaped,
+    _server: illume_testkit::xvfb::Display,
 }
 
 impl Display {
     fn start() -> Display {
-        let mut server = Command::new("Xvfb")
-            .args([
-                "-displayfd",
-                "1",
-                "-noreset",
-                "-screen",
-                "0",
-                "320x240x24",
-                "-nolisten",
-                "tcp",
-            ])
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("Xvfb runs (apt-get install xvfb; cargo xtask test installs it)");
-        let mut line = String::new();
-        std::io::BufReader::new(server.stdout.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
-        let server = Reaped(server);
-        let name = format!(":{}", line.trim());
+        let server = illume_testkit::xvfb::Display::with_screen(320, 240);
+        let name = server.name().to_owned();
         let (conn, screen) = x11rb::connect(Some(&name)).expect("connecting to Xvfb");
         let root = conn.setup().roots[screen].root;
         Display {

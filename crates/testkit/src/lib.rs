@@ -9,8 +9,11 @@
 //!   same case on every machine and in every version).
 //! - [`compare`]: two RGBA8 images judged the way the conformance tests judge them
 //!   (per-pixel difference, share within a tolerance, mean), and a difference image.
+//! - [`xvfb`]: an Xvfb server of a test's own ([`xvfb::Display`]), for the tests that
+//!   run C programs, GLUT windows and the viewer.
 
 pub mod compare;
 mod rng;
+pub mod xvfb;
 
 pub use rng::Rng;

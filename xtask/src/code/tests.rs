@@ -41,13 +41,10 @@ fn build(dir: &Path, name: &str, source: &str) -> PathBuf {
     exe
 }
 
-/// Runs every `(program, ppm)` in one Xvfb server of its own, a 1280x1024x24 screen;
-/// returns each program's stderr. The server picks a free display number itself
-/// (`-displayfd`: tests running at the same time never share or race for one, as
-/// `xvfb-run -a` can) and never resets between programs (`-noreset`: a program
-/// connecting while the server resets after its last client left fails to open it).
+/// Runs every `(program, ppm)` in one Xvfb server of its own
+/// ([`illume_testkit::xvfb::Display`]: a 1280x1024x24 screen on a free display, never
+/// reset between programs); returns each program's stderr.
 fn run_in_xvfb(runs: &[(PathBuf, PathBuf)]) -> Vec<String> {
-    use std::io::BufRead;
     let mut script = String::from("set -e\n");
     let logs: Vec<PathBuf> = runs
         .iter()
@@ -61,31 +58,12 @@ fn run_in_xvfb(runs: &[(PathBuf, PathBuf)]) -> Vec<String> {
             log.display()
         ));
     }
-    let mut server = Command::new("Xvfb")
-        .args([
-            "-displayfd",
-            "1",
-            "-noreset",
-            "-screen",
-            "0",
-            "1280x1024x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .expect("Xvfb runs (apt-get install xvfb; cargo xtask test installs it)");
-    let mut display = String::new();
-    std::io::BufReader::new(server.stdout.take().expect("Xvfb's stdout"))
-        .read_line(&mut display)
-        .expect("Xvfb prints its display number");
+    let display = illume_testkit::xvfb::Display::start();
     let out = Command::new("sh")
         .args(["-c", &script])
-        .env("DISPLAY", format!(":{}", display.trim()))
+        .env("DISPLAY", display.name())
         .output();
-    let _ = server.kill();
-    let _ = server.wait();
+    drop(display);
     let out = out.expect("sh runs");
     let logs: Vec<String> = logs
         .iter()
