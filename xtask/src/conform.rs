@@ -12,16 +12,13 @@ use std::path::{Path, PathBuf};
 
 use illume_testkit::compare::{Tolerance, compare, difference_image};
 
-/// A small deterministic generator (SplitMix64).
-struct Rng(u64);
+/// The scene generator's draws, on the one deterministic generator (SplitMix64,
+/// [`illume_testkit::Rng`]): the same stream as ever, so a seed names the same scene.
+struct Draws(illume_testkit::Rng);
 
-impl Rng {
+impl Draws {
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
     /// Uniform in [lo, hi).
     fn f(&mut self, lo: f64, hi: f64) -> f64 {
@@ -58,7 +55,9 @@ impl Rng {
 
 /// Generates the text of one random, valid scene.
 pub fn random_scene(seed: u64) -> String {
-    let mut r = Rng(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ 0x5DEE_CE66);
+    let mut r = Draws(illume_testkit::Rng::new(
+        seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ 0x5DEE_CE66,
+    ));
     let mut s = String::new();
     let (w, h) = (r.i(64, 160), r.i(48, 120));
     let _ = writeln!(

@@ -66,16 +66,13 @@ const PIXELS_OPEN: [u64; 22] = [
 
 // ---- A small deterministic generator ------------------------------------------------
 
-/// SplitMix64.
-struct Rng(u64);
+/// The test's draws, on the one deterministic generator (SplitMix64,
+/// [`illume_testkit::Rng`]): the same stream as ever, so a seed names the same case.
+struct Draws(illume_testkit::Rng);
 
-impl Rng {
+impl Draws {
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
     /// In [0, 1).
     fn unit(&mut self) -> f32 {
@@ -207,7 +204,7 @@ enum Frame {
 
 struct Gen<'g, G: Gl> {
     gl: &'g mut G,
-    r: Rng,
+    r: Draws,
     obs: Vec<Obs>,
     checkpoints: usize,
     /// What the generator must know of GL's state to stay out of D4 and of undefined
@@ -227,7 +224,9 @@ struct Gen<'g, G: Gl> {
 fn program<G: Gl>(gl: &mut G, seed: u64) -> Vec<Obs> {
     let mut g = Gen {
         gl,
-        r: Rng(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ 0x1234_5678),
+        r: Draws(illume_testkit::Rng::new(
+            seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ 0x1234_5678,
+        )),
         obs: Vec::new(),
         checkpoints: 0,
         lighting: false,

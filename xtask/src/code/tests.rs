@@ -542,14 +542,9 @@ fn every_float_literal_reads_back_to_its_bits_in_c() {
         1e300,
         -2.5e-310,
     ];
-    // A fixed xorshift stream of bit patterns (finite ones; NaN and infinities below).
-    let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
-    let mut next = || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        x
-    };
+    // A fixed stream of bit patterns (finite ones; NaN and infinities below).
+    let mut rng = illume_testkit::Rng::new(0x9E37_79B9_7F4A_7C15);
+    let mut next = || rng.next_u64();
     while floats.len() < 10_000 {
         let f = f32::from_bits(next() as u32);
         if f.is_finite() {

@@ -45,32 +45,6 @@ use super::c;
 /// The seed of the case generator (fixed: the table is reproducible).
 const SEED: u64 = 0x5EED_0001_1AB1_E5ED;
 
-/// splitmix64 (Steele, Lea, Flood 2014): `z = (s += 0x9E37..); z = (z ^ z>>30) * ..; ...`.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-    fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
-
 /// Rounds to 7 significant digits, the precision of every value in the file.
 fn r7(x: f64) -> f64 {
     if x == 0.0 || !x.is_finite() {
@@ -273,12 +247,12 @@ pub(super) fn reference(
 fn color(rng: &mut Rng, lo: f64, hi: f64) -> [f64; 4] {
     let mut c = [0.0; 4];
     for x in &mut c[..3] {
-        *x = dec(rng.range(lo, hi), 3);
+        *x = dec(rng.range_f64(lo, hi), 3);
     }
     c[3] = if rng.chance(0.5) {
         1.0
     } else {
-        dec(rng.unit(), 3)
+        dec(rng.unit_f64(), 3)
     };
     c
 }
@@ -286,9 +260,9 @@ fn color(rng: &mut Rng, lo: f64, hi: f64) -> [f64; 4] {
 fn unit_vector(rng: &mut Rng) -> [f64; 3] {
     loop {
         let v = DVec3::new(
-            rng.range(-1.0, 1.0),
-            rng.range(-1.0, 1.0),
-            rng.range(-1.0, 1.0),
+            rng.range_f64(-1.0, 1.0),
+            rng.range_f64(-1.0, 1.0),
+            rng.range_f64(-1.0, 1.0),
         );
         let l = v.length();
         if l > 0.1 && l <= 1.0 {
@@ -307,8 +281,8 @@ fn material(rng: &mut Rng) -> MaterialJ {
     let shininess = match rng.below(8) {
         0 => 0.0,
         1 => 128.0,
-        2 => dec(rng.range(0.0, 2.0), 3),
-        _ => dec(rng.range(0.0, 128.0), 2),
+        2 => dec(rng.range_f64(0.0, 2.0), 3),
+        _ => dec(rng.range_f64(0.0, 128.0), 2),
     };
     MaterialJ {
         ambient: color(rng, 0.0, 1.0),
@@ -340,7 +314,7 @@ fn light(rng: &mut Rng, center: DVec3) -> LightJ {
     };
     if kind == 0 {
         let d = unit_vector(rng);
-        let s = rng.range(0.5, 3.0);
+        let s = rng.range_f64(0.5, 3.0);
         l.position = [dec(d[0] * s, 3), dec(d[1] * s, 3), dec(d[2] * s, 3), 0.0];
         if l.position[..3].iter().all(|&x| x == 0.0) {
             l.position = [0.0, 0.0, 1.0, 0.0];
@@ -348,39 +322,39 @@ fn light(rng: &mut Rng, center: DVec3) -> LightJ {
         return l;
     }
     let p = DVec3::new(
-        rng.range(-8.0, 8.0),
-        rng.range(-8.0, 8.0),
-        rng.range(-8.0, 8.0),
+        rng.range_f64(-8.0, 8.0),
+        rng.range_f64(-8.0, 8.0),
+        rng.range_f64(-8.0, 8.0),
     );
     l.position = [dec(p.x, 3), dec(p.y, 3), dec(p.z, 3), 1.0];
     if kind == 2 {
         let to = center - p
             + DVec3::new(
-                rng.range(-1.5, 1.5),
-                rng.range(-1.5, 1.5),
-                rng.range(-1.5, 1.5),
+                rng.range_f64(-1.5, 1.5),
+                rng.range_f64(-1.5, 1.5),
+                rng.range_f64(-1.5, 1.5),
             );
-        let s = rng.range(0.3, 2.0) / to.length().max(1e-3);
+        let s = rng.range_f64(0.3, 2.0) / to.length().max(1e-3);
         l.spot_direction = [dec(to.x * s, 3), dec(to.y * s, 3), dec(to.z * s, 3)];
         if l.spot_direction.iter().all(|&x| x == 0.0) {
             l.spot_direction = [0.0, 0.0, -1.0];
         }
-        l.spot_cutoff = dec(rng.range(10.0, 90.0), 2);
+        l.spot_cutoff = dec(rng.range_f64(10.0, 90.0), 2);
         l.spot_exponent = if rng.chance(0.25) {
             0.0
         } else {
-            dec(rng.range(0.0, 128.0), 2)
+            dec(rng.range_f64(0.0, 128.0), 2)
         };
     }
     if kind == 3 || (kind == 2 && rng.chance(0.5)) {
-        l.constant_attenuation = dec(rng.range(0.2, 2.0), 3);
+        l.constant_attenuation = dec(rng.range_f64(0.2, 2.0), 3);
         l.linear_attenuation = if rng.chance(0.7) {
-            dec(rng.range(0.0, 1.0), 3)
+            dec(rng.range_f64(0.0, 1.0), 3)
         } else {
             0.0
         };
         l.quadratic_attenuation = if rng.chance(0.7) {
-            dec(rng.range(0.0, 0.3), 4)
+            dec(rng.range_f64(0.0, 0.3), 4)
         } else {
             0.0
         };
@@ -436,9 +410,9 @@ fn case(rng: &mut Rng) -> CaseJ {
         _ => 8,
     };
     let center = DVec3::new(
-        rng.range(-2.0, 2.0),
-        rng.range(-2.0, 2.0),
-        rng.range(-6.0, -1.0),
+        rng.range_f64(-2.0, 2.0),
+        rng.range_f64(-2.0, 2.0),
+        rng.range_f64(-6.0, -1.0),
     );
     let lights: Vec<LightJ> = (0..n_lights).map(|_| light(rng, center)).collect();
     let model = ModelJ {
@@ -457,7 +431,7 @@ fn case(rng: &mut Rng) -> CaseJ {
     if lights.iter().any(|l| l.is_spot() || l.is_attenuated()) {
         for m in [&mut front, &mut back] {
             if m.shininess == 0.0 {
-                m.shininess = dec(rng.range(0.5, 64.0), 2);
+                m.shininess = dec(rng.range_f64(0.5, 64.0), 2);
             }
         }
     }
@@ -477,9 +451,9 @@ fn case(rng: &mut Rng) -> CaseJ {
         tries += 1;
         let p = center
             + DVec3::new(
-                rng.range(-2.0, 2.0),
-                rng.range(-2.0, 2.0),
-                rng.range(-2.0, 2.0),
+                rng.range_f64(-2.0, 2.0),
+                rng.range_f64(-2.0, 2.0),
+                rng.range_f64(-2.0, 2.0),
             );
         let position = [dec(p.x, 3), dec(p.y, 3), dec(p.z, 3)];
         let normal = unit_vector(rng);
@@ -615,7 +589,7 @@ fn max_error(cases: &[CaseJ]) -> f64 {
 /// separate_specular}, vertices: [{position, normal, back_facing, color}]}]}` where
 /// `color = clamp(primary + secondary)` as Mesa computes it for that vertex.
 pub fn write_lit_table(path: &Path, cases: usize) -> anyhow::Result<()> {
-    let mut rng = Rng(SEED);
+    let mut rng = Rng::new(SEED);
     let mut table: Vec<CaseJ> = (0..cases).map(|_| case(&mut rng)).collect();
     let (renderer, version) = light_with_mesa(&mut table)?;
     let worst = max_error(&table);
