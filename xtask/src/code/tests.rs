@@ -9,8 +9,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use illume::gl::*;
-use illume_testkit::compare::{Comparison, Tolerance, compare};
 use illume::shade::ShadeModel;
+use illume_testkit::compare::{Comparison, Tolerance, compare};
 
 /// A scratch directory under `target/` for this test's files.
 fn scratch(name: &str) -> PathBuf {

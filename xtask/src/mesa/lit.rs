@@ -35,6 +35,7 @@ use anyhow::{Context as _, ensure};
 use illume::light::Light;
 use illume::material::Material;
 use illume::math::{DVec3, DVec4, Vec3, Vec4};
+use illume_testkit::Rng;
 use serde::Serialize;
 
 use super::draw::{set_light, set_material};

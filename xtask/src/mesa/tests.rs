@@ -6,7 +6,8 @@ use illume::material::{ColorMaterial, LightModel, Material};
 use illume::math::{DVec4, Vec3, Vec4};
 use illume::mesh::Mesh;
 use illume::scene::{
-    Camera, LightSpace, MeshSource, Object, Output, Projection, Scene, SceneLight, Shadow, Transform,
+    Camera, LightSpace, MeshSource, Object, Output, Projection, Scene, SceneLight, Shadow,
+    Transform,
 };
 use illume::shade::ShadeModel;
 
