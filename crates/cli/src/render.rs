@@ -387,10 +387,12 @@ fn encode_turntable(scene: &Scene, n: u32, opts: &Turntable) -> anyhow::Result<V
     let result = (|| -> anyhow::Result<()> {
         let mut gif = GifEncoder::new_with_speed(&mut bytes, 10);
         gif.set_repeat(Repeat::Infinite)?;
+        // One renderer for every frame: its GL context and image are kept.
+        let mut renderer = illume::render::Renderer::new(illume::render::RenderOptions::default());
         for i in 0..n {
             // The angle in f64 so that 360 i / n is exact where it can be, then rounded once.
             let angle = (360.0 * f64::from(i) / f64::from(n)) as f32;
-            let frame = illume::render::render(&turned(scene, angle, &opts.spin)?);
+            let frame = renderer.render(&turned(scene, angle, &opts.spin)?);
             if let Some(dir) = &opts.frames {
                 write_png(
                     &dir.join(format!("frame-{i:04}.png")),
