@@ -35,8 +35,12 @@
 //!     "/examples/seed-teapot.toml"
 //! )))
 //! .unwrap();
-//! let frame = illume::render::render(&scene);
-//! assert_eq!((frame.width, frame.height), (600, 600));
+//! let image = illume::render::render(&scene);
+//! assert_eq!((image.width, image.height), (600, 600));
+//!
+//! // Frame after frame: one renderer keeps its GL context and image.
+//! let mut renderer = illume::render::Renderer::new(illume::render::RenderOptions::default());
+//! assert_eq!(renderer.render(&scene), &image);
 //! ```
 //!
 //! The same kind of scene built in code, with the format's defaults (`Default` and the
@@ -61,8 +65,8 @@
 //! teapot.material.shininess = 50.0;
 //! scene.objects.push(teapot);
 //!
-//! let frame = illume::render::render(&scene);
-//! let centre = frame.pixels[36 * 96 + 48];
+//! let image = illume::render::render(&scene);
+//! let centre = image.pixels[36 * 96 + 48];
 //! assert!(centre[2] > centre[0], "the teapot is blue in the middle: {centre:?}");
 //! ```
 
