@@ -1,8 +1,9 @@
 //! `illume view SCENE` (also `cargo xtask view`): a window drawing a scene file with
 //! illume, redrawn whenever the file is saved.
 //!
-//! 1. **The same picture as `render`.** Each frame is [`illume::render::render`] of the
-//!    scene (the function `illume render` writes to PNG), put in the window unscaled at
+//! 1. **The same picture as `render`.** Each frame is drawn by one
+//!    [`illume::render::Renderer`] kept for the window (the pictures of
+//!    [`illume::render::render`], the function `illume render` writes to PNG), put in the window unscaled at
 //!    the scene's `[output]` size: with the file's own settings and camera, the window's
 //!    pixels are the PNG's colour channels byte for byte (the window has no alpha; the
 //!    Xvfb test in `tests/view.rs` compares them). Keys and the mouse change a copy of the
@@ -30,7 +31,7 @@ use std::time::{Duration, Instant, SystemTime};
 
 use anyhow::Context as _;
 use illume::math::{Quat, Vec3};
-use illume::scene::{Frame, Scene};
+use illume::scene::{LightSpace, Scene};
 use illume::shade::{NormalSource, ShadeModel};
 
 /// How often the viewer looks at its files' modification times and sizes.
@@ -93,7 +94,7 @@ pub enum Action {
     /// `GL_LIGHT_MODEL_LOCAL_VIEWER` toggled (L).
     ToggleLocalViewer,
     /// Every light placed in this frame (E, W, O; O is object 0's frame).
-    LightFrame(Frame),
+    LightSpace(LightSpace),
     /// The file's settings and camera again (R).
     Reset,
 }
@@ -105,7 +106,7 @@ pub struct View {
     shading: Option<ShadeModel>,
     normals: Option<NormalSource>,
     local_viewer: Option<bool>,
-    frame: Option<Frame>,
+    frame: Option<LightSpace>,
     /// Degrees about the camera's up vector (dragging sideways).
     yaw: f32,
     /// Degrees about the camera's right vector (dragging up and down).
@@ -131,7 +132,7 @@ impl View {
 
     /// Replaces the file's scene (a good save), keeping the keys' settings and the camera.
     pub fn reload(&mut self, scene: Scene) {
-        if let Some(Frame::Object(i)) = self.frame
+        if let Some(LightSpace::Object(i)) = self.frame
             && i >= scene.objects.len()
         {
             self.frame = None;
@@ -157,10 +158,10 @@ impl View {
             Action::ToggleLocalViewer => {
                 self.local_viewer = Some(!self.local_viewer_now());
             }
-            Action::LightFrame(Frame::Object(i)) if i >= self.file.objects.len() => {
+            Action::LightSpace(LightSpace::Object(i)) if i >= self.file.objects.len() => {
                 return false;
             }
-            Action::LightFrame(f) => self.frame = Some(f),
+            Action::LightSpace(f) => self.frame = Some(f),
             Action::Reset => *self = View::new(self.file.clone()),
         }
         true
@@ -270,9 +271,9 @@ impl View {
             .frame
             .or_else(|| agreed(self.file.lights.iter().map(|l| l.frame)))
         {
-            Some(Frame::Eye) => "lights in the eye frame".to_owned(),
-            Some(Frame::World) => "lights in the world frame".to_owned(),
-            Some(Frame::Object(i)) => format!("lights in object {i}'s frame"),
+            Some(LightSpace::Eye) => "lights in the eye frame".to_owned(),
+            Some(LightSpace::World) => "lights in the world frame".to_owned(),
+            Some(LightSpace::Object(i)) => format!("lights in object {i}'s frame"),
             None if self.file.lights.is_empty() => "no lights".to_owned(),
             None => "lights in mixed frames".to_owned(),
         };
@@ -413,6 +414,8 @@ struct Screen {
     size: (usize, usize),
     buffer: Vec<u32>,
     presses: Presses,
+    /// Draws every frame: its GL context and image are kept between frames.
+    renderer: illume::render::Renderer,
 }
 
 impl Screen {
@@ -439,6 +442,7 @@ impl Screen {
             size,
             buffer: Vec::new(),
             presses,
+            renderer: illume::render::Renderer::new(illume::render::RenderOptions::default()),
         })
     }
 
@@ -448,8 +452,8 @@ impl Screen {
         if self.size != (w as usize, h as usize) {
             *self = Screen::open(w, h, "illume view: (drawing)")?;
         }
-        let frame = illume::render::render(scene);
-        to_window(&frame.pixels, &mut self.buffer);
+        let image = self.renderer.render(scene);
+        to_window(&image.pixels, &mut self.buffer);
         self.window
             .update_with_buffer(&self.buffer, self.size.0, self.size.1)
             .context("drawing into the window")?;
@@ -508,9 +512,9 @@ pub fn run(args: &crate::ViewArgs) -> anyhow::Result<()> {
                 Key::P => Action::Shading(ShadeModel::Phong),
                 Key::N => Action::ToggleNormals,
                 Key::L => Action::ToggleLocalViewer,
-                Key::E => Action::LightFrame(Frame::Eye),
-                Key::W => Action::LightFrame(Frame::World),
-                Key::O => Action::LightFrame(Frame::Object(0)),
+                Key::E => Action::LightSpace(LightSpace::Eye),
+                Key::W => Action::LightSpace(LightSpace::World),
+                Key::O => Action::LightSpace(LightSpace::Object(0)),
                 Key::R => Action::Reset,
                 Key::Q | Key::Escape => return Ok(()),
                 _ => continue,
@@ -592,8 +596,8 @@ mod tests {
             Action::Shading(ShadeModel::Phong),
             Action::ToggleNormals,
             Action::ToggleLocalViewer,
-            Action::LightFrame(Frame::Eye),
-            Action::LightFrame(Frame::Object(0)),
+            Action::LightSpace(LightSpace::Eye),
+            Action::LightSpace(LightSpace::Object(0)),
         ] {
             let mut view = View::new(file.clone());
             assert!(view.act(action));
@@ -606,7 +610,7 @@ mod tests {
         }
         let mut view = View::new(file.clone());
         assert!(
-            !view.act(Action::LightFrame(Frame::Object(1))),
+            !view.act(Action::LightSpace(LightSpace::Object(1))),
             "no object 1"
         );
         view.act(Action::ToggleNormals);
@@ -646,14 +650,14 @@ mod tests {
     fn a_reload_keeps_the_keys_and_forgets_a_missing_object_frame() {
         let mut view = View::new(scene(POT));
         view.act(Action::Shading(ShadeModel::Flat));
-        view.act(Action::LightFrame(Frame::Object(0)));
+        view.act(Action::LightSpace(LightSpace::Object(0)));
         view.reload(scene(
             &POT.replace("[[object]]", "[[object]]\nname = \"pot\""),
         ));
         assert_eq!(view.scene().objects[0].shading, ShadeModel::Flat);
-        assert_eq!(view.scene().lights[0].frame, Frame::Object(0));
+        assert_eq!(view.scene().lights[0].frame, LightSpace::Object(0));
         view.reload(scene("[[light]]\nid = 0\n"));
-        assert_eq!(view.scene().lights[0].frame, Frame::World);
+        assert_eq!(view.scene().lights[0].frame, LightSpace::World);
         assert_eq!(
             view.describe(),
             "flat, mixed normals, infinite viewer, lights in the world frame"

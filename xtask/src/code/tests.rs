@@ -9,8 +9,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use illume::gl::*;
-use illume::render::compare::{Comparison, Tolerance, compare};
 use illume::shade::ShadeModel;
+use illume_testkit::compare::{Comparison, Tolerance, compare};
 
 /// A scratch directory under `target/` for this test's files.
 fn scratch(name: &str) -> PathBuf {
@@ -41,13 +41,10 @@ fn build(dir: &Path, name: &str, source: &str) -> PathBuf {
     exe
 }
 
-/// Runs every `(program, ppm)` in one Xvfb server of its own, a 1280x1024x24 screen;
-/// returns each program's stderr. The server picks a free display number itself
-/// (`-displayfd`: tests running at the same time never share or race for one, as
-/// `xvfb-run -a` can) and never resets between programs (`-noreset`: a program
-/// connecting while the server resets after its last client left fails to open it).
+/// Runs every `(program, ppm)` in one Xvfb server of its own
+/// ([`illume_testkit::xvfb::Display`]: a 1280x1024x24 screen on a free display, never
+/// reset between programs); returns each program's stderr.
 fn run_in_xvfb(runs: &[(PathBuf, PathBuf)]) -> Vec<String> {
-    use std::io::BufRead;
     let mut script = String::from("set -e\n");
     let logs: Vec<PathBuf> = runs
         .iter()
@@ -61,31 +58,12 @@ fn run_in_xvfb(runs: &[(PathBuf, PathBuf)]) -> Vec<String> {
             log.display()
         ));
     }
-    let mut server = Command::new("Xvfb")
-        .args([
-            "-displayfd",
-            "1",
-            "-noreset",
-            "-screen",
-            "0",
-            "1280x1024x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .expect("Xvfb runs (apt-get install xvfb; cargo xtask test installs it)");
-    let mut display = String::new();
-    std::io::BufReader::new(server.stdout.take().expect("Xvfb's stdout"))
-        .read_line(&mut display)
-        .expect("Xvfb prints its display number");
+    let display = illume_testkit::xvfb::Display::start();
     let out = Command::new("sh")
         .args(["-c", &script])
-        .env("DISPLAY", format!(":{}", display.trim()))
+        .env("DISPLAY", display.name())
         .output();
-    let _ = server.kill();
-    let _ = server.wait();
+    drop(display);
     let out = out.expect("sh runs");
     let logs: Vec<String> = logs
         .iter()
@@ -564,14 +542,9 @@ fn every_float_literal_reads_back_to_its_bits_in_c() {
         1e300,
         -2.5e-310,
     ];
-    // A fixed xorshift stream of bit patterns (finite ones; NaN and infinities below).
-    let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
-    let mut next = || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        x
-    };
+    // A fixed stream of bit patterns (finite ones; NaN and infinities below).
+    let mut rng = illume_testkit::Rng::new(0x9E37_79B9_7F4A_7C15);
+    let mut next = || rng.next_u64();
     while floats.len() < 10_000 {
         let f = f32::from_bits(next() as u32);
         if f.is_finite() {
