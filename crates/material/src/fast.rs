@@ -12,27 +12,49 @@
 //!    is increased if v is constant");
 //! 3. the attenuation `1/kc` of positional lights without `kl`, `kq`.
 //!
-//! Each light runs a kernel monomorphised for its kind (const generics:
-//! directional or positional, spot or not, attenuated or not, specular or
-//! not, constant `h` or not) and the whole evaluation is monomorphised over
-//! local viewer, separate specular and the specular model, so a feature
+//! The equation is [`crate::equation`]'s body, instantiated with
+//! [`crate::equation::Exact`] once per light kind of [`LightKind::ALL`]
+//! (directional or positional, spot or not, attenuated or not, specular or
+//! not, constant `h` or not: the light's index in that table picks the
+//! instance) and per model of [`ModelKind::ALL`] (local viewer, separate
+//! specular, specular model), each a constant in its instance, so a feature
 //! absent from the scene costs nothing: no spot test without a spotlight, no
 //! `powf` for a black specular, one `sqrt` per positional light.
 
 mod lanes;
 
-pub use lanes::{LANES, pow_lanes};
+pub use lanes::pow_lanes;
 
 use illume_light::EyeLight;
 use illume_math::Vec3;
 
+use crate::equation::{
+    self, Exact, LightKind, ModelKind, Source, Sums, At, V3, lit_alpha, scene_color,
+};
 use crate::{Face, Lighting, LitColor, SpecularModel};
+
+/// `match $index { 0 => { const $I: usize = 0; $call } ... _ => $fallback }`: `$call`
+/// instantiated once per listed index (the monomorphised kernels).
+macro_rules! monomorphise {
+    ($index:expr, $fallback:expr, [$($i:literal)*], |$I:ident| $call:expr) => {
+        match $index {
+            $( $i => {
+                const $I: usize = $i;
+                $call
+            } )*
+            _ => $fallback,
+        }
+    };
+}
 
 /// What one light contributes, with its constants precomputed for one material.
 #[derive(Clone, Copy, Debug)]
 struct LightPlan {
     light: EyeLight,
-    kind: Kind,
+    /// What the kernel knows about the light.
+    kind: LightKind,
+    /// `kind`'s position in [`LightKind::ALL`]: the monomorphised instance it runs.
+    index: usize,
     /// `a_cm * a_cli`.
     ambient: Vec3,
     /// `d_cm * d_cli`.
@@ -45,15 +67,60 @@ struct LightPlan {
     h: Vec3,
     /// `1/kc` (positional, not attenuated).
     att: f32,
+    /// The spot factor of a directional light (its `VP` is constant).
+    spot: f32,
 }
 
-/// The kernel a light runs: one monomorphised instance of [`contribution`] each.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Kind {
-    /// Directional; the flags are (spot, specular, constant h).
-    Directional(bool, bool, bool),
-    /// Positional; the flags are (spot, attenuated, specular).
-    Positional(bool, bool, bool),
+impl Source<f32> for LightPlan {
+    #[inline(always)]
+    fn ambient(&self) -> V3<f32> {
+        self.ambient.to_array()
+    }
+    #[inline(always)]
+    fn diffuse(&self) -> V3<f32> {
+        self.diffuse.to_array()
+    }
+    #[inline(always)]
+    fn specular(&self) -> V3<f32> {
+        self.specular.to_array()
+    }
+    #[inline(always)]
+    fn position(&self) -> V3<f32> {
+        self.light.position().truncate().to_array()
+    }
+    #[inline(always)]
+    fn direction(&self) -> V3<f32> {
+        self.vp.to_array()
+    }
+    #[inline(always)]
+    fn half_vector(&self) -> V3<f32> {
+        self.h.to_array()
+    }
+    #[inline(always)]
+    fn constant_attenuation(&self) -> f32 {
+        self.att
+    }
+    #[inline(always)]
+    fn attenuation_factors(&self) -> [f32; 3] {
+        self.light.attenuation_factors()
+    }
+    #[inline(always)]
+    fn spot_axis(&self) -> Option<V3<f32>> {
+        let a = self.light.spot_axis();
+        (a != Vec3::ZERO).then(|| a.to_array())
+    }
+    #[inline(always)]
+    fn cos_cutoff(&self) -> f32 {
+        self.light.cos_cutoff()
+    }
+    #[inline(always)]
+    fn spot_exponent(&self) -> f32 {
+        self.light.spot_exponent()
+    }
+    #[inline(always)]
+    fn directional_spot<A: equation::Arithmetic<f32>>(&self, _: &A) -> f32 {
+        self.spot
+    }
 }
 
 /// One face's plan: its material's constants and its lights.
@@ -87,9 +154,7 @@ pub struct Specialised {
     /// The back plan, used under `two_side` only (kept otherwise, for its memory).
     back: FacePlan,
     two_side: bool,
-    local_viewer: bool,
-    separate: bool,
-    reflection: bool,
+    model: ModelKind,
 }
 
 impl Specialised {
@@ -100,9 +165,7 @@ impl Specialised {
             front: FacePlan::default(),
             back: FacePlan::default(),
             two_side: false,
-            local_viewer: false,
-            separate: false,
-            reflection: false,
+            model: ModelKind::default(),
         };
         s.replan(lighting);
         s
@@ -123,27 +186,23 @@ impl Specialised {
             out.lights.clear();
             out.lights.extend(lighting.lights().iter().map(|l| {
                 let specular = s_cm * l.specular().truncate();
-                let has_spec = specular != Vec3::ZERO;
+                let kind = LightKind::planned(l, specular != Vec3::ZERO, infinite_h);
                 let vp = l.direction_to_light_or_zero(Vec3::ZERO);
-                let kind = if l.is_positional() {
-                    Kind::Positional(l.is_spot(), l.is_attenuated(), has_spec)
-                } else {
-                    Kind::Directional(l.is_spot(), has_spec, infinite_h)
-                };
                 LightPlan {
                     light: *l,
                     kind,
+                    index: kind.index().unwrap_or(usize::MAX),
                     ambient: a_cm * l.ambient().truncate(),
                     diffuse: d_cm * l.diffuse().truncate(),
                     specular,
                     vp,
                     h: illume_math::half_vector_or_zero(vp, Vec3::Z),
                     att: l.attenuation(0.0),
+                    spot: l.spot_factor(vp),
                 }
             }));
-            let dw = m.diffuse.w;
-            out.base = m.emission.truncate() + a_cm * model.ambient.truncate();
-            out.alpha = if dw > 0.0 { dw.min(1.0) } else { 0.0 };
+            out.base = scene_color(m.emission.truncate(), a_cm, model.ambient.truncate());
+            out.alpha = lit_alpha(m.diffuse.w);
             out.shininess = m.shininess;
             out.flip = flip;
         };
@@ -152,9 +211,7 @@ impl Specialised {
         if model.two_side {
             plan(Face::Back, &mut self.back);
         }
-        self.local_viewer = model.local_viewer;
-        self.separate = model.separate_specular;
-        self.reflection = lighting.specular_model == SpecularModel::Reflection;
+        self.model = ModelKind::of(lighting);
     }
 
     /// The plan of `face`: the back one only under two-sided lighting.
@@ -172,164 +229,59 @@ impl Specialised {
     pub fn eval(&self, position: Vec3, normal: Vec3, face: Face) -> LitColor {
         let plan = self.plan(face);
         let n = if plan.flip { -normal } else { normal };
-        match (self.local_viewer, self.separate, self.reflection) {
-            (false, false, false) => eval_plan::<false, false, false>(plan, position, n),
-            (false, false, true) => eval_plan::<false, false, true>(plan, position, n),
-            (false, true, false) => eval_plan::<false, true, false>(plan, position, n),
-            (false, true, true) => eval_plan::<false, true, true>(plan, position, n),
-            (true, false, false) => eval_plan::<true, false, false>(plan, position, n),
-            (true, false, true) => eval_plan::<true, false, true>(plan, position, n),
-            (true, true, false) => eval_plan::<true, true, false>(plan, position, n),
-            (true, true, true) => eval_plan::<true, true, true>(plan, position, n),
-        }
+        // `index()` is in 0..8: every value past 6 is 7.
+        monomorphise!(
+            self.model.index(),
+            eval_plan::<7>(plan, position, n),
+            [0 1 2 3 4 5 6],
+            |M| eval_plan::<M>(plan, position, n)
+        )
     }
 }
 
+
+/// The equation for one face plan, the model `ModelKind::ALL[MODEL]` fixed at compile
+/// time, each light's kind too (a kind outside [`LightKind::ALL`], which
+/// [`LightKind::planned`] never makes, would run with its flags known at run time).
 #[inline(always)]
-fn eval_plan<const LOCAL: bool, const SEPARATE: bool, const REFLECT: bool>(
-    plan: &FacePlan,
-    p: Vec3,
-    n: Vec3,
-) -> LitColor {
-    let ve = if LOCAL {
-        -illume_math::normalize_or_zero(p)
-    } else {
-        Vec3::Z
-    };
-    let mut primary = plan.base;
-    let mut secondary = Vec3::ZERO;
-    let s = plan.shininess;
-    for l in &plan.lights {
-        let args = (l, p, n, ve, s, &mut primary, &mut secondary);
-        match l.kind {
-            Kind::Directional(false, false, _) => {
-                contribution::<false, false, false, false, false, SEPARATE, REFLECT>(args)
+fn eval_plan<const MODEL: usize>(plan: &FacePlan, p: Vec3, n: Vec3) -> LitColor {
+    let model = ModelKind::ALL[MODEL];
+    let lit = equation::point(
+        model,
+        &Exact,
+        plan.base.to_array(),
+        p.to_array(),
+        n.to_array(),
+        plan.shininess,
+        |at, sums| {
+            for l in &plan.lights {
+                monomorphise!(
+                    l.index,
+                    equation::light_term(l.kind, model, l, &Exact, at, sums),
+                    [0 1 2 3 4 5 6 7 8 9 10 11 12 13],
+                    |K| kind_term::<K>(model, l, at, sums)
+                )?;
             }
-            Kind::Directional(false, true, false) => {
-                contribution::<false, false, false, true, false, SEPARATE, REFLECT>(args)
-            }
-            Kind::Directional(false, true, true) => {
-                contribution::<false, false, false, true, true, SEPARATE, REFLECT>(args)
-            }
-            Kind::Directional(true, false, _) => {
-                contribution::<false, true, false, false, false, SEPARATE, REFLECT>(args)
-            }
-            Kind::Directional(true, true, false) => {
-                contribution::<false, true, false, true, false, SEPARATE, REFLECT>(args)
-            }
-            Kind::Directional(true, true, true) => {
-                contribution::<false, true, false, true, true, SEPARATE, REFLECT>(args)
-            }
-            Kind::Positional(false, false, false) => {
-                contribution::<true, false, false, false, false, SEPARATE, REFLECT>(args)
-            }
-            Kind::Positional(false, false, true) => {
-                contribution::<true, false, false, true, false, SEPARATE, REFLECT>(args)
-            }
-            Kind::Positional(false, true, false) => {
-                contribution::<true, false, true, false, false, SEPARATE, REFLECT>(args)
-            }
-            Kind::Positional(false, true, true) => {
-                contribution::<true, false, true, true, false, SEPARATE, REFLECT>(args)
-            }
-            Kind::Positional(true, false, false) => {
-                contribution::<true, true, false, false, false, SEPARATE, REFLECT>(args)
-            }
-            Kind::Positional(true, false, true) => {
-                contribution::<true, true, false, true, false, SEPARATE, REFLECT>(args)
-            }
-            Kind::Positional(true, true, false) => {
-                contribution::<true, true, true, false, false, SEPARATE, REFLECT>(args)
-            }
-            Kind::Positional(true, true, true) => {
-                contribution::<true, true, true, true, false, SEPARATE, REFLECT>(args)
-            }
-        }
-    }
-    let clamp = |v: Vec3| {
-        Vec3::from_array(v.to_array().map(|x| {
-            if x > 0.0 {
-                if x < 1.0 { x } else { 1.0 }
-            } else {
-                0.0
-            }
-        }))
-    };
+            Some(())
+        },
+    );
+    // `Exact` always answers; the zero default is never taken.
+    let (primary, secondary) = lit.unwrap_or_default();
     LitColor {
-        primary: clamp(primary).extend(plan.alpha),
-        secondary: clamp(secondary).extend(0.0),
+        primary: Vec3::from_array(primary).extend(plan.alpha),
+        secondary: Vec3::from_array(secondary).extend(0.0),
     }
 }
 
-type Args<'a> = (
-    &'a LightPlan,
-    Vec3,
-    Vec3,
-    Vec3,
-    f32,
-    &'a mut Vec3,
-    &'a mut Vec3,
-);
-
-/// One light's term, the equation's loop body with the light's kind fixed at compile time.
+/// One light of kind `LightKind::ALL[KIND]`, fixed at compile time.
 #[inline(always)]
-fn contribution<
-    const POS: bool,
-    const SPOT: bool,
-    const ATT: bool,
-    const SPEC: bool,
-    const CONST_H: bool,
-    const SEPARATE: bool,
-    const REFLECT: bool,
->(
-    (l, p, n, ve, s, primary, secondary): Args<'_>,
-) {
-    let light = &l.light;
-    let (vp, scale) = if POS {
-        let d = light.position().truncate() - p;
-        let len2 = d.dot(d);
-        if !(f32::MIN_POSITIVE..f32::INFINITY).contains(&len2) {
-            // Degenerate distance: the general rules, unchanged.
-            let sample = light.sample(p);
-            (sample.to_light, sample.scale())
-        } else {
-            let len = len2.sqrt();
-            let vp = d * (1.0 / len);
-            let att = if ATT { light.attenuation(len) } else { l.att };
-            let spot = if SPOT { light.spot_factor(vp) } else { 1.0 };
-            (vp, att * spot)
-        }
-    } else {
-        (l.vp, if SPOT { light.spot_factor(l.vp) } else { 1.0 })
-    };
-    if scale == 0.0 || scale.is_nan() {
-        return;
-    }
-    let scale = scale.clamp(-f32::MAX, f32::MAX);
-    let mut sum = l.ambient;
-    let n_dot_vp = n.dot(vp);
-    if n_dot_vp > 0.0 {
-        sum += l.diffuse * n_dot_vp.min(f32::MAX);
-        if SPEC {
-            let base = if REFLECT {
-                illume_math::clamped_dot(illume_math::reflect(vp, n), ve)
-            } else if CONST_H {
-                illume_math::clamped_dot(n, l.h)
-            } else {
-                illume_math::clamped_dot(n, illume_math::half_vector_or_zero(vp, ve))
-            };
-            let f = if s == 0.0 {
-                1.0
-            } else {
-                base.powf(s).min(f32::MAX)
-            };
-            let spec = l.specular * f;
-            if SEPARATE {
-                *secondary += spec * scale;
-            } else {
-                sum += spec;
-            }
-        }
-    }
-    *primary += if POS || SPOT { sum * scale } else { sum };
+fn kind_term<const KIND: usize>(
+    model: ModelKind,
+    l: &LightPlan,
+    at: &At<f32>,
+    sums: &mut Sums<f32>,
+) -> Option<()> {
+    equation::light_term(LightKind::ALL[KIND], model, l, &Exact, at, sums)
 }
+
+const _: () = assert!(LightKind::ALL.len() == 14 && ModelKind::ALL.len() == 8);

@@ -13,7 +13,12 @@
 //! color     = clamp(clamp(primary) + clamp(secondary)),  alpha = d_cm.a
 //! ```
 //!
-//! This is OpenGL 2.1 section 2.14.1 (GL-REFERENCE.md section 1). Principles:
+//! This is OpenGL 2.1 section 2.14.1 (GL-REFERENCE.md section 1). It is
+//! written once, in [`equation`] (its terms as a table, [`equation::Term`], and one
+//! body generic over the number type and over what is known about each light):
+//! [`Lighting::eval`], [`Lighting::eval_with`], [`Lighting::eval_f64`],
+//! [`Specialised::eval`] and [`Specialised::eval_lanes`] are instances of it.
+//! Principles:
 //!
 //! 1. **Lights are stored in eye space.** Place each with
 //!    [`Light::to_eye`](illume_light::Light::to_eye) and the modelview of its
@@ -87,10 +92,15 @@
 //! assert!((dark.color() - Vec4::new(0.0, 0.0, 0.2, 1.0)).abs().max_element() < 1e-6);
 //! ```
 
-pub mod approx;
+pub mod equation;
 mod fast;
+mod general;
 
-pub use fast::{LANES, Specialised, pow_lanes};
+pub use fast::{Specialised, pow_lanes};
+/// Points the lane kernel evaluates together: [`illume_math::lanes::LANES`].
+pub use illume_math::lanes::LANES;
+
+use equation::Num;
 
 use core::fmt;
 
@@ -262,30 +272,9 @@ pub enum Face {
     Back,
 }
 
-/// Per-component clamp to [0, 1] with NaN -> 0 (and -inf -> 0, +inf -> 1).
-macro_rules! clamp_unit_fn {
-    ($name:ident, $V:ident) => {
-        #[inline]
-        fn $name(v: $V) -> $V {
-            let c = |x| {
-                if x > 0.0 {
-                    if x < 1.0 { x } else { 1.0 }
-                } else {
-                    0.0
-                }
-            };
-            <$V>::from_array(v.to_array().map(c))
-        }
-    };
-}
-clamp_unit_fn!(clamp3, Vec3);
-clamp_unit_fn!(clamp4, Vec4);
-clamp_unit_fn!(clamp3d, DVec3);
-clamp_unit_fn!(clamp4d, DVec4);
-
 /// Generates a lit-colour type for one scalar type.
 macro_rules! lit_color {
-    ($Lit:ident, $V4:ident, $clamp4:ident, $doc_kind:literal) => {
+    ($Lit:ident, $V4:ident, $S:ident, $doc_kind:literal) => {
         /// The two colours lighting produces at one point
         #[doc = concat!("(", $doc_kind, "): each already clamped to [0, 1].")]
         ///
@@ -306,69 +295,13 @@ macro_rules! lit_color {
             #[inline]
             #[must_use]
             pub fn color(&self) -> $V4 {
-                $clamp4(self.primary + self.secondary)
+                <$V4>::from_array((self.primary + self.secondary).to_array().map(<$S as Num>::clamp01))
             }
         }
     };
 }
-lit_color!(LitColor, Vec4, clamp4, "f32");
-lit_color!(LitColor64, DVec4, clamp4d, "f64");
-
-/// The body of `eval` / `eval_f64`, written once for both scalar types.
-macro_rules! evaluate {
-    (
-        $self:ident, $lights:expr, $position:ident, $n:ident,
-        $a_cm:expr, $d_cm:expr, $s_cm:expr, $e_cm:expr, $shininess:expr, $a_cs:ident,
-        $S:ident, $V3:ident, $Lit:ident, $math:path, $clamp3:ident
-    ) => {{
-        use $math as mth;
-        let d_cm4 = $d_cm;
-        let (a_cm, d_cm, s_cm) = ($a_cm.truncate(), d_cm4.truncate(), $s_cm.truncate());
-        let s = $shininess;
-        let ve = if $self.model.local_viewer {
-            -mth::normalize_or_zero($position)
-        } else {
-            <$V3>::Z
-        };
-        let separate = $self.model.separate_specular;
-        let mut primary = $e_cm.truncate() + a_cm * $a_cs;
-        let mut secondary = <$V3>::ZERO;
-        for light in $lights.iter() {
-            let sample = light.sample($position);
-            let scale = sample.scale();
-            if scale == 0.0 || scale.is_nan() {
-                continue; // no contribution (also the rule for NaN att * spot)
-            }
-            let scale = scale.clamp(-<$S>::MAX, <$S>::MAX);
-            let vp = sample.to_light;
-            let mut sum = a_cm * light.ambient().truncate();
-            let n_dot_vp = $n.dot(vp);
-            if n_dot_vp > 0.0 {
-                // f_i = 1: lit side (strict; NaN is not > 0).
-                sum += d_cm * light.diffuse().truncate() * n_dot_vp.min(<$S>::MAX);
-                let base = match $self.specular_model {
-                    SpecularModel::HalfVector => {
-                        mth::clamped_dot($n, mth::half_vector_or_zero(vp, ve))
-                    }
-                    SpecularModel::Reflection => mth::clamped_dot(mth::reflect(vp, $n), ve),
-                };
-                let f = if s == 0.0 { 1.0 } else { base.powf(s).min(<$S>::MAX) };
-                let spec = s_cm * light.specular().truncate() * f;
-                if separate {
-                    secondary += spec * scale;
-                } else {
-                    sum += spec;
-                }
-            }
-            primary += sum * scale;
-        }
-        let alpha = if d_cm4.w > 0.0 { d_cm4.w.min(1.0) } else { 0.0 };
-        $Lit {
-            primary: $clamp3(primary).extend(alpha),
-            secondary: $clamp3(secondary).extend(0.0),
-        }
-    }};
-}
+lit_color!(LitColor, Vec4, f32, "f32");
+lit_color!(LitColor64, DVec4, f64, "f64");
 
 /// Everything the lighting equation needs, bundled for cheap per-vertex / per-pixel evaluation.
 ///
@@ -455,27 +388,26 @@ impl Lighting {
     /// `position` is the eye-space point `V` (already divided by its w),
     /// `normal` the eye-space normal, used as given (no normalisation);
     /// `face` picks material and normal sign (see [`Face`]). Allocation-free.
+    /// [`Self::eval_with`] with [`equation::Exact`].
     pub fn eval(&self, position: Vec3, normal: Vec3, face: Face) -> LitColor {
-        let (m, flip) = self.material(face);
-        let n = if flip { -normal } else { normal };
-        let a_cs = self.model.ambient.truncate();
-        evaluate!(
-            self,
-            &self.lights,
-            position,
-            n,
-            m.ambient,
-            m.diffuse,
-            m.specular,
-            m.emission,
-            m.shininess,
-            a_cs,
-            f32,
-            Vec3,
-            LitColor,
-            illume_math,
-            clamp3
-        )
+        self.eval_with(position, normal, face, &equation::Exact)
+    }
+
+    /// Lights one point (f32) with the arithmetic `ops`: the equation of
+    /// [`Self::eval`] with `ops`' `pow`, normalisations and `VP`
+    /// ([`equation::Arithmetic`]); with [`equation::Exact`] it is [`Self::eval`].
+    ///
+    /// Where `ops` gives up (returns `None`), the point is evaluated with
+    /// [`equation::Exact`].
+    pub fn eval_with<A: equation::Arithmetic<f32>>(
+        &self,
+        position: Vec3,
+        normal: Vec3,
+        face: Face,
+        ops: &A,
+    ) -> LitColor {
+        general::eval(self, position, normal, face, ops)
+            .unwrap_or_else(|| self.eval(position, normal, face))
     }
 
     /// Lights one point in f64: [`Self::eval`] with the same rules, exact f64 formulas.
@@ -483,26 +415,7 @@ impl Lighting {
     /// Uses the f64 lights (see [`Self::add_light`]); materials and the
     /// model ambient are widened exactly.
     pub fn eval_f64(&self, position: DVec3, normal: DVec3, face: Face) -> LitColor64 {
-        let (m, flip) = self.material(face);
-        let n = if flip { -normal } else { normal };
-        let a_cs = self.model.ambient.truncate().as_dvec3();
-        evaluate!(
-            self,
-            &self.lights64,
-            position,
-            n,
-            m.ambient.as_dvec4(),
-            m.diffuse.as_dvec4(),
-            m.specular.as_dvec4(),
-            m.emission.as_dvec4(),
-            f64::from(m.shininess),
-            a_cs,
-            f64,
-            DVec3,
-            LitColor64,
-            illume_math::f64,
-            clamp3d
-        )
+        general::eval_f64(self, position, normal, face)
     }
 }
 

@@ -9,7 +9,7 @@
 use std::borrow::Cow;
 use std::sync::Arc;
 
-use illume::material::approx::{Approximations, PowApprox, RsqrtApprox, eval_approx};
+use super::approx::{Approximations, PowApprox, RsqrtApprox, eval_approx};
 use illume::material::{Face, Lighting, SpecularModel};
 use illume::math::{Mat4, Vec3, Vec4};
 use illume::mesh::Mesh;

@@ -16,6 +16,7 @@
 //! 4. **Everything written**: `report.md`, `speed-vs-error.png`, and every reference and
 //!    variant image under `images/`.
 
+pub mod approx;
 pub mod drive;
 pub mod metrics;
 pub mod plot;
@@ -28,7 +29,7 @@ use std::time::Instant;
 
 use anyhow::Context as _;
 use illume::material::SpecularModel;
-use illume::material::approx::{PowApprox, RsqrtApprox};
+use self::approx::{PowApprox, RsqrtApprox};
 use illume::render::{Kernel, RenderOptions};
 
 use drive::{Capture, Interp, PreparedScene, Shading};

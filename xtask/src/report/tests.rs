@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use illume::material::approx::PowApprox;
+use super::approx::PowApprox;
 use illume::raster::Framebuffer;
 use illume::render::Kernel;
 

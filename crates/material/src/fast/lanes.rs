@@ -6,8 +6,7 @@
 //! colours are stored once at exit. `wide` lowers each operation to SIMD
 //! instructions (one AVX-512 register per vector where enabled, two AVX
 //! registers with AVX2, four SSE2 ones on the x86-64 baseline) without
-//! `unsafe` in this crate. The width is stated once, in the type aliases
-//! behind [`LANES`]. The kernel is latency-bound (a long dependent chain per
+//! `unsafe` in this crate. The width is stated once, in `illume_math::lanes`. The kernel is latency-bound (a long dependent chain per
 //! group), so sixteen lanes in one AVX-512 register cost about what eight
 //! did, and on narrower machines the two halves fill each other's latency.
 //! Plain loops over `[f32; LANES]` arrays, what this kernel used to be, left
@@ -15,6 +14,10 @@
 //! or 4 components of a vector instead of across the lanes (transposes,
 //! stack spills, store-forwarding stalls); explicit vectors fix the axis. Per
 //! light, the light's kind is branched on once per group, not per lane.
+//!
+//! The equation is [`crate::equation`]'s body instantiated over
+//! [`F32s`] with the lane arithmetic below (the light's kind and the model known at
+//! run time, branched on once per group, not per lane).
 //!
 //! It is not bit-identical to [`crate::Lighting::eval`]: `powf` is replaced by
 //! [`pow_lanes`] (`x^n` by squaring for a whole exponent up to 128, else `2^(s log2 x)`
@@ -27,27 +30,17 @@
 //! local-viewer position is evaluated lane by lane with the scalar kernel
 //! instead.
 
-use illume_light::EyeLight;
 use illume_math::Vec3;
-use wide::{f32x16, u32x16};
+use illume_math::lanes::{F32s, LANES, Lane, U32s, V3s, dot3, load3, normalize3_or_zero, splat3};
 
-use super::{FacePlan, Kind, Specialised};
+use super::{FacePlan, LightPlan, Specialised};
 use crate::Face;
+use crate::equation::{self, Arithmetic, Num, Source, V3};
 
-/// Points evaluated together.
-pub const LANES: usize = 16;
-
-/// The SIMD vector of [`LANES`] `f32`s the kernel computes on.
-type F = f32x16;
-
-/// Its bits, as unsigned integers.
-type U = u32x16;
-
-/// One component of [`LANES`] points.
-type FL = [f32; LANES];
-
-/// A vector of [`LANES`] points, one SIMD vector per component.
-type V3 = [F; 3];
+/// One lane vector.
+type F = F32s;
+/// Its bits.
+type U = U32s;
 
 const ZERO: F = F::ZERO;
 const ONE: F = F::ONE;
@@ -56,26 +49,6 @@ const MAX: F = F::MAX;
 #[inline(always)]
 fn splat(v: f32) -> F {
     F::splat(v)
-}
-
-#[inline(always)]
-fn splat3(v: Vec3) -> V3 {
-    [splat(v.x), splat(v.y), splat(v.z)]
-}
-
-#[inline(always)]
-fn load(a: &[FL; 3]) -> V3 {
-    [
-        F::from_array(a[0]),
-        F::from_array(a[1]),
-        F::from_array(a[2]),
-    ]
-}
-
-/// `a.b`, summed left to right as `glam`'s `dot`.
-#[inline(always)]
-fn dot(a: &V3, b: &V3) -> F {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// `2^23 + 127`: an integer `e` in `-127..=128` plus this, as f32, has the biased exponent
@@ -188,27 +161,98 @@ fn powi_v(x: F, n: u32) -> F {
 /// flush to zero.
 #[inline(always)]
 #[must_use]
-pub fn pow_lanes(x: &FL, s: f32) -> FL {
+pub fn pow_lanes(x: &Lane, s: f32) -> Lane {
     pow_v(F::from_array(*x), s).to_array()
 }
 
-/// `v * (1 / sqrt(v.v))` per lane, zero where `v.v` is not positive and finite.
-///
-/// A square root and a division: measured faster on this machine's AVX-512 than
-/// Lomont's estimate refined by three Newton steps (`approx::rsqrt_newton3`, which the
-/// speed-against-error report times as an approximation), see the README.
-#[inline(always)]
-fn normalize_v(v: &V3) -> V3 {
-    let len2 = dot(v, v);
-    let ok = len2.simd_gt(ZERO) & len2.simd_lt(F::INFINITY);
-    let inv = ok.select(ONE / len2.sqrt(), ZERO);
-    [v[0] * inv, v[1] * inv, v[2] * inv]
+/// The lane kernel's arithmetic: [`pow_v`], `v * (1 / sqrt(v.v))`; it gives up on a
+/// group where a lane's distance to a positional light, or its distance to a local
+/// viewer, has a squared length outside the normal floats.
+struct LaneArithmetic;
+
+impl Arithmetic<F> for LaneArithmetic {
+    #[inline(always)]
+    fn pow(&self, x: F, s: f32) -> F {
+        pow_v(x, s)
+    }
+    /// A square root and a division: measured faster on this machine's AVX-512 than
+    /// Lomont's estimate refined by three Newton steps (which the speed-against-error
+    /// report times as an approximation), see the README.
+    #[inline(always)]
+    fn normalize_or_zero(&self, v: V3s) -> V3s {
+        normalize3_or_zero(&v)
+    }
+    #[inline(always)]
+    fn to_viewer(&self, p: V3s) -> Option<V3s> {
+        let len2 = dot3(&p, &p);
+        if !(len2.simd_gt(F::MIN_POSITIVE) & len2.simd_lt(F::INFINITY)).all() {
+            return None;
+        }
+        let v = normalize3_or_zero(&p);
+        Some([-v[0], -v[1], -v[2]])
+    }
+    #[inline(always)]
+    fn to_light(&self, d: V3s, len2: F) -> Option<(V3s, F)> {
+        if !(len2.simd_ge(F::MIN_POSITIVE) & len2.simd_lt(F::INFINITY)).all() {
+            return None;
+        }
+        let len = len2.sqrt();
+        let inv = ONE / len;
+        Some(([d[0] * inv, d[1] * inv, d[2] * inv], len))
+    }
 }
 
-/// `clamp(x, 0, 1)` per lane as the scalar kernel writes it: NaN gives 0.
-#[inline(always)]
-fn clamp01(x: F) -> F {
-    x.simd_gt(ZERO).select(x.simd_lt(ONE).select(x, ONE), ZERO)
+impl Source<F> for LightPlan {
+    #[inline(always)]
+    fn ambient(&self) -> V3s {
+        splat3(self.ambient)
+    }
+    #[inline(always)]
+    fn diffuse(&self) -> V3s {
+        splat3(self.diffuse)
+    }
+    #[inline(always)]
+    fn specular(&self) -> V3s {
+        splat3(self.specular)
+    }
+    #[inline(always)]
+    fn position(&self) -> V3s {
+        splat3(self.light.position().truncate())
+    }
+    #[inline(always)]
+    fn direction(&self) -> V3s {
+        splat3(self.vp)
+    }
+    #[inline(always)]
+    fn half_vector(&self) -> V3s {
+        splat3(self.h)
+    }
+    #[inline(always)]
+    fn constant_attenuation(&self) -> F {
+        splat(self.att)
+    }
+    #[inline(always)]
+    fn attenuation_factors(&self) -> [F; 3] {
+        self.light.attenuation_factors().map(splat)
+    }
+    #[inline(always)]
+    fn spot_axis(&self) -> Option<V3<F>> {
+        let a = self.light.spot_axis();
+        (a != Vec3::ZERO).then(|| splat3(a))
+    }
+    #[inline(always)]
+    fn cos_cutoff(&self) -> F {
+        splat(self.light.cos_cutoff())
+    }
+    #[inline(always)]
+    fn spot_exponent(&self) -> f32 {
+        self.light.spot_exponent()
+    }
+    /// The scalar spot factor (with `powf`), splatted.
+    #[inline(always)]
+    fn directional_spot<A: Arithmetic<F>>(&self, _: &A) -> F {
+        splat(self.spot)
+    }
 }
 
 impl Specialised {
@@ -234,10 +278,10 @@ impl Specialised {
     /// assert!((c[0][3] - one.x).abs() < 1e-3 && c[3][LANES - 1] == one.w);
     /// ```
     #[must_use]
-    pub fn eval_lanes(&self, position: &[FL; 3], normal: &[FL; 3], face: Face) -> [FL; 4] {
+    pub fn eval_lanes(&self, position: &[Lane; 3], normal: &[Lane; 3], face: Face) -> [Lane; 4] {
         let plan = self.plan(face);
-        let p = load(position);
-        let n = load(normal);
+        let p = load3(position);
+        let n = load3(normal);
         let finite = (p[0].is_finite()
             & p[1].is_finite()
             & p[2].is_finite()
@@ -247,7 +291,7 @@ impl Specialised {
         .all();
         let lanes = if finite {
             let n = if plan.flip { [-n[0], -n[1], -n[2]] } else { n };
-            self.plan_lanes(plan, &p, &n)
+            self.plan_lanes(plan, p, n)
         } else {
             None
         };
@@ -267,130 +311,27 @@ impl Specialised {
 
     /// The lane kernel proper; `None` when a lane is degenerate (the caller then goes scalar).
     #[inline(always)]
-    fn plan_lanes(&self, plan: &FacePlan, p: &V3, n: &V3) -> Option<[FL; 4]> {
-        // `l` in [MIN_POSITIVE, inf) on every lane.
-        let normal_len2 = |l: F| (l.simd_ge(F::MIN_POSITIVE) & l.simd_lt(F::INFINITY)).all();
-        let ve: V3 = if self.local_viewer {
-            let len2 = dot(p, p);
-            if !(len2.simd_gt(F::MIN_POSITIVE) & len2.simd_lt(F::INFINITY)).all() {
-                return None;
-            }
-            let v = normalize_v(p);
-            [-v[0], -v[1], -v[2]]
-        } else {
-            [ZERO, ZERO, ONE]
-        };
-        let mut primary: V3 = splat3(plan.base);
-        let mut secondary: V3 = [ZERO; 3];
-        let s = plan.shininess;
-        for l in &plan.lights {
-            let light = &l.light;
-            let (pos, spot, att, spec, const_h) = match l.kind {
-                Kind::Directional(spot, spec, h) => (false, spot, false, spec, h),
-                Kind::Positional(spot, att, spec) => (true, spot, att, spec, false),
-            };
-            let (vp, scale): (V3, F) = if pos {
-                let lp = splat3(light.position().truncate());
-                let d: V3 = [lp[0] - p[0], lp[1] - p[1], lp[2] - p[2]];
-                let len2 = dot(&d, &d);
-                if !normal_len2(len2) {
-                    return None;
+    fn plan_lanes(&self, plan: &FacePlan, p: V3s, n: V3s) -> Option<[Lane; 4]> {
+        let model = self.model;
+        let ops = LaneArithmetic;
+        let (primary, secondary) = equation::point(
+            model,
+            &ops,
+            splat3(plan.base),
+            p,
+            n,
+            plan.shininess,
+            |at, sums| {
+                for l in &plan.lights {
+                    equation::light_term(l.kind, model, l, &ops, at, sums)?;
                 }
-                let len = len2.sqrt();
-                let inv = ONE / len;
-                let vp: V3 = [d[0] * inv, d[1] * inv, d[2] * inv];
-                let a = if att {
-                    attenuation_v(light, len)
-                } else {
-                    splat(l.att)
-                };
-                let scale = if spot { a * spot_v(light, &vp) } else { a };
-                (vp, scale)
-            } else {
-                let vp = splat3(l.vp);
-                (vp, splat(if spot { light.spot_factor(l.vp) } else { 1.0 }))
-            };
-            // Lanes the light reaches (`scale != 0`, not NaN); the scale clamped to finite.
-            let live = scale.simd_ne(ZERO) & scale.simd_eq(scale);
-            if !live.any() {
-                continue;
-            }
-            let scale = scale.simd_lt(-MAX).select(-MAX, scale);
-            let scale = scale.simd_gt(MAX).select(MAX, scale);
-            let ndv = dot(n, &vp);
-            let lit = ndv.simd_gt(ZERO);
-            let diffuse = ndv.simd_lt(MAX).select(ndv, MAX);
-            let mut sum: V3 = [0, 1, 2]
-                .map(|i| splat(l.ambient[i]) + lit.select(splat(l.diffuse[i]) * diffuse, ZERO));
-            if spec {
-                let base = if self.reflection {
-                    let twice = splat(2.0) * ndv;
-                    let r: V3 = [0, 1, 2].map(|i| n[i] * twice - vp[i]);
-                    dot(&r, &ve)
-                } else if const_h {
-                    dot(n, &splat3(l.h))
-                } else {
-                    let hv: V3 = [vp[0] + ve[0], vp[1] + ve[1], vp[2] + ve[2]];
-                    dot(n, &normalize_v(&hv))
-                };
-                let base = base.simd_gt(ZERO).select(base, ZERO);
-                let f = if s == 0.0 { ONE } else { pow_v(base, s) };
-                for i in 0..3 {
-                    let v = lit.select(splat(l.specular[i]) * f, ZERO);
-                    if self.separate {
-                        secondary[i] += live.select(v * scale, ZERO);
-                    } else {
-                        sum[i] += v;
-                    }
-                }
-            }
-            let scaled = pos || spot;
-            for i in 0..3 {
-                let v = if scaled { sum[i] * scale } else { sum[i] };
-                primary[i] += live.select(v, ZERO);
-            }
-        }
-        let alpha = clamp01(splat(plan.alpha));
-        let color = |i: usize| clamp01(clamp01(primary[i]) + clamp01(secondary[i])).to_array();
+                Some(())
+            },
+        )?;
+        let alpha = equation::lit_alpha(splat(plan.alpha));
+        let color = |i: usize| (primary[i] + secondary[i]).clamp01().to_array();
         Some([color(0), color(1), color(2), alpha.to_array()])
     }
-}
-
-/// [`EyeLight::attenuation`] per lane of `distance`: `1 / (kc + kl d + kq d^2)` with the
-/// rules of its `saturating_recip` (`+-0 -> MAX`, NaN -> 0, clamped to `[-MAX, MAX]`).
-#[inline(always)]
-fn attenuation_v(light: &EyeLight, distance: F) -> F {
-    if !(light.is_positional() && light.is_attenuated()) {
-        // 1 or the constant `1/kc`, whatever the distance.
-        return splat(light.attenuation(0.0));
-    }
-    let [kc, kl, kq] = light.attenuation_factors().map(splat);
-    let d = distance;
-    let x = kc + kl * d + kq * d * d;
-    let r = ONE / x;
-    let r = r.simd_lt(-MAX).select(-MAX, r);
-    let r = r.simd_gt(MAX).select(MAX, r);
-    let r = x.is_nan().select(ZERO, r);
-    x.simd_eq(ZERO).select(MAX, r)
-}
-
-/// The spot factor per lane: `max(-VP.s, 0)^e` inside the cone (`-VP.s >= cos cutoff`), else 0;
-/// 0 for a zero axis, 1 for exponent 0 (the rules of `EyeLight::spot_factor`).
-#[inline(always)]
-fn spot_v(light: &EyeLight, vp: &V3) -> F {
-    let axis = light.spot_axis();
-    if axis == Vec3::ZERO {
-        return ZERO;
-    }
-    let t = -dot(vp, &splat3(axis));
-    let cos = splat(light.cos_cutoff());
-    let e = light.spot_exponent();
-    let f = if e == 0.0 {
-        ONE
-    } else {
-        pow_v(t.simd_gt(ZERO).select(t, ZERO), e)
-    };
-    t.simd_ge(cos).select(f, ZERO)
 }
 
 #[cfg(test)]
@@ -400,30 +341,45 @@ mod tests {
     use illume_light::Light;
     use illume_math::{Mat4, Vec4};
 
-    /// xorshift32 in [0, 1).
-    struct Rng(u32);
-    impl Rng {
-        fn next(&mut self) -> f32 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 17;
-            self.0 ^= self.0 << 5;
-            (self.0 >> 8) as f32 / (1u32 << 24) as f32
-        }
-        fn range(&mut self, a: f32, b: f32) -> f32 {
-            a + (b - a) * self.next()
-        }
-        fn color(&mut self) -> Vec4 {
-            Vec4::new(self.next(), self.next(), self.next(), self.range(0.2, 1.0))
+    use crate::equation::{Exact, LightKind};
+    use illume_light::EyeLight;
+    use illume_testkit::Rng;
+
+    /// A colour with channels in [0, 1) and alpha in [0.2, 1).
+    fn color(rng: &mut Rng) -> Vec4 {
+        Vec4::new(
+            rng.unit_f32(),
+            rng.unit_f32(),
+            rng.unit_f32(),
+            rng.range_f32(0.2, 1.0),
+        )
+    }
+
+    /// `light` planned with a white specular product.
+    fn plan_of(light: EyeLight) -> LightPlan {
+        let vp = light.direction_to_light_or_zero(Vec3::ZERO);
+        let kind = LightKind::planned(&light, true, false);
+        LightPlan {
+            light,
+            kind,
+            index: kind.index().unwrap_or(usize::MAX),
+            ambient: Vec3::ZERO,
+            diffuse: Vec3::ONE,
+            specular: Vec3::ONE,
+            vp,
+            h: Vec3::Z,
+            att: light.attenuation(0.0),
+            spot: light.spot_factor(vp),
         }
     }
 
     #[test]
     fn pow_lanes_is_within_1_5e_5_of_powf() {
-        let mut rng = Rng(0x1234_5678);
+        let mut rng = Rng::new(0x1234_5678);
         let mut worst = 0.0f64;
         for _ in 0..20_000 {
-            let s = rng.range(0.05, 128.0);
-            let x: FL = core::array::from_fn(|_| rng.next().powf(rng.range(0.0, 4.0)));
+            let s = rng.range_f32(0.05, 128.0);
+            let x: Lane = core::array::from_fn(|_| rng.unit_f32().powf(rng.range_f32(0.0, 4.0)));
             let got = pow_lanes(&x, s);
             for k in 0..LANES {
                 let want = f64::from(x[k]).powf(f64::from(s));
@@ -436,7 +392,7 @@ mod tests {
         assert!(worst < 1.5e-5, "worst relative error {worst}");
         // Whole exponents (by squaring): within (n - 1) 2^-24, every n GL allows.
         for n in 1..=MAX_POWI {
-            let x: FL = core::array::from_fn(|_| rng.next().powf(rng.range(0.0, 1.0)));
+            let x: Lane = core::array::from_fn(|_| rng.unit_f32().powf(rng.range_f32(0.0, 1.0)));
             let got = pow_lanes(&x, n as f32);
             for k in 0..LANES {
                 let want = f64::from(x[k]).powi(n as i32);
@@ -475,8 +431,8 @@ mod tests {
     }
 
     #[test]
-    fn attenuation_lanes_are_the_scalar_attenuation_bit_for_bit() {
-        let mut rng = Rng(0x2545_f491);
+    fn attenuation_lanes_and_scalar_are_the_lights_attenuation_bit_for_bit() {
+        let mut rng = Rng::new(0x2545_f491);
         let mut d: Vec<f32> = vec![
             0.0,
             -0.0,
@@ -491,7 +447,7 @@ mod tests {
             f32::NAN,
             -1.0,
         ];
-        d.extend((0..4000).map(|_| rng.range(0.0, 20.0)));
+        d.extend((0..4000).map(|_| rng.range_f32(0.0, 20.0)));
         d.truncate(d.len() / LANES * LANES);
         let factors = [
             [1.0, 0.0, 0.0],
@@ -510,16 +466,23 @@ mod tests {
         for att in factors {
             for positional in [true, false] {
                 let light = eye_light((0.0, 180.0, Vec3::NEG_Z), att, positional);
+                let plan = plan_of(light);
                 for chunk in d.chunks_exact(LANES) {
-                    let x: FL = chunk.try_into().unwrap();
-                    let got = attenuation_v(&light, F::from_array(x)).to_array();
+                    let x: Lane = chunk.try_into().unwrap();
+                    let got = if plan.kind.attenuated {
+                        equation::attenuation(&plan, F::from_array(x)).to_array()
+                    } else if positional {
+                        [<LightPlan as Source<F>>::constant_attenuation(&plan).to_array()[0]; LANES]
+                    } else {
+                        [1.0; LANES]
+                    };
                     for k in 0..LANES {
-                        assert_eq!(
-                            got[k].to_bits(),
-                            light.attenuation(x[k]).to_bits(),
-                            "{att:?} positional {positional} distance {}",
-                            x[k]
-                        );
+                        let want = light.attenuation(x[k]).to_bits();
+                        assert_eq!(got[k].to_bits(), want, "{att:?} {positional} d {}", x[k]);
+                        if plan.kind.attenuated {
+                            let scalar = equation::attenuation(&plan, x[k]);
+                            assert_eq!(scalar.to_bits(), want, "{att:?} scalar d {}", x[k]);
+                        }
                     }
                 }
             }
@@ -527,8 +490,8 @@ mod tests {
     }
 
     #[test]
-    fn spot_lanes_follow_the_scalar_spot_factor() {
-        let mut rng = Rng(0x6a09_e667);
+    fn spot_lanes_follow_the_lights_spot_factor_and_scalar_is_it() {
+        let mut rng = Rng::new(0x6a09_e667);
         let axes = [Vec3::NEG_Z, Vec3::new(0.3, -1.0, -2.0), Vec3::ZERO];
         for axis in axes {
             for cutoff in [0.0, 15.0, 45.0, 89.0, 90.0] {
@@ -539,16 +502,19 @@ mod tests {
                             0 => -light.spot_axis(),
                             1 => Vec3::new(f32::NAN, 0.0, 0.0),
                             _ => Vec3::new(
-                                rng.range(-1.0, 1.0),
-                                rng.range(-1.0, 1.0),
-                                rng.range(-1.0, 1.0),
+                                rng.range_f32(-1.0, 1.0),
+                                rng.range_f32(-1.0, 1.0),
+                                rng.range_f32(-1.0, 1.0),
                             )
                             .normalize_or_zero(),
                         });
-                        let vp: V3 = [0, 1, 2].map(|i| F::from_array(v.map(|v| v[i])));
-                        let got = spot_v(&light, &vp).to_array();
+                        let vp: V3s = [0, 1, 2].map(|i| F::from_array(v.map(|v| v[i])));
+                        let plan = plan_of(light);
+                        let got = equation::spot_factor(&plan, &LaneArithmetic, &vp).to_array();
                         for k in 0..LANES {
                             let want = light.spot_factor(v[k]);
+                            let scalar = equation::spot_factor(&plan, &Exact, &v[k].to_array());
+                            assert_eq!(scalar.to_bits(), want.to_bits(), "scalar {axis} {cutoff} {e}");
                             // Bit for bit without `pow` (exponent 0, outside the cone, no
                             // axis); else within `pow_lanes`' bound.
                             if e == 0.0 || want == 0.0 || axis == Vec3::ZERO {
@@ -566,28 +532,28 @@ mod tests {
 
     #[test]
     fn lanes_agree_with_the_scalar_equation_within_a_quarter_level() {
-        let mut rng = Rng(0x9e37_79b9);
+        let mut rng = Rng::new(0x9e37_79b9);
         let mut worst = 0.0f32;
         for case in 0..3000 {
             let model = LightModel {
-                ambient: rng.color(),
+                ambient: color(&mut rng),
                 local_viewer: case % 2 == 1,
                 two_side: case % 3 == 0,
                 separate_specular: case % 5 == 0,
             };
             let mat = |rng: &mut Rng| Material {
-                ambient: rng.color(),
-                diffuse: rng.color(),
-                specular: if rng.next() < 0.2 {
+                ambient: color(rng),
+                diffuse: color(rng),
+                specular: if rng.unit_f32() < 0.2 {
                     Vec4::new(0.0, 0.0, 0.0, 1.0)
                 } else {
-                    rng.color()
+                    color(rng)
                 },
-                emission: rng.color() * 0.3,
-                shininess: if rng.next() < 0.1 {
+                emission: color(rng) * 0.3,
+                shininess: if rng.unit_f32() < 0.1 {
                     0.0
                 } else {
-                    rng.range(0.0, 128.0)
+                    rng.range_f32(0.0, 128.0)
                 },
             };
             let (front, back) = (mat(&mut rng), mat(&mut rng));
@@ -596,25 +562,25 @@ mod tests {
                 lighting.specular_model = SpecularModel::Reflection;
             }
             for id in 0..1 + case % 3 {
-                let positional = rng.next() < 0.6;
+                let positional = rng.unit_f32() < 0.6;
                 let (x, y, z) = (
-                    rng.range(-4.0, 4.0),
-                    rng.range(-4.0, 4.0),
-                    rng.range(-4.0, 4.0),
+                    rng.range_f32(-4.0, 4.0),
+                    rng.range_f32(-4.0, 4.0),
+                    rng.range_f32(-4.0, 4.0),
                 );
-                let spot = rng.next() < 0.5;
-                let att = rng.next() < 0.3;
+                let spot = rng.unit_f32() < 0.5;
+                let att = rng.unit_f32() < 0.3;
                 let light = Light {
-                    ambient: rng.color() * 0.3,
-                    diffuse: rng.color(),
-                    specular: rng.color(),
+                    ambient: color(&mut rng) * 0.3,
+                    diffuse: color(&mut rng),
+                    specular: color(&mut rng),
                     position: Vec4::new(x, y, z + 0.01, if positional { 1.0 } else { 0.0 }),
                     spot_direction: Vec3::new(-x, -y, -z - 1.0),
-                    spot_exponent: rng.range(0.0, 40.0),
-                    spot_cutoff: if spot { rng.range(10.0, 90.0) } else { 180.0 },
-                    constant_attenuation: if att { rng.range(0.5, 2.0) } else { 1.0 },
-                    linear_attenuation: if att { rng.range(0.0, 0.5) } else { 0.0 },
-                    quadratic_attenuation: if att { rng.range(0.0, 0.2) } else { 0.0 },
+                    spot_exponent: rng.range_f32(0.0, 40.0),
+                    spot_cutoff: if spot { rng.range_f32(10.0, 90.0) } else { 180.0 },
+                    constant_attenuation: if att { rng.range_f32(0.5, 2.0) } else { 1.0 },
+                    linear_attenuation: if att { rng.range_f32(0.0, 0.5) } else { 0.0 },
+                    quadratic_attenuation: if att { rng.range_f32(0.0, 0.2) } else { 0.0 },
                 };
                 lighting.add_light(&light, Mat4::IDENTITY);
                 let _ = id;
@@ -624,14 +590,14 @@ mod tests {
             let mut n = [[0.0; LANES]; 3];
             for k in 0..LANES {
                 let pk = Vec3::new(
-                    rng.range(-2.0, 2.0),
-                    rng.range(-2.0, 2.0),
-                    rng.range(-6.0, -1.0),
+                    rng.range_f32(-2.0, 2.0),
+                    rng.range_f32(-2.0, 2.0),
+                    rng.range_f32(-6.0, -1.0),
                 );
                 let nk = Vec3::new(
-                    rng.range(-1.0, 1.0),
-                    rng.range(-1.0, 1.0),
-                    rng.range(-1.0, 1.0),
+                    rng.range_f32(-1.0, 1.0),
+                    rng.range_f32(-1.0, 1.0),
+                    rng.range_f32(-1.0, 1.0),
                 )
                 .normalize_or_zero();
                 for i in 0..3 {
@@ -709,22 +675,22 @@ mod tests {
             Mat4::IDENTITY,
         );
         let fast = Specialised::new(&lighting);
-        let mut rng = Rng(0x3c6e_f372);
+        let mut rng = Rng::new(0x3c6e_f372);
         let mut p = [[0.0; LANES]; 3];
         let mut n = [[0.0; LANES]; 3];
         for k in 0..LANES {
-            let nk = Vec3::new(rng.range(-0.3, 0.3), rng.range(-0.3, 0.3), 1.0).normalize();
+            let nk = Vec3::new(rng.range_f32(-0.3, 0.3), rng.range_f32(-0.3, 0.3), 1.0).normalize();
             for i in 0..3 {
-                p[i][k] = [rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), -3.0][i];
+                p[i][k] = [rng.range_f32(-1.0, 1.0), rng.range_f32(-1.0, 1.0), -3.0][i];
                 n[i][k] = nk[i];
             }
         }
-        let scalar = |p: &[FL; 3], n: &[FL; 3], k: usize| {
+        let scalar = |p: &[Lane; 3], n: &[Lane; 3], k: usize| {
             let pk = Vec3::new(p[0][k], p[1][k], p[2][k]);
             let nk = Vec3::new(n[0][k], n[1][k], n[2][k]);
             fast.eval(pk, nk, Face::Front).color().to_array()
         };
-        let lane = |c: &[FL; 4], k: usize| [c[0][k], c[1][k], c[2][k], c[3][k]];
+        let lane = |c: &[Lane; 4], k: usize| [c[0][k], c[1][k], c[2][k], c[3][k]];
         // The lane kernel's `pow` shows: some lane of the clean group is not the scalar result.
         let clean = fast.eval_lanes(&p, &n, Face::Front);
         assert!((0..LANES).any(|k| lane(&clean, k) != scalar(&p, &n, k)));

@@ -1,7 +1,8 @@
 //! Approximate evaluations of the lighting equation: what cheaper `pow` and `1/sqrt` cost.
 //!
-//! [`eval_approx`] follows exactly the equation of [`Lighting::eval`] (same order of
-//! operations, same degenerate rules) except where an [`Approximations`] says otherwise:
+//! [`Approximations`] is an [`Arithmetic`] of `illume_material::equation`: with it,
+//! [`Lighting::eval_with`] runs the one equation of [`Lighting::eval`] (same order of
+//! operations, same degenerate rules) except where the [`Approximations`] say otherwise:
 //!
 //! 1. **`pow`** ([`PowApprox`]): the specular factor `(n (.) h)^s` and the spot factor
 //!    `t^e`, either `powf`, a linearly interpolated lookup table per exponent (as old GL
@@ -12,31 +13,13 @@
 //!    estimate refined by one Newton step ([`rsqrt_newton`]).
 //!
 //! With [`Approximations::exact`] the result equals [`Lighting::eval`] bit for bit (tested).
-//! Each approximation documents its error bound, and the tests check it.
-//!
-//! ```
-//! use illume_light::Light;
-//! use illume_material::approx::{Approximations, PowApprox, RsqrtApprox, eval_approx};
-//! use illume_material::{Face, LightModel, Lighting, Material};
-//! use illume_math::{Mat4, Vec3};
-//!
-//! let m = Material { shininess: 32.0, specular: illume_math::Vec4::ONE, ..Material::default() };
-//! let mut lighting = Lighting::new(LightModel::default(), m, m);
-//! lighting.add_light(&Light::gl_default(0), Mat4::IDENTITY);
-//! let (p, n) = (Vec3::new(0.0, 0.0, -3.0), Vec3::new(0.0, 0.6, 0.8));
-//!
-//! let exact = eval_approx(&lighting, p, n, Face::Front, &Approximations::exact());
-//! assert_eq!(exact, lighting.eval(p, n, Face::Front));
-//!
-//! let table = Approximations::for_lighting(&lighting, PowApprox::Table { size: 256 }, RsqrtApprox::NewtonOnce);
-//! let cheap = eval_approx(&lighting, p, n, Face::Front, &table);
-//! assert!((cheap.color() - exact.color()).abs().max_element() < 0.01);
-//! ```
+//! Each approximation documents its error bound, and the tests check it. (This module
+//! was `illume_material::approx`; it is the report's tool, not part of the library.)
 
-use illume_light::{EyeLight, LightSample};
-use illume_math::Vec3;
-
-use crate::{Face, Lighting, LitColor, SpecularModel};
+use illume::light::EyeLight;
+use illume::material::equation::{Arithmetic, V3};
+use illume::material::{Face, Lighting, LitColor};
+use illume::math::Vec3;
 
 /// How `x^s` is evaluated (the specular and spot exponents).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -96,7 +79,7 @@ pub enum RsqrtApprox {
 /// panicking) result: callers guard, as [`Approximations::normalize_or_zero`] does.
 ///
 /// ```
-/// let y = illume_material::approx::rsqrt_newton(4.0);
+/// let y = crate::report::approx::rsqrt_newton(4.0);
 /// assert!((y - 0.5).abs() < 0.5 * 1.76e-3);
 /// ```
 #[inline]
@@ -116,7 +99,7 @@ pub fn rsqrt_newton(x: f32) -> f32 {
 /// Precondition: `x` is a positive, normal, finite float.
 ///
 /// ```
-/// let y = illume_material::approx::rsqrt_newton3(4.0);
+/// let y = crate::report::approx::rsqrt_newton3(4.0);
 /// assert!((y - 0.5).abs() < 1e-6);
 /// ```
 #[inline]
@@ -132,7 +115,7 @@ pub fn rsqrt_newton3(x: f32) -> f32 {
 /// Schlick's rational `x^s ~ x / (s - s x + x)` (`x` in [0, 1]; see [`PowApprox::Schlick`]).
 ///
 /// ```
-/// use illume_material::approx::pow_schlick;
+/// use crate::report::approx::pow_schlick;
 /// assert_eq!(pow_schlick(1.0, 64.0), 1.0);
 /// assert_eq!(pow_schlick(0.0, 64.0), 0.0);
 /// assert!(pow_schlick(0.9, 8.0) >= 0.9f32.powf(8.0));
@@ -156,11 +139,6 @@ impl PowTable {
         let step = 1.0 / (n - 1) as f32;
         let values = (0..n).map(|k| (k as f32 * step).powf(exponent)).collect();
         PowTable { exponent, values }
-    }
-
-    /// The exponent `s` the table was built for.
-    pub fn exponent(&self) -> f32 {
-        self.exponent
     }
 
     /// `x^s` by linear interpolation: `f = x (size - 1)`, `k = min(floor f, size - 2)`,
@@ -379,113 +357,69 @@ impl Approximations {
         }
     }
 
-    /// `v` normalised, or zero when it has no direction: [`illume_math::normalize_or_zero`]
+    /// `v` normalised, or zero when it has no direction: [`illume::math::normalize_or_zero`]
     /// when exact; `v * rsqrt(v.v)` when `v.v` is a positive normal finite float, else the
     /// exact rule.
     #[inline]
     pub fn normalize_or_zero(&self, v: Vec3) -> Vec3 {
         match self.rsqrt {
-            RsqrtApprox::Exact => illume_math::normalize_or_zero(v),
+            RsqrtApprox::Exact => illume::math::normalize_or_zero(v),
             RsqrtApprox::NewtonOnce | RsqrtApprox::NewtonThrice => {
                 let len2 = v.dot(v);
                 if len2 >= f32::MIN_POSITIVE && len2.is_finite() {
                     v * self.rsqrt(len2)
                 } else {
-                    illume_math::normalize_or_zero(v)
+                    illume::math::normalize_or_zero(v)
                 }
             }
         }
     }
+}
 
-    /// The light's [`LightSample`] at `point` with these approximations.
-    ///
-    /// All exact: [`EyeLight::sample`]. Otherwise `VP = normalize_or_zero(P - V)`,
-    /// `d = d2 rsqrt(d2)` (positional lights, when `d2` is positive normal finite),
-    /// `att = light.attenuation(d)`, and the spot factor of [`EyeLight::spot_factor`]
-    /// with [`Self::pow`] for `t^e`.
+impl Arithmetic<f32> for Approximations {
+    /// [`Approximations::pow`].
     #[inline]
-    pub fn sample(&self, light: &EyeLight, point: Vec3) -> LightSample {
-        if self.pow == PowApprox::Exact && self.rsqrt == RsqrtApprox::Exact {
-            return light.sample(point);
-        }
-        let (to_light, distance) = match self.rsqrt {
-            RsqrtApprox::Exact => (
-                light.direction_to_light_or_zero(point),
-                light.distance(point),
-            ),
-            RsqrtApprox::NewtonOnce | RsqrtApprox::NewtonThrice if light.is_positional() => {
-                let d = light.position().truncate() - point;
-                let len2 = d.dot(d);
-                if len2 >= f32::MIN_POSITIVE && len2.is_finite() {
-                    let r = self.rsqrt(len2);
-                    (d * r, len2 * r)
-                } else {
-                    (
-                        light.direction_to_light_or_zero(point),
-                        light.distance(point),
-                    )
-                }
-            }
-            RsqrtApprox::NewtonOnce | RsqrtApprox::NewtonThrice => (
-                light.direction_to_light_or_zero(point),
-                light.distance(point),
-            ),
-        };
-        let spot = if self.pow == PowApprox::Exact {
-            light.spot_factor(to_light)
-        } else {
-            self.spot_factor(light, to_light)
-        };
-        LightSample {
-            to_light,
-            distance,
-            attenuation: light.attenuation(distance),
-            spot,
-        }
+    fn pow(&self, x: f32, s: f32) -> f32 {
+        Approximations::pow(self, x, s)
     }
 
-    /// [`EyeLight::spot_factor`] with [`Self::pow`] for `max(t, 0)^e`.
-    fn spot_factor(&self, light: &EyeLight, to_light: Vec3) -> f32 {
-        if !light.is_spot() {
-            return 1.0;
-        }
-        if light.spot_axis() == Vec3::ZERO {
-            return 0.0;
-        }
-        let t = -to_light.dot(light.spot_axis());
-        if t >= light.cos_cutoff() {
-            if light.spot_exponent() == 0.0 {
-                1.0
-            } else {
-                let base = if t > 0.0 { t } else { 0.0 };
-                self.pow(base, light.spot_exponent())
-            }
+    /// [`Approximations::normalize_or_zero`].
+    #[inline]
+    fn normalize_or_zero(&self, v: V3<f32>) -> V3<f32> {
+        Approximations::normalize_or_zero(self, Vec3::from_array(v)).to_array()
+    }
+
+    /// `-normalize_or_zero(V)`.
+    #[inline]
+    fn to_viewer(&self, point: V3<f32>) -> Option<V3<f32>> {
+        Some((-Approximations::normalize_or_zero(self, Vec3::from_array(point))).to_array())
+    }
+
+    /// With a Newton `rsqrt` and `d.d` a positive normal finite float: `VP = d r` and
+    /// `|d| = d.d r` with `r = rsqrt(d.d)`; otherwise exactly the reference's
+    /// (`d / sqrt(d.d)` and `sqrt(d.d)`, or the degenerate rules).
+    #[inline]
+    fn to_light(&self, d: V3<f32>, len2: f32) -> Option<(V3<f32>, f32)> {
+        let newton = matches!(
+            self.rsqrt,
+            RsqrtApprox::NewtonOnce | RsqrtApprox::NewtonThrice
+        );
+        if newton && len2 >= f32::MIN_POSITIVE && len2.is_finite() {
+            let r = self.rsqrt(len2);
+            Some(((Vec3::from_array(d) * r).to_array(), len2 * r))
         } else {
-            0.0
+            illume::material::equation::Exact.to_light(d, len2)
         }
     }
 }
 
-/// Per-component clamp to [0, 1] with NaN -> 0, as the crate's clamp.
-#[inline]
-fn clamp3(v: Vec3) -> Vec3 {
-    let c = |x: f32| {
-        if x > 0.0 {
-            if x < 1.0 { x } else { 1.0 }
-        } else {
-            0.0
-        }
-    };
-    Vec3::from_array(v.to_array().map(c))
-}
-
-/// Lights one point like [`Lighting::eval`], with the approximations of `approx`.
+/// Lights one point like [`Lighting::eval`], with the approximations of `approx`:
+/// [`Lighting::eval_with`]`(position, normal, face, approx)`.
 ///
-/// The same equation and degenerate rules (crate docs), in the same order; only `x^s`
-/// ([`Approximations::pow`]), the normalisations ([`Approximations::normalize_or_zero`])
-/// and the light sample ([`Approximations::sample`]) change. With
-/// [`Approximations::exact`] the result is `lighting.eval(position, normal, face)`
-/// exactly.
+/// Only `x^s` ([`Approximations::pow`]), the normalisations
+/// ([`Approximations::normalize_or_zero`]) and `VP` and the distance to a positional light
+/// change. With [`Approximations::exact`] the result is `lighting.eval(position, normal,
+/// face)` exactly.
 pub fn eval_approx(
     lighting: &Lighting,
     position: Vec3,
@@ -493,61 +427,8 @@ pub fn eval_approx(
     face: Face,
     approx: &Approximations,
 ) -> LitColor {
-    let (m, flip) = lighting.material(face);
-    let n = if flip { -normal } else { normal };
-    let a_cs = lighting.model.ambient.truncate();
-    let d_cm4 = m.diffuse;
-    let (a_cm, d_cm, s_cm) = (
-        m.ambient.truncate(),
-        d_cm4.truncate(),
-        m.specular.truncate(),
-    );
-    let s = m.shininess;
-    let ve = if lighting.model.local_viewer {
-        -approx.normalize_or_zero(position)
-    } else {
-        Vec3::Z
-    };
-    let separate = lighting.model.separate_specular;
-    let mut primary = m.emission.truncate() + a_cm * a_cs;
-    let mut secondary = Vec3::ZERO;
-    for light in lighting.lights() {
-        let sample = approx.sample(light, position);
-        let scale = sample.scale();
-        if scale == 0.0 || scale.is_nan() {
-            continue;
-        }
-        let scale = scale.clamp(-f32::MAX, f32::MAX);
-        let vp = sample.to_light;
-        let mut sum = a_cm * light.ambient().truncate();
-        let n_dot_vp = n.dot(vp);
-        if n_dot_vp > 0.0 {
-            sum += d_cm * light.diffuse().truncate() * n_dot_vp.min(f32::MAX);
-            let base = match lighting.specular_model {
-                SpecularModel::HalfVector => {
-                    illume_math::clamped_dot(n, approx.normalize_or_zero(vp + ve))
-                }
-                SpecularModel::Reflection => {
-                    illume_math::clamped_dot(illume_math::reflect(vp, n), ve)
-                }
-            };
-            let f = if s == 0.0 {
-                1.0
-            } else {
-                approx.pow(base, s).min(f32::MAX)
-            };
-            let spec = s_cm * light.specular().truncate() * f;
-            if separate {
-                secondary += spec * scale;
-            } else {
-                sum += spec;
-            }
-        }
-        primary += sum * scale;
-    }
-    let alpha = if d_cm4.w > 0.0 { d_cm4.w.min(1.0) } else { 0.0 };
-    LitColor {
-        primary: clamp3(primary).extend(alpha),
-        secondary: clamp3(secondary).extend(0.0),
-    }
+    lighting.eval_with(position, normal, face, approx)
 }
+
+#[cfg(test)]
+mod tests;

@@ -1,13 +1,13 @@
-//! The approximate evaluations of `illume_material::approx`: exact choices equal
-//! `Lighting::eval` bit for bit, and each approximation stays within its documented bound.
+//! The approximate evaluations: exact choices equal `Lighting::eval` bit for bit, and
+//! each approximation stays within its documented bound.
 
-use illume_light::Light;
-use illume_material::approx::{
+use super::{
     Approximations, Exp2Log2, PowApprox, PowTable, RsqrtApprox, eval_approx, pow_schlick,
-    rsqrt_newton,
+    rsqrt_newton, rsqrt_newton3,
 };
-use illume_material::{Face, LightModel, Lighting, Material, SpecularModel};
-use illume_math::{Mat4, Vec3, Vec4};
+use illume::light::Light;
+use illume::material::{Face, LightModel, Lighting, Material, SpecularModel};
+use illume::math::{Mat4, Vec3, Vec4};
 use proptest::prelude::*;
 
 fn vec3(r: f32) -> impl Strategy<Value = Vec3> {
@@ -360,7 +360,7 @@ fn rsqrt_newton3_is_within_4e_7_of_the_reciprocal_square_root_in_every_binade() 
                 continue;
             }
             let want = 1.0 / f64::from(x).sqrt();
-            let got = f64::from(illume_material::approx::rsqrt_newton3(x));
+            let got = f64::from(rsqrt_newton3(x));
             worst = worst.max(((got - want) / want).abs());
         }
     }

@@ -1,0 +1,173 @@
+//! The body against the table: for every light kind and model, the terms the body
+//! evaluates are exactly those [`Term::applies`] lists.
+
+use std::cell::RefCell;
+use std::collections::BTreeSet;
+
+use illume_light::{EyeLight, Light};
+use illume_math::{Mat4, Vec3, Vec4};
+
+use super::*;
+
+/// [`Exact`], recording every term announced.
+#[derive(Default)]
+struct Recorder(RefCell<BTreeSet<Term>>);
+
+impl Recorder {
+    fn take(&self) -> BTreeSet<Term> {
+        std::mem::take(&mut *self.0.borrow_mut())
+    }
+}
+
+impl Arithmetic<f32> for Recorder {
+    fn pow(&self, x: f32, s: f32) -> f32 {
+        Exact.pow(x, s)
+    }
+    fn normalize_or_zero(&self, v: V3<f32>) -> V3<f32> {
+        Arithmetic::<f32>::normalize_or_zero(&Exact, v)
+    }
+    fn to_viewer(&self, point: V3<f32>) -> Option<V3<f32>> {
+        Arithmetic::<f32>::to_viewer(&Exact, point)
+    }
+    fn to_light(&self, d: V3<f32>, len2: f32) -> Option<(V3<f32>, f32)> {
+        Arithmetic::<f32>::to_light(&Exact, d, len2)
+    }
+    fn term(&self, term: Term) {
+        self.0.borrow_mut().insert(term);
+    }
+}
+
+/// An eye-space light read directly (white colours, the material folded in as 1).
+struct Plain(EyeLight);
+
+impl Source<f32> for Plain {
+    fn ambient(&self) -> V3<f32> {
+        self.0.ambient().truncate().to_array()
+    }
+    fn diffuse(&self) -> V3<f32> {
+        self.0.diffuse().truncate().to_array()
+    }
+    fn specular(&self) -> V3<f32> {
+        self.0.specular().truncate().to_array()
+    }
+    fn position(&self) -> V3<f32> {
+        self.0.position().truncate().to_array()
+    }
+    fn direction(&self) -> V3<f32> {
+        self.0.direction_to_light_or_zero(Vec3::ZERO).to_array()
+    }
+    fn half_vector(&self) -> V3<f32> {
+        illume_math::half_vector_or_zero(self.0.direction_to_light_or_zero(Vec3::ZERO), Vec3::Z)
+            .to_array()
+    }
+    fn constant_attenuation(&self) -> f32 {
+        self.0.attenuation(0.0)
+    }
+    fn attenuation_factors(&self) -> [f32; 3] {
+        self.0.attenuation_factors()
+    }
+    fn spot_axis(&self) -> Option<V3<f32>> {
+        let a = self.0.spot_axis();
+        (a != Vec3::ZERO).then(|| a.to_array())
+    }
+    fn cos_cutoff(&self) -> f32 {
+        self.0.cos_cutoff()
+    }
+    fn spot_exponent(&self) -> f32 {
+        self.0.spot_exponent()
+    }
+}
+
+/// A light of `kind` that reaches the point (0, 0, -2) with the normal +z, lit.
+fn light_of(kind: LightKind) -> EyeLight {
+    let position = if kind.positional {
+        Vec4::new(0.0, 0.5, 1.0, 1.0)
+    } else {
+        Vec4::new(0.0, 0.5, 1.0, 0.0)
+    };
+    Light {
+        position,
+        specular: Vec4::ONE,
+        spot_cutoff: if kind.spot { 60.0 } else { 180.0 },
+        spot_exponent: 2.0,
+        spot_direction: Vec3::new(0.0, -0.5, -3.0),
+        linear_attenuation: if kind.attenuated { 0.25 } else { 0.0 },
+        ..Light::gl_default(0)
+    }
+    .to_eye(Mat4::IDENTITY)
+}
+
+fn set(terms: impl Iterator<Item = Term>) -> BTreeSet<Term> {
+    terms.collect()
+}
+
+#[test]
+fn the_body_evaluates_exactly_the_terms_of_the_table() {
+    let (p, n) = ([0.0, 0.0, -2.0], [0.0, 0.0, 1.0]);
+    for model in ModelKind::ALL {
+        let ops = Recorder::default();
+        let lit = point(model, &ops, [0.0; 3], p, n, 8.0, |_, _| Some(()));
+        assert!(lit.is_some());
+        assert_eq!(ops.take(), set(Term::all_applying(None, model)), "{model:?}");
+        for kind in LightKind::ALL {
+            let light = Plain(light_of(kind));
+            let mut added = [0.0; 3];
+            point(model, &Exact, [0.0; 3], p, n, 8.0, |at, sums| {
+                light_term(kind, model, &light, &ops, at, sums)?;
+                added = sums.primary;
+                Some(())
+            });
+            // The light reached the point: its terms were all evaluated.
+            assert!(added.iter().all(|&c| c > 0.0), "{kind:?} {model:?}: {added:?}");
+            let want = set(Term::all_applying(Some(kind), model));
+            assert_eq!(ops.take(), want, "{kind:?} {model:?}");
+        }
+    }
+}
+
+#[test]
+fn every_term_applies_somewhere_and_the_tables_are_complete() {
+    for term in Term::ALL {
+        let somewhere = ModelKind::ALL.iter().any(|&m| {
+            term.applies(None, m) || LightKind::ALL.iter().any(|&k| term.applies(Some(k), m))
+        });
+        assert!(somewhere, "{term:?} applies nowhere");
+    }
+    // Every valid combination of flags, once: attenuated only for positional lights,
+    // constant_h only for directional ones with a specular term.
+    let mut seen = BTreeSet::new();
+    for bits in 0..32u32 {
+        let kind = LightKind {
+            positional: bits & 1 != 0,
+            spot: bits & 2 != 0,
+            attenuated: bits & 4 != 0,
+            specular: bits & 8 != 0,
+            constant_h: bits & 16 != 0,
+        };
+        let valid = (kind.positional || !kind.attenuated)
+            && (!kind.positional && kind.specular || !kind.constant_h);
+        assert_eq!(kind.index().is_some(), valid, "{kind:?}");
+        if let Some(i) = kind.index() {
+            assert!(seen.insert(i));
+            assert_eq!(LightKind::ALL[i], kind);
+        }
+    }
+    assert_eq!(seen.len(), LightKind::ALL.len());
+    for (i, m) in ModelKind::ALL.iter().enumerate() {
+        assert_eq!(m.index(), i);
+    }
+}
+
+#[test]
+fn planned_kinds_are_in_the_table() {
+    for l in &LightKind::ALL.map(light_of) {
+        for specular in [false, true] {
+            for infinite_h in [false, true] {
+                let kind = LightKind::planned(l, specular, infinite_h);
+                assert!(kind.index().is_some(), "{kind:?}");
+                assert_eq!(kind.positional, l.is_positional());
+                assert_eq!(kind.specular, specular);
+            }
+        }
+    }
+}
