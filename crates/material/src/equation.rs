@@ -27,6 +27,8 @@
 //!    the lane kernel's `pow` by squaring or polynomials, or the speed-against-error
 //!    report's approximations).
 //!
+//! A kernel evaluates a point as [`begin`], [`light_term`] for each light, [`finish`].
+//!
 //! Each term the body evaluates is announced with [`Arithmetic::term`] (a no-op except
 //! for a test's recorder); the tests check that the body evaluates exactly the terms
 //! [`Term::applies`] lists, for every kind and model, and the GLSL of the Mesa phong
@@ -114,7 +116,9 @@ impl Term {
 
     /// The terms that apply (see [`Term::applies`]), in the order of [`Term::ALL`].
     pub fn all_applying(light: Option<LightKind>, model: ModelKind) -> impl Iterator<Item = Term> {
-        Term::ALL.into_iter().filter(move |t| t.applies(light, model))
+        Term::ALL
+            .into_iter()
+            .filter(move |t| t.applies(light, model))
     }
 }
 
@@ -216,23 +220,21 @@ impl LightKind {
         }
     }
 
-    /// The position of `self` in [`LightKind::ALL`], if it is there.
+    /// The position in [`LightKind::ALL`] of `self` with the flags that do not apply
+    /// cleared (`attenuated` of a directional light; `constant_h` of a positional light
+    /// or of one without specular term): `spot * 3 + specular * (1 + constant_h)` for
+    /// a directional light, `6 + spot * 4 + attenuated * 2 + specular` for a
+    /// positional one. Always in `0..14`; `LightKind::ALL[k.index()] == k` for every
+    /// kind [`LightKind::planned`] makes (tested).
     #[must_use]
-    pub const fn index(self) -> Option<usize> {
-        let mut i = 0;
-        while i < LightKind::ALL.len() {
-            let a = LightKind::ALL[i];
-            if a.positional == self.positional
-                && a.spot == self.spot
-                && a.attenuated == self.attenuated
-                && a.specular == self.specular
-                && a.constant_h == self.constant_h
-            {
-                return Some(i);
-            }
-            i += 1;
+    pub const fn index(self) -> usize {
+        if self.positional {
+            6 + (self.spot as usize) * 4 + (self.attenuated as usize) * 2 + self.specular as usize
+        } else if self.specular {
+            (self.spot as usize) * 3 + 1 + self.constant_h as usize
+        } else {
+            (self.spot as usize) * 3
         }
-        None
     }
 }
 
@@ -339,16 +341,31 @@ macro_rules! exact {
                     let len = len2.sqrt();
                     Some((scale(&d, 1.0 / len), len))
                 } else {
-                    // Degenerate distance: `direction_to_light_or_zero` and `distance`.
-                    let vp = <Exact as Arithmetic<$S>>::normalize_or_zero(self, d);
-                    Some((vp, len2.sqrt()))
+                    Some(degenerate_to_light(d, len2))
                 }
             }
         }
+
+        /// `(VP, |d|)` for a degenerate `d.d` (zero, denormal, huge, NaN): the general
+        /// rules of `direction_to_light_or_zero` and `distance`. Out of line: kept out
+        /// of the kernels' hot loops.
+        #[cold]
+        #[inline(never)]
+        fn degenerate_to_light(d: V3<$S>, len2: $S) -> (V3<$S>, $S) {
+            use $math as m;
+            let vp = m::normalize_or_zero(illume_math::$V3::from_array(d)).to_array();
+            (vp, len2.sqrt())
+        }
     };
 }
-exact!(f32, Vec3, illume_math);
-exact!(f64, DVec3, illume_math::f64);
+mod exact32 {
+    use super::*;
+    exact!(f32, Vec3, illume_math);
+}
+mod exact64 {
+    use super::*;
+    exact!(f64, DVec3, illume_math::f64);
+}
 
 /// One light as the body reads it: the products with the material, the light's
 /// geometry and factors, in the number type `N`.
@@ -455,19 +472,22 @@ pub(crate) fn lit_alpha<N: Num>(diffuse_alpha: N) -> N {
     diffuse_alpha.clamp01()
 }
 
-/// The equation at one point (or group): `VP_e`, the sums started at `base = e_cm + a_cm a_cs`
-/// ([`scene_color`]), every light added by `lights` (with [`light_term`]), and the
-/// clamped `(primary, secondary)`.
+/// The start of the equation at one point (or group): `VP_e` and the sums started at
+/// `base = e_cm + a_cm a_cs` ([`scene_color`]). The kernel then adds every light with
+/// [`light_term`] and ends with [`finish`]. `None` when `ops` gives up.
+///
+/// (A loop written by each kernel between the two, rather than a closure passed in:
+/// LLVM does not always inline a closure holding fifteen monomorphised light terms, and
+/// the sums then live in memory.)
 #[inline(always)]
-pub(crate) fn point<N: Num, A: Arithmetic<N>>(
+pub(crate) fn begin<N: Num, A: Arithmetic<N>>(
     model: ModelKind,
     ops: &A,
     base: V3<N>,
     p: V3<N>,
     n: V3<N>,
     shininess: N::Elem,
-    lights: impl FnOnce(&At<N>, &mut Sums<N>) -> Option<()>,
-) -> Option<(V3<N>, V3<N>)> {
+) -> Option<(At<N>, Sums<N>)> {
     ops.term(Term::Emission);
     ops.term(Term::SceneAmbient);
     let ve = if model.local_viewer {
@@ -482,16 +502,18 @@ pub(crate) fn point<N: Num, A: Arithmetic<N>>(
         ve,
         shininess,
     };
-    let mut sums = Sums {
+    let sums = Sums {
         primary: base,
         secondary: [N::ZERO; 3],
     };
-    lights(&at, &mut sums)?;
+    Some((at, sums))
+}
+
+/// The end of the equation: `(clamp(primary), clamp(secondary))` ([`Term::Clamp`]).
+#[inline(always)]
+pub(crate) fn finish<N: Num, A: Arithmetic<N>>(ops: &A, sums: &Sums<N>) -> (V3<N>, V3<N>) {
     ops.term(Term::Clamp);
-    Some((
-        sums.primary.map(N::clamp01),
-        sums.secondary.map(N::clamp01),
-    ))
+    (sums.primary.map(N::clamp01), sums.secondary.map(N::clamp01))
 }
 
 /// One light's term `att * spot * (ambient + diffuse + specular)`, added to `sums`.
@@ -540,8 +562,7 @@ pub(crate) fn light_term<N: Num, S: Source<N>, A: Arithmetic<N>>(
     let n_dot_vp = dot(&at.n, &vp);
     // f_i: the lit side, strictly (NaN is not > 0).
     let lit = n_dot_vp.gt(N::ZERO);
-    let diffuse = keep(lit, &scale(&light.diffuse(), min_max(n_dot_vp)));
-    let mut sum = add(&light.ambient(), &diffuse);
+    let mut sum = light.ambient();
     if kind.specular {
         ops.term(Term::Specular);
         if model.reflection {
@@ -552,7 +573,12 @@ pub(crate) fn light_term<N: Num, S: Source<N>, A: Arithmetic<N>>(
         if model.separate_specular {
             ops.term(Term::SecondaryColor);
         }
-        if N::any(lit) {
+    }
+    // Diffuse and specular only on the lit side (a scalar kernel skips them).
+    if N::any(lit) {
+        let diffuse = keep(lit, &scale(&light.diffuse(), min_max(n_dot_vp)));
+        sum = add(&sum, &diffuse);
+        if kind.specular {
             let base = if model.reflection {
                 // r = n (2 (VP . n)) - VP: illume_math::reflect.
                 let r = sub(&scale(&at.n, N::TWO * n_dot_vp), &vp);

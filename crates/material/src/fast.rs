@@ -29,7 +29,7 @@ use illume_light::EyeLight;
 use illume_math::Vec3;
 
 use crate::equation::{
-    self, Exact, LightKind, ModelKind, Source, Sums, At, V3, lit_alpha, scene_color,
+    self, At, Exact, LightKind, ModelKind, Source, Sums, V3, lit_alpha, scene_color,
 };
 use crate::{Face, Lighting, LitColor, SpecularModel};
 
@@ -191,7 +191,7 @@ impl Specialised {
                 LightPlan {
                     light: *l,
                     kind,
-                    index: kind.index().unwrap_or(usize::MAX),
+                    index: kind.index(),
                     ambient: a_cm * l.ambient().truncate(),
                     diffuse: d_cm * l.diffuse().truncate(),
                     specular,
@@ -239,38 +239,41 @@ impl Specialised {
     }
 }
 
-
 /// The equation for one face plan, the model `ModelKind::ALL[MODEL]` fixed at compile
-/// time, each light's kind too (a kind outside [`LightKind::ALL`], which
-/// [`LightKind::planned`] never makes, would run with its flags known at run time).
+/// time, each light's kind too (`LightKind::ALL[l.index]`, which is `l.kind`).
 #[inline(always)]
 fn eval_plan<const MODEL: usize>(plan: &FacePlan, p: Vec3, n: Vec3) -> LitColor {
+    // `Exact` always answers; the zero default is never taken.
+    let (primary, secondary) = plan_sums::<MODEL>(plan, p, n)
+        .map_or(([0.0; 3], [0.0; 3]), |sums| equation::finish(&Exact, &sums));
+    LitColor {
+        primary: Vec3::from_array(primary).extend(plan.alpha),
+        secondary: Vec3::from_array(secondary).extend(0.0),
+    }
+}
+
+/// The sums of [`eval_plan`] before their clamps.
+#[inline(always)]
+fn plan_sums<const MODEL: usize>(plan: &FacePlan, p: Vec3, n: Vec3) -> Option<Sums<f32>> {
     let model = ModelKind::ALL[MODEL];
-    let lit = equation::point(
+    let (at, mut sums) = equation::begin(
         model,
         &Exact,
         plan.base.to_array(),
         p.to_array(),
         n.to_array(),
         plan.shininess,
-        |at, sums| {
-            for l in &plan.lights {
-                monomorphise!(
-                    l.index,
-                    equation::light_term(l.kind, model, l, &Exact, at, sums),
-                    [0 1 2 3 4 5 6 7 8 9 10 11 12 13],
-                    |K| kind_term::<K>(model, l, at, sums)
-                )?;
-            }
-            Some(())
-        },
-    );
-    // `Exact` always answers; the zero default is never taken.
-    let (primary, secondary) = lit.unwrap_or_default();
-    LitColor {
-        primary: Vec3::from_array(primary).extend(plan.alpha),
-        secondary: Vec3::from_array(secondary).extend(0.0),
+    )?;
+    for l in &plan.lights {
+        // `index` is in 0..14: every value past 12 is 13.
+        monomorphise!(
+            l.index,
+            kind_term::<13>(model, l, &at, &mut sums),
+            [0 1 2 3 4 5 6 7 8 9 10 11 12],
+            |K| kind_term::<K>(model, l, &at, &mut sums)
+        )?;
     }
+    Some(sums)
 }
 
 /// One light of kind `LightKind::ALL[KIND]`, fixed at compile time.

@@ -75,7 +75,7 @@ unplanned_source!(EyeLight, f32, Vec3, illume_math);
 unplanned_source!(EyeLight64, f64, DVec3, illume_math::f64);
 
 /// [`Lighting::eval_with`]; `None` when `ops` gives up.
-#[inline]
+#[inline(always)]
 pub(crate) fn eval<A: Arithmetic<f32>>(
     lighting: &Lighting,
     position: Vec3,
@@ -96,26 +96,24 @@ pub(crate) fn eval<A: Arithmetic<f32>>(
         a_cm,
         lighting.model.ambient.truncate(),
     );
-    let (primary, secondary) = equation::point(
+    let (at, mut sums) = equation::begin(
         model,
         ops,
         base.to_array(),
         position.to_array(),
         n.to_array(),
         m.shininess,
-        |at, sums| {
-            for light in lighting.lights() {
-                let source = Unplanned {
-                    light,
-                    a_cm,
-                    d_cm,
-                    s_cm,
-                };
-                equation::light_term(LightKind::of(light), model, &source, ops, at, sums)?;
-            }
-            Some(())
-        },
     )?;
+    for light in lighting.lights() {
+        let source = Unplanned {
+            light,
+            a_cm,
+            d_cm,
+            s_cm,
+        };
+        equation::light_term(LightKind::of(light), model, &source, ops, &at, &mut sums)?;
+    }
+    let (primary, secondary) = equation::finish(ops, &sums);
     Some(LitColor {
         primary: Vec3::from_array(primary).extend(lit_alpha(m.diffuse.w)),
         secondary: Vec3::from_array(secondary).extend(0.0),
@@ -130,6 +128,24 @@ pub(crate) fn eval_f64(
     normal: DVec3,
     face: Face,
 ) -> LitColor64 {
+    let (m, _) = lighting.material(face);
+    // `Exact` always answers; the zero default is never taken.
+    let (primary, secondary) = sums_f64(lighting, position, normal, face)
+        .map_or(([0.0; 3], [0.0; 3]), |sums| equation::finish(&Exact, &sums));
+    LitColor64 {
+        primary: DVec3::from_array(primary).extend(lit_alpha(f64::from(m.diffuse.w))),
+        secondary: DVec3::from_array(secondary).extend(0.0),
+    }
+}
+
+/// The sums of [`eval_f64`] before their clamps.
+#[inline]
+fn sums_f64(
+    lighting: &Lighting,
+    position: DVec3,
+    normal: DVec3,
+    face: Face,
+) -> Option<equation::Sums<f64>> {
     let (m, flip) = lighting.material(face);
     let n = if flip { -normal } else { normal };
     let model = ModelKind::of(lighting);
@@ -143,33 +159,25 @@ pub(crate) fn eval_f64(
         a_cm,
         lighting.model.ambient.truncate().as_dvec3(),
     );
-    let lit = equation::point(
+    let (at, mut sums) = equation::begin(
         model,
         &Exact,
         base.to_array(),
         position.to_array(),
         n.to_array(),
         f64::from(m.shininess),
-        |at, sums| {
-            for light in lighting.lights_f64() {
-                let source = Unplanned {
-                    light,
-                    a_cm,
-                    d_cm,
-                    s_cm,
-                };
-                let kind = LightKind::of_f64(light);
-                equation::light_term(kind, model, &source, &Exact, at, sums)?;
-            }
-            Some(())
-        },
-    );
-    // `Exact` always answers; the zero default is never taken.
-    let (primary, secondary) = lit.unwrap_or_default();
-    LitColor64 {
-        primary: DVec3::from_array(primary).extend(lit_alpha(f64::from(m.diffuse.w))),
-        secondary: DVec3::from_array(secondary).extend(0.0),
+    )?;
+    for light in lighting.lights_f64() {
+        let source = Unplanned {
+            light,
+            a_cm,
+            d_cm,
+            s_cm,
+        };
+        let kind = LightKind::of_f64(light);
+        equation::light_term(kind, model, &source, &Exact, &at, &mut sums)?;
     }
+    Some(sums)
 }
 
 #[cfg(test)]

@@ -295,7 +295,11 @@ macro_rules! lit_color {
             #[inline]
             #[must_use]
             pub fn color(&self) -> $V4 {
-                <$V4>::from_array((self.primary + self.secondary).to_array().map(<$S as Num>::clamp01))
+                <$V4>::from_array(
+                    (self.primary + self.secondary)
+                        .to_array()
+                        .map(<$S as Num>::clamp01),
+                )
             }
         }
     };
@@ -390,7 +394,8 @@ impl Lighting {
     /// `face` picks material and normal sign (see [`Face`]). Allocation-free.
     /// [`Self::eval_with`] with [`equation::Exact`].
     pub fn eval(&self, position: Vec3, normal: Vec3, face: Face) -> LitColor {
-        self.eval_with(position, normal, face, &equation::Exact)
+        // `Exact` always answers; the default is never taken.
+        general::eval(self, position, normal, face, &equation::Exact).unwrap_or_default()
     }
 
     /// Lights one point (f32) with the arithmetic `ops`: the equation of

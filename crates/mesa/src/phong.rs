@@ -104,9 +104,7 @@ pub fn glsl(term: Term, ls: &str) -> String {
         float ndoth = hl > 0.0 ? max(dot(n, h / hl), 0.0) : 0.0;"
             .to_string(),
         // r = 2 (n . VP) n - VP; (r (.) VP_e) takes the place of (n (.) h).
-        Term::Reflection => {
-            "float ndoth = max(dot(n * (2.0 * ndotl) - vp, vpe), 0.0);".to_string()
-        }
+        Term::Reflection => "float ndoth = max(dot(n * (2.0 * ndotl) - vp, vpe), 0.0);".to_string(),
         Term::LocalViewer => "vec3 vpe = -normalize(V);".to_string(),
         Term::SecondaryColor => "secondary".to_string(),
         Term::Clamp => {
@@ -327,7 +325,11 @@ mod tests {
                 seen += 1;
             }
             assert_eq!(seen, setup.lights.len());
-            assert_eq!(outside, names(Term::all_applying(None, model)), "{fragment}");
+            assert_eq!(
+                outside,
+                names(Term::all_applying(None, model)),
+                "{fragment}"
+            );
         }
     }
 

@@ -27,9 +27,9 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
+use self::approx::{PowApprox, RsqrtApprox};
 use anyhow::Context as _;
 use illume::material::SpecularModel;
-use self::approx::{PowApprox, RsqrtApprox};
 use illume::render::{Kernel, RenderOptions};
 
 use drive::{Capture, Interp, PreparedScene, Shading};

@@ -106,19 +106,28 @@ fn the_body_evaluates_exactly_the_terms_of_the_table() {
     let (p, n) = ([0.0, 0.0, -2.0], [0.0, 0.0, 1.0]);
     for model in ModelKind::ALL {
         let ops = Recorder::default();
-        let lit = point(model, &ops, [0.0; 3], p, n, 8.0, |_, _| Some(()));
-        assert!(lit.is_some());
-        assert_eq!(ops.take(), set(Term::all_applying(None, model)), "{model:?}");
+        let begun = begin(model, &ops, [0.0; 3], p, n, 8.0);
+        let Some((_, sums)) = begun else {
+            panic!("Exact gave up")
+        };
+        finish(&ops, &sums);
+        assert_eq!(
+            ops.take(),
+            set(Term::all_applying(None, model)),
+            "{model:?}"
+        );
         for kind in LightKind::ALL {
             let light = Plain(light_of(kind));
-            let mut added = [0.0; 3];
-            point(model, &Exact, [0.0; 3], p, n, 8.0, |at, sums| {
-                light_term(kind, model, &light, &ops, at, sums)?;
-                added = sums.primary;
-                Some(())
-            });
+            let Some((at, mut sums)) = begin(model, &Exact, [0.0; 3], p, n, 8.0) else {
+                panic!("Exact gave up")
+            };
+            assert!(light_term(kind, model, &light, &ops, &at, &mut sums).is_some());
+            let added = sums.primary;
             // The light reached the point: its terms were all evaluated.
-            assert!(added.iter().all(|&c| c > 0.0), "{kind:?} {model:?}: {added:?}");
+            assert!(
+                added.iter().all(|&c| c > 0.0),
+                "{kind:?} {model:?}: {added:?}"
+            );
             let want = set(Term::all_applying(Some(kind), model));
             assert_eq!(ops.take(), want, "{kind:?} {model:?}");
         }
@@ -146,10 +155,11 @@ fn every_term_applies_somewhere_and_the_tables_are_complete() {
         };
         let valid = (kind.positional || !kind.attenuated)
             && (!kind.positional && kind.specular || !kind.constant_h);
-        assert_eq!(kind.index().is_some(), valid, "{kind:?}");
-        if let Some(i) = kind.index() {
+        let i = kind.index();
+        assert!(i < LightKind::ALL.len(), "{kind:?}");
+        assert_eq!(LightKind::ALL[i] == kind, valid, "{kind:?}");
+        if valid {
             assert!(seen.insert(i));
-            assert_eq!(LightKind::ALL[i], kind);
         }
     }
     assert_eq!(seen.len(), LightKind::ALL.len());
@@ -164,7 +174,7 @@ fn planned_kinds_are_in_the_table() {
         for specular in [false, true] {
             for infinite_h in [false, true] {
                 let kind = LightKind::planned(l, specular, infinite_h);
-                assert!(kind.index().is_some(), "{kind:?}");
+                assert_eq!(LightKind::ALL[kind.index()], kind);
                 assert_eq!(kind.positional, l.is_positional());
                 assert_eq!(kind.specular, specular);
             }

@@ -314,20 +314,11 @@ impl Specialised {
     fn plan_lanes(&self, plan: &FacePlan, p: V3s, n: V3s) -> Option<[Lane; 4]> {
         let model = self.model;
         let ops = LaneArithmetic;
-        let (primary, secondary) = equation::point(
-            model,
-            &ops,
-            splat3(plan.base),
-            p,
-            n,
-            plan.shininess,
-            |at, sums| {
-                for l in &plan.lights {
-                    equation::light_term(l.kind, model, l, &ops, at, sums)?;
-                }
-                Some(())
-            },
-        )?;
+        let (at, mut sums) = equation::begin(model, &ops, splat3(plan.base), p, n, plan.shininess)?;
+        for l in &plan.lights {
+            equation::light_term(l.kind, model, l, &ops, &at, &mut sums)?;
+        }
+        let (primary, secondary) = equation::finish(&ops, &sums);
         let alpha = equation::lit_alpha(splat(plan.alpha));
         let color = |i: usize| (primary[i] + secondary[i]).clamp01().to_array();
         Some([color(0), color(1), color(2), alpha.to_array()])
@@ -362,7 +353,7 @@ mod tests {
         LightPlan {
             light,
             kind,
-            index: kind.index().unwrap_or(usize::MAX),
+            index: kind.index(),
             ambient: Vec3::ZERO,
             diffuse: Vec3::ONE,
             specular: Vec3::ONE,
@@ -514,7 +505,11 @@ mod tests {
                         for k in 0..LANES {
                             let want = light.spot_factor(v[k]);
                             let scalar = equation::spot_factor(&plan, &Exact, &v[k].to_array());
-                            assert_eq!(scalar.to_bits(), want.to_bits(), "scalar {axis} {cutoff} {e}");
+                            assert_eq!(
+                                scalar.to_bits(),
+                                want.to_bits(),
+                                "scalar {axis} {cutoff} {e}"
+                            );
                             // Bit for bit without `pow` (exponent 0, outside the cone, no
                             // axis); else within `pow_lanes`' bound.
                             if e == 0.0 || want == 0.0 || axis == Vec3::ZERO {
@@ -577,7 +572,11 @@ mod tests {
                     position: Vec4::new(x, y, z + 0.01, if positional { 1.0 } else { 0.0 }),
                     spot_direction: Vec3::new(-x, -y, -z - 1.0),
                     spot_exponent: rng.range_f32(0.0, 40.0),
-                    spot_cutoff: if spot { rng.range_f32(10.0, 90.0) } else { 180.0 },
+                    spot_cutoff: if spot {
+                        rng.range_f32(10.0, 90.0)
+                    } else {
+                        180.0
+                    },
                     constant_attenuation: if att { rng.range_f32(0.5, 2.0) } else { 1.0 },
                     linear_attenuation: if att { rng.range_f32(0.0, 0.5) } else { 0.0 },
                     quadratic_attenuation: if att { rng.range_f32(0.0, 0.2) } else { 0.0 },
