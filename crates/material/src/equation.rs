@@ -27,7 +27,8 @@
 //!    the lane kernel's `pow` by squaring or polynomials, or the speed-against-error
 //!    report's approximations).
 //!
-//! A kernel evaluates a point as [`begin`], [`light_term`] for each light, [`finish`].
+//! A kernel evaluates a point as `begin`, `light_term` for each light, `finish` (crate
+//! private: the kernels are the public API).
 //!
 //! Each term the body evaluates is announced with [`Arithmetic::term`] (a no-op except
 //! for a test's recorder); the tests check that the body evaluates exactly the terms

@@ -12,7 +12,7 @@
 //!    to a positional light `d = d2 / sqrt(d2)`), either correctly rounded or a bit-trick
 //!    estimate refined by one Newton step ([`rsqrt_newton`]).
 //!
-//! With [`Approximations::exact`] the result equals [`Lighting::eval`] bit for bit (tested).
+//! With [`Approximations::default`] the result equals [`Lighting::eval`] bit for bit (tested).
 //! Each approximation documents its error bound, and the tests check it. (This module
 //! was `illume_material::approx`; it is the report's tool, not part of the library.)
 
@@ -272,6 +272,9 @@ impl Exp2Log2 {
 }
 
 /// The approximations [`eval_approx`] uses, with what they precompute (tables, polynomials).
+///
+/// The default is no approximation: [`eval_approx`] is then [`Lighting::eval`], bit for
+/// bit.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Approximations {
     /// How `x^s` is evaluated.
@@ -283,11 +286,6 @@ pub struct Approximations {
 }
 
 impl Approximations {
-    /// No approximation: [`eval_approx`] is then [`Lighting::eval`], bit for bit.
-    pub fn exact() -> Approximations {
-        Approximations::default()
-    }
-
     /// `pow` and `rsqrt`, with tables (for [`PowApprox::Table`]) built for `exponents`.
     ///
     /// A table exponent that was not listed falls back to `powf` (build a new
@@ -418,7 +416,7 @@ impl Arithmetic<f32> for Approximations {
 ///
 /// Only `x^s` ([`Approximations::pow`]), the normalisations
 /// ([`Approximations::normalize_or_zero`]) and `VP` and the distance to a positional light
-/// change. With [`Approximations::exact`] the result is `lighting.eval(position, normal,
+/// change. With [`Approximations::default`] the result is `lighting.eval(position, normal,
 /// face)` exactly.
 pub fn eval_approx(
     lighting: &Lighting,

@@ -198,6 +198,10 @@ fn clamp01(c: Vec4) -> [f64; 3] {
 }
 
 /// `v * (1 / sqrt(v.v))` as illume-shade renormalises, zero for degenerate lengths.
+///
+/// A copy of illume-shade's private `renormalize` (its public `transform_normal(Mat3::IDENTITY,
+/// n, true)` is not the same bits: the identity product turns `-0` into `+0` and spreads a
+/// non-finite component); shade would have to make `renormalize` public for this to go.
 fn renormalize(v: Vec3) -> Vec3 {
     let len2 = v.dot(v);
     if len2 > 0.0 && len2.is_finite() {
@@ -208,6 +212,8 @@ fn renormalize(v: Vec3) -> Vec3 {
 }
 
 /// GL's eye-space point: divided by w unless w is 0 or 1.
+///
+/// A copy of illume-shade's private `eye_point`; shade has no public function for it.
 fn eye_point(v: Vec4) -> Vec3 {
     if v.w == 1.0 || v.w == 0.0 {
         v.truncate()

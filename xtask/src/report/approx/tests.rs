@@ -122,7 +122,7 @@ proptest! {
         let (p, n) = (Vec3::new(p.0, p.1, p.2), Vec3::new(n.0, n.1, n.2));
         let face = if back { Face::Back } else { Face::Front };
         let want = lighting.eval(p, n, face);
-        let got = eval_approx(&lighting, p, n, face, &Approximations::exact());
+        let got = eval_approx(&lighting, p, n, face, &Approximations::default());
         prop_assert_eq!(bits(got.primary), bits(want.primary));
         prop_assert_eq!(bits(got.secondary), bits(want.secondary));
     }
@@ -331,7 +331,13 @@ fn the_pow_approximations_reach_the_spot_factor_too() {
     lighting.add_light(&spot, Mat4::IDENTITY);
     // A point off the axis: t = cos(angle) ~ 0.995, t^100 ~ 0.6.
     let p = Vec3::new(0.1, 0.0, -1.0);
-    let exact = eval_approx(&lighting, p, Vec3::Z, Face::Front, &Approximations::exact());
+    let exact = eval_approx(
+        &lighting,
+        p,
+        Vec3::Z,
+        Face::Front,
+        &Approximations::default(),
+    );
     let schlick = Approximations::for_lighting(&lighting, PowApprox::Schlick, RsqrtApprox::Exact);
     let approx = eval_approx(&lighting, p, Vec3::Z, Face::Front, &schlick);
     let t = 1.0 / (1.0f32 + 0.01).sqrt();
