@@ -16,6 +16,7 @@
 //! 4. **Everything written**: `report.md`, `speed-vs-error.png`, and every reference and
 //!    variant image under `images/`.
 
+pub mod approx;
 pub mod drive;
 pub mod metrics;
 pub mod plot;
@@ -26,9 +27,9 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
+use self::approx::{PowApprox, RsqrtApprox};
 use anyhow::Context as _;
 use illume::material::SpecularModel;
-use illume::material::approx::{PowApprox, RsqrtApprox};
 use illume::render::{Kernel, RenderOptions, Renderer};
 
 use drive::{Capture, Interp, PreparedScene, Shading};
