@@ -83,7 +83,7 @@ pub use framebuffer::{
 pub use lines::draw_lines;
 pub use points::draw_points;
 pub use raster::{
-    BLOCK, Fragment, LANES, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex, VertexTable,
+    BLOCK, Fragment, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex, VertexTable,
     draw, rasterize, rasterize_reference, rasterize_spans, setup, setup_each,
 };
 pub use state::{

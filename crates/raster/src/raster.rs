@@ -4,14 +4,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use illume_math::Vec4;
-use wide::{f32x16, i32x16, u32x16};
-
-/// [`LANES`] f32 lanes: one AVX-512 register (two AVX, four SSE2 ones).
-type F32s = f32x16;
-/// [`LANES`] i32 lanes.
-type I32s = i32x16;
-/// [`LANES`] u32 lanes.
-type U32s = u32x16;
+use illume_math::lanes::{F32s, I32s, LANES, U32s, clamp01};
 
 use crate::framebuffer::{Rect, Target, depth24, rgba8};
 use crate::{
@@ -809,7 +802,8 @@ impl<V: Varying> Span<'_, V> {
     ///
     /// ```
     /// use illume_math::Vec4;
-    /// use illume_raster::{Span, LANES};
+    /// use illume_math::lanes::LANES;
+    /// use illume_raster::Span;
     /// let v = Vec4::ZERO;
     /// let span = Span {
     ///     x: 0, y: 0, width: LANES as u32, live: 0b101, z: [0.0; LANES],
@@ -1082,10 +1076,6 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: Shade<V>>(
     }
 }
 
-/// Pixels whose planes the span loop evaluates and the shader colours together: one
-/// AVX-512 register of f32 (two AVX ones, four SSE2 ones).
-pub const LANES: usize = 16;
-
 /// The planes of one triangle on one row: `c + b dy`, then `+ a dx` per pixel.
 #[derive(Clone, Copy)]
 struct RowPlanes {
@@ -1272,30 +1262,12 @@ const STEPS: F32s = F32s::from_array([
 /// [`depth24`] in lanes: the same clamp (NaN to 0), product and round-half-even.
 #[inline(always)]
 fn depth24_lanes(z: F32s) -> U32s {
-    let c = clamp_unit_lanes(z) * F32s::splat(16_777_215.0);
+    let c = clamp01(z) * F32s::splat(16_777_215.0);
     // `round_half_even_unit`: below 2^23 the magic sum rounds; above, c is an integer.
     let magic = F32s::splat(8_388_608.0);
     let r = c.simd_lt(magic).select((c + magic) - magic, c);
     // 0 <= r <= 2^24 - 1 is an integer (never NaN): the plain conversion is exact.
     r.fast_trunc_int().cast_unsigned()
-}
-
-/// `clamp(v, 0, 1)` in lanes with NaN to 0 (as `clamp_unit`: comparisons with NaN are false).
-///
-/// On x86-64 this is `minps(maxps(v, 0), 1)`: `maxps` returns its second operand when
-/// the first is NaN and when both are zeros of either sign, which is exactly
-/// `if v > 0 { v } else { 0 }` (tested through [`rgba8_lanes`] and [`depth24_lanes`]).
-#[inline(always)]
-fn clamp_unit_lanes(v: F32s) -> F32s {
-    #[cfg(target_arch = "x86_64")]
-    {
-        v.fast_max(F32s::ZERO).fast_min(F32s::ONE)
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        let v = v.simd_gt(F32s::ZERO).select(v, F32s::ZERO);
-        v.simd_lt(F32s::ONE).select(v, F32s::ONE)
-    }
 }
 
 /// Bounding boxes at most this wide are scanned pixel by pixel; wider ones span by span.
@@ -1515,7 +1487,7 @@ pub(crate) fn store<const FAST: bool>(
 fn rgba8_lanes(c: &[[f32; LANES]; 4]) -> U32s {
     let magic = F32s::splat(8_388_608.0); // 2^23, as in `rgba8`
     let byte = |i: usize| {
-        let v = clamp_unit_lanes(F32s::from_array(c[i]));
+        let v = clamp01(F32s::from_array(c[i]));
         (v * F32s::splat(255.0) + magic).to_bits() & U32s::splat(0xff)
     };
     byte(0) | (byte(1) << 8) | (byte(2) << 16) | (byte(3) << 24)
@@ -1818,13 +1790,12 @@ mod tests {
     /// edge values to ones near the i64 range the edge functions reach.
     #[test]
     fn span_is_the_per_pixel_edge_test() {
-        let mut seed = 0x8badf00d_u64;
+        let mut rng = illume_testkit::Rng::new(0x8bad_f00d);
+        // The top `bits` bits, negated half the time.
         let mut next = |bits: u32| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            let v = (seed >> (64 - bits)) as i64;
-            if seed & 1 == 0 { v } else { -v }
+            let x = rng.next_u64();
+            let v = (x >> (64 - bits)) as i64;
+            if x & 1 == 0 { v } else { -v }
         };
         for round in 0..200_000 {
             let cols = 1 + (next(8).unsigned_abs() as i64) % 200;
@@ -1857,16 +1828,13 @@ mod tests {
     fn depth24_lanes_is_depth24() {
         let mut v = [0.0f32; LANES];
         v[..8].copy_from_slice(&[0.0f32, 1.0, 0.5, -0.0, f32::NAN, 2.0, -1.0, 1.0e-8]);
-        let mut seed = 0x9e37_79b9u32;
+        let mut rng = illume_testkit::Rng::new(0x9e37_79b9);
         for round in 0..20_000 {
             if round > 0 {
                 for x in &mut v {
-                    seed ^= seed << 13;
-                    seed ^= seed >> 17;
-                    seed ^= seed << 5;
-                    // Near 0 and 1 half the time, anywhere in [-0.25, 1.25] otherwise.
-                    let u = (seed >> 8) as f32 / (1u32 << 24) as f32;
-                    *x = match seed % 3 {
+                    // Near 0 or 1 two times in three, anywhere in [-0.25, 1.25] otherwise.
+                    let u = rng.unit_f32();
+                    *x = match rng.below(3) {
                         0 => u * 1.5 - 0.25,
                         1 => 1.0 - u * 1e-6,
                         _ => u * 1e-6,
@@ -1900,18 +1868,15 @@ mod tests {
             -1.0e-30,
             1.5,
         ];
-        let mut seed = 0x2545_f491u32;
+        let mut rng = illume_testkit::Rng::new(0x2545_f491);
         for round in 0..5_000 {
             let mut c = [[0.0f32; LANES]; 4];
             for ch in &mut c {
                 for (k, x) in ch.iter_mut().enumerate() {
-                    seed ^= seed << 13;
-                    seed ^= seed >> 17;
-                    seed ^= seed << 5;
                     *x = if round == 0 {
                         specials[k]
                     } else {
-                        (seed >> 8) as f32 / (1u32 << 24) as f32 * 1.2 - 0.1
+                        rng.range_f32(-0.1, 1.1)
                     };
                 }
             }

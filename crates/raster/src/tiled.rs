@@ -67,14 +67,15 @@ pub fn draw_tiled<V, F>(
 }
 
 /// [`draw_tiled`] with a [`SpanShader`]: each triangle goes through [`rasterize_spans`],
-/// so wide rows are shaded [`crate::LANES`] pixels at a time.
+/// so wide rows are shaded [`illume_math::lanes::LANES`] pixels at a time.
 ///
 /// The same bytes whatever the thread count; with a `span` equal to `fragment` lane by
 /// lane, the same bytes as [`draw_tiled`] with `fragment`.
 ///
 /// ```
 /// use illume_math::{Vec2, Vec4};
-/// use illume_raster::{draw_tiled, draw_tiled_spans, DrawState, Fragment, Framebuffer, Span, SpanShader, Vertex, LANES};
+/// use illume_math::lanes::LANES;
+/// use illume_raster::{draw_tiled, draw_tiled_spans, DrawState, Fragment, Framebuffer, Span, SpanShader, Vertex};
 ///
 /// struct Red;
 /// impl SpanShader<Vec2> for Red {
@@ -333,7 +334,9 @@ impl<V> Binned<V> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{CullFace, LANES, Span, StencilFunc, StencilOp, StencilState};
+    use crate::{CullFace, Span, StencilFunc, StencilOp, StencilState};
+    use illume_math::lanes::LANES;
+    use illume_testkit::Rng;
 
     /// Colour from the varying; `span` is the per-fragment reference, or (`lanes`) the
     /// same weighted sum written per channel over the lanes.
@@ -379,12 +382,9 @@ mod tests {
         assert!(lanes == want, "{context}, {state:?}: lane spans differ");
     }
 
-    /// xorshift32 in [0, 1).
-    fn rng(state: &mut u32) -> f32 {
-        *state ^= *state << 13;
-        *state ^= *state >> 17;
-        *state ^= *state << 5;
-        (*state >> 8) as f32 / (1u32 << 24) as f32
+    /// Uniform in [0, 1).
+    fn rng(r: &mut Rng) -> f32 {
+        r.unit_f32()
     }
 
     /// Every stencil function and operation, with varied reference, masks and stored values,
@@ -392,8 +392,8 @@ mod tests {
     #[test]
     fn lane_tests_give_the_per_fragment_stencil_and_depth() {
         let (funcs, ops) = (StencilFunc::ALL, StencilOp::ALL);
-        let mut seed = 0x0bad_cafeu32;
-        let verts = |n: usize, seed: &mut u32| -> Vec<Vertex<Vec4>> {
+        let mut seed = Rng::new(0x0bad_cafe);
+        let verts = |n: usize, seed: &mut Rng| -> Vec<Vertex<Vec4>> {
             (0..n)
                 .map(|_| {
                     let w = 0.5 + rng(seed);
@@ -415,7 +415,7 @@ mod tests {
                 let tris: Vec<[u32; 3]> = (0..16)
                     .map(|_| core::array::from_fn(|_| (rng(&mut seed) * 24.0) as u32 % 24))
                     .collect();
-                let byte = |seed: &mut u32| (rng(seed) * 256.0) as u8;
+                let byte = |seed: &mut Rng| (rng(seed) * 256.0) as u8;
                 let stencil = StencilState {
                     func,
                     reference: byte(&mut seed),
@@ -463,7 +463,7 @@ mod tests {
     #[test]
     fn small_triangles_in_blocks_give_the_per_fragment_bytes() {
         let (w, h) = (97u32, 150u32);
-        let mut seed = 0x1234_5678u32;
+        let mut seed = Rng::new(0x1234_5678);
         for round in 0..30 {
             let mut verts: Vec<Vertex<Vec4>> = Vec::new();
             let mut tris: Vec<[u32; 3]> = Vec::new();
@@ -543,12 +543,12 @@ mod tests {
                 ..DrawState::default()
             },
         ];
-        let mut seed = 0x2545_f491u32;
+        let mut seed = Rng::new(0x2545_f491);
         for round in 0..40 {
             let verts: Vec<Vertex<Vec4>> = (0..30)
                 .map(|_| {
                     let w = 0.3 + 1.7 * rng(&mut seed);
-                    let c = |s: &mut u32| (rng(s) * 3.2 - 1.6) * w;
+                    let c = |s: &mut Rng| (rng(s) * 3.2 - 1.6) * w;
                     Vertex {
                         clip: Vec4::new(
                             c(&mut seed),
@@ -596,7 +596,7 @@ mod tests {
     /// triangles, with a scissor that leaves nothing to draw, and with a stencil draw.
     #[test]
     fn clear_first_is_a_clear_then_the_draw() {
-        let mut seed = 0x1234_5678u32;
+        let mut seed = Rng::new(0x1234_5678);
         let (w, h) = (173u32, 301u32);
         // Many small triangles (more than one batch), over the whole frame.
         let n = BATCH + 777;
@@ -681,7 +681,7 @@ mod tests {
     /// and framebuffers of different sizes gives the bytes of a fresh one each time.
     #[test]
     fn reused_bins_give_the_bytes_of_new_ones() {
-        let mut seed = 0x5eed_0001u32;
+        let mut seed = Rng::new(0x5eed_0001);
         let n = 2 * BATCH + 99;
         let verts: Vec<Vertex<Vec4>> = (0..3 * n)
             .map(|_| Vertex {

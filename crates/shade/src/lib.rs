@@ -55,13 +55,8 @@ use illume_material::{Face, Lighting, Specialised};
 use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::{Bins, DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex};
+use illume_math::lanes::{F32s, LANES, Lane, U32s, V3s, dot3, load3, normalize3_or_zero};
 use rayon::prelude::*;
-use wide::{f32x16, u32x16};
-
-/// [`LANES`] f32 lanes (one AVX-512 register).
-type F32s = f32x16;
-/// [`LANES`] u32 lanes.
-type U32s = u32x16;
 
 /// Vertices per parallel task of the vertex stage.
 const VERTEX_CHUNK: usize = 2048;
@@ -206,36 +201,23 @@ pub enum Kernel {
     General,
 }
 
-const _: () = assert!(illume_raster::LANES == illume_material::LANES);
-const LANES: usize = illume_raster::LANES;
-
 /// `(w0 v0 + w1 v1) + w2 v2` of one component in lanes: [`illume_raster::Varying::combine`]'s order.
 #[inline(always)]
-fn combine_lanes(v: [f32; 3], w: &[F32s; 3]) -> [f32; LANES] {
+fn combine_lanes(v: [f32; 3], w: &V3s) -> Lane {
     (F32s::splat(v[0]) * w[0] + F32s::splat(v[1]) * w[1] + F32s::splat(v[2]) * w[2]).to_array()
-}
-
-/// The span's weights in SIMD registers.
-#[inline(always)]
-fn weights(w: &[[f32; LANES]; 3]) -> [F32s; 3] {
-    [
-        F32s::from_array(w[0]),
-        F32s::from_array(w[1]),
-        F32s::from_array(w[2]),
-    ]
 }
 
 /// `sum_i w_i[k] c_i` per channel and lane: [`illume_raster::Varying::combine`] of a `Vec4`, in lanes.
 #[inline(always)]
-fn combine4(v: [&Vec4; 3], w: &[[f32; LANES]; 3]) -> [[f32; LANES]; 4] {
-    let w = weights(w);
+fn combine4(v: [&Vec4; 3], w: &[Lane; 3]) -> [Lane; 4] {
+    let w = load3(w);
     let c = |i: usize| combine_lanes([v[0][i], v[1][i], v[2][i]], &w);
     [c(0), c(1), c(2), c(3)]
 }
 
 /// `sum_i w_i[k] v_i` per component and lane: `Vec3` [`illume_raster::Varying::combine`], in lanes.
 #[inline(always)]
-fn combine3(v: [&Vec3; 3], w: &[F32s; 3]) -> [F32s; 3] {
+fn combine3(v: [&Vec3; 3], w: &V3s) -> V3s {
     let c = |i: usize| F32s::from_array(combine_lanes([v[0][i], v[1][i], v[2][i]], w));
     [c(0), c(1), c(2)]
 }
@@ -302,7 +284,7 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
     }
     fn span(&self, s: &Span<'_, (Vec3, Vec3)>) -> [[f32; LANES]; 4] {
         let [a, b, c] = s.varying;
-        let w = weights(&s.weights);
+        let w = load3(&s.weights);
         let mut p = combine3([&a.0, &b.0, &c.0], &w);
         let mut n = combine3([&a.1, &b.1, &c.1], &w);
         // Masked-out lanes repeat a live one, so that they cannot send the group to the
@@ -319,17 +301,12 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
                 *v = keep.select(*v, F32s::splat(v.to_array()[live]));
             }
         }
-        // `renormalize` in lanes: n (1 / sqrt(n.n)), or `normalize_or_zero` where n.n is not
-        // positive and finite.
-        let len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-        let ok = len2.simd_gt(F32s::ZERO) & len2.simd_lt(F32s::splat(f32::INFINITY));
-        let inv = ok.select(F32s::ONE / len2.sqrt(), F32s::ZERO);
+        // `renormalize` in lanes: n (1 / sqrt(n.n)) where n.n is positive and finite
+        // (`normalize3_or_zero`), `normalize_or_zero` lane by lane elsewhere.
+        let len2 = dot3(&n, &n);
+        let ok = len2.simd_gt(F32s::ZERO) & len2.simd_lt(F32s::INFINITY);
         let raw = [n[0].to_array(), n[1].to_array(), n[2].to_array()];
-        let mut n = [
-            (n[0] * inv).to_array(),
-            (n[1] * inv).to_array(),
-            (n[2] * inv).to_array(),
-        ];
+        let mut n = normalize3_or_zero(&n).map(F32s::to_array);
         if !ok.all() {
             let ok = ok.to_bitmask();
             for k in 0..LANES {

@@ -32,7 +32,8 @@
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
-use illume::material::{Face, LANES, Lighting, Specialised};
+use illume::material::{Face, Lighting, Specialised};
+use illume::math::lanes::LANES;
 use illume::math::{Mat4, Vec3, Vec4};
 use illume::raster::{
     CullFace, DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex, VertexTable,
