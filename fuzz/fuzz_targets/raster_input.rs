@@ -18,8 +18,8 @@
 
 use illume_math::Vec4;
 use illume_raster::{
-    BlendFunc, CullFace, DepthFunc, DrawState, Framebuffer, Rect, StencilFunc, StencilOp,
-    StencilState, Vertex, draw,
+    Bins, BlendFunc, CullFace, DepthFunc, DrawState, Fragment, Framebuffer, Rect, StencilFunc,
+    StencilOp, StencilState, Vertex, draw,
 };
 
 /// Decodes `data` (the layout above) into a framebuffer, a draw state and triangles,
@@ -106,7 +106,7 @@ pub(crate) fn check(data: &[u8]) {
         Some(s) => s.intersect(&fb.rect()),
         None => fb.rect(),
     };
-    draw(&mut fb, &state, &vertices, &triangles, |f| {
+    let shader = |f: &Fragment<f32>| {
         assert!(
             f.x >= allowed.x0 && f.x < allowed.x1 && f.y >= allowed.y0 && f.y < allowed.y1,
             "fragment ({}, {}) outside {allowed:?}",
@@ -117,5 +117,13 @@ pub(crate) fn check(data: &[u8]) {
         // GL's conversion does) but must be a number: a NaN would pass every depth test.
         assert!(f.z.is_finite(), "depth {}", f.z);
         Vec4::new(f.varying, 0.5, 0.25, 0.5)
-    });
+    };
+    draw(
+        &mut fb,
+        &state,
+        &vertices,
+        &triangles,
+        &shader,
+        &mut Bins::default(),
+    );
 }

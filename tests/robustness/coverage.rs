@@ -14,7 +14,8 @@
 
 use illume::math::{Mat4, Vec3, Vec4};
 use illume::mesh::Mesh;
-use illume::raster::{DrawState, Framebuffer, Vertex, draw};
+use illume::raster::reference::draw;
+use illume::raster::{DrawState, Framebuffer, Vertex};
 use illume::render::transform::{look_at, ortho, perspective};
 use proptest::prelude::*;
 

@@ -4,7 +4,8 @@
 use std::path::Path;
 
 use illume::math::Vec4;
-use illume::raster::{DrawState, Framebuffer, Vertex, draw};
+use illume::raster::reference::draw;
+use illume::raster::{DrawState, Framebuffer, Vertex};
 
 /// The `scene` fuzz target's check: `Ok`, or an error located inside the text.
 fn scene(text: &str) {

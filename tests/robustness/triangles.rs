@@ -7,7 +7,8 @@ use std::sync::Arc;
 use illume::math::{Vec3, Vec4};
 use illume::mesh::Mesh;
 use illume::raster::{
-    CullFace, DrawState, Framebuffer, Rect, StencilFunc, StencilOp, StencilState, Vertex, draw,
+    CullFace, DrawState, Framebuffer, Rect, StencilFunc, StencilOp, StencilState, Vertex,
+    reference::draw,
 };
 use illume::shade::{NormalSource, ShadeModel};
 use proptest::prelude::*;

@@ -7,8 +7,8 @@ use illume_material::{ColorMaterial, Face, LightModel, Lighting, Material, Specu
 use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::{
-    BlendFactor, BlendFunc, CullFace, DepthFunc, DrawState, Framebuffer, Rect, StencilFunc,
-    StencilOp, StencilState, Vertex,
+    Bins, BlendFactor, BlendFunc, CullFace, DepthFunc, DrawState, Fragment, Framebuffer, Rect,
+    StencilFunc, StencilOp, StencilState, Vertex,
 };
 use illume_shade::{Kernel, ShadeModel};
 
@@ -716,7 +716,7 @@ impl Context {
     fn flush_batch(&mut self) {
         if !self.merged.is_empty() {
             let (fb, batch) = (&mut self.fb, &mut self.merged);
-            install(self.pool.as_ref(), || illume_shade::flush(fb, batch));
+            install(self.pool.as_ref(), || batch.flush(fb));
         }
     }
 
@@ -1500,9 +1500,8 @@ impl VertexStage {
                 })
                 .collect();
             let flat = shading == ShadeModel::Flat;
-            illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
-                if flat { f.provoking } else { f.varying }
-            });
+            let shader = |f: &Fragment<Vec4>| if flat { f.provoking } else { f.varying };
+            illume_raster::draw(fb, state, &verts, tris, &shader, &mut Bins::default());
             return;
         };
         if shading == ShadeModel::Phong {
@@ -1528,11 +1527,13 @@ impl VertexStage {
                 if start > 0 {
                     run_state.clear_first = None;
                 }
-                illume_raster::draw_tiled(fb, &run_state, &pverts, &tris[start..end], &|f| {
+                let shader = |f: &Fragment<(Vec3, Vec3)>| {
                     let (p, n) = f.varying;
                     let n = illume_shade::transform_normal(Mat3::IDENTITY, n, true);
                     fast.eval(p, n, self.face(f.front_facing)).color()
-                });
+                };
+                let tris = &tris[start..end];
+                illume_raster::draw(fb, &run_state, &pverts, tris, &shader, &mut Bins::default());
                 start = end;
             }
             return;
@@ -1552,13 +1553,14 @@ impl VertexStage {
                     varying: (front[i], back[i]),
                 })
                 .collect();
-            illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
+            let shader = |f: &Fragment<(Vec4, Vec4)>| {
                 let v = if flat { f.provoking } else { f.varying };
                 match self.face(f.front_facing) {
                     Face::Front => v.0,
                     Face::Back => v.1,
                 }
-            });
+            };
+            illume_raster::draw(fb, state, &verts, tris, &shader, &mut Bins::default());
         } else {
             let verts: Vec<Vertex<Vec4>> = (0..verts.len())
                 .map(|i| Vertex {
@@ -1566,9 +1568,8 @@ impl VertexStage {
                     varying: front[i],
                 })
                 .collect();
-            illume_raster::draw_tiled(fb, state, &verts, tris, &|f| {
-                if flat { f.provoking } else { f.varying }
-            });
+            let shader = |f: &Fragment<Vec4>| if flat { f.provoking } else { f.varying };
+            illume_raster::draw(fb, state, &verts, tris, &shader, &mut Bins::default());
         }
     }
 }

@@ -111,11 +111,11 @@ impl Context {
         // A small draw that only joins the waiting ones is lit on this thread: handing it
         // to the pool would cost more than its vertices.
         if batch.joins_on_this_thread(&state, &surface, &coloring) {
-            illume_shade::draw_batched(fb, &state, &surface, &coloring, kernel, scratch, batch);
+            batch.draw(fb, &state, &surface, &coloring, kernel, scratch);
             return;
         }
         install(self.pool.as_ref(), || {
-            illume_shade::draw_batched(fb, &state, &surface, &coloring, kernel, scratch, batch);
+            batch.draw(fb, &state, &surface, &coloring, kernel, scratch);
         });
     }
 }

@@ -3,12 +3,13 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use illume_math::Vec4;
-use illume_raster::{DrawState, Framebuffer, Vertex, draw};
+use illume_raster::{Bins, DrawState, Fragment, Framebuffer, Vertex, draw};
 
 fn triangles(c: &mut Criterion) {
     let mut group = c.benchmark_group("rasterize triangle");
     let (w, h) = (1024u32, 1024u32);
     let mut fb = Framebuffer::new(w, h);
+    let mut bins = Bins::default();
     for size in [2.0f32, 8.0, 32.0, 128.0, 512.0] {
         // A right triangle with legs of `size` pixels: size^2 / 2 pixels.
         let clip = |x: f32, y: f32| {
@@ -28,7 +29,8 @@ fn triangles(c: &mut Criterion) {
             ..DrawState::default()
         };
         group.bench_with_input(BenchmarkId::from_parameter(size), &verts, |b, verts| {
-            b.iter(|| draw(&mut fb, &state, verts, &[[0, 1, 2]], |f| f.varying));
+            let shader = |f: &Fragment<Vec4>| f.varying;
+            b.iter(|| draw(&mut fb, &state, verts, &[[0, 1, 2]], &shader, &mut bins));
         });
     }
     group.finish();

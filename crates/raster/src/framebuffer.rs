@@ -467,7 +467,7 @@ impl Framebuffer {
     /// Disjoint mutable views of consecutive bands of `rows` full-width rows, bottom band first.
     ///
     /// For rendering in parallel (e.g. with rayon): each band is rasterized
-    /// independently with [`crate::rasterize`]. The last band may be shorter;
+    /// independently with [`crate::reference::rasterize`]. The last band may be shorter;
     /// a `rows` of 0 is taken as 1.
     pub fn bands(&mut self, rows: u32) -> Vec<Target<'_>> {
         self.bands_writing(rows, true)

@@ -15,7 +15,7 @@
 //!    linearly in clip space; only `w > 0` survives. Non-finite clip
 //!    coordinates drop the triangle.
 //! 3. **Snapping** to 1/256 pixel, `round_half_even((x_w - 0.5) * 256)`, done
-//!    for y in llvmpipe's y-down space and mirrored (see [`setup_each`]).
+//!    for y in llvmpipe's y-down space and mirrored (see [`reference::setup`]).
 //!    Exact i64 edge functions; a centre exactly on an edge belongs to a left
 //!    edge or a horizontal bottom edge, never to a right or horizontal top
 //!    edge, so triangles sharing an edge never both cover a pixel and closed
@@ -36,13 +36,12 @@
 //!    stencil update, depth write, shader, blend, colour write. The shader runs
 //!    only for fragments that pass both tests (an early test, equivalent to
 //!    GL's late one because shaders neither discard nor write depth).
-//! 7. **Tiling**: [`setup`] once per triangle, then [`rasterize`] it into any
-//!    rectangle or band ([`Framebuffer::bands`]); edge functions are exact
-//!    and attributes are evaluated from absolute pixel coordinates, so the
-//!    output does not depend on the tiling. No allocation and no dynamic
-//!    dispatch per pixel; the work per triangle is its clamped bounding box.
-//!    [`draw_tiled`] bins triangles into bands of [`TILE_ROWS`] rows and
-//!    renders the bands on all cores (rayon), with the same output.
+//! 7. **Tiling**: each triangle is set up once, then rasterized band by band
+//!    (32-row bands on all cores); edge functions are exact and
+//!    attributes are evaluated from absolute pixel coordinates, so the output does
+//!    not depend on the tiling or the thread count. No allocation once [`Bins`]
+//!    has grown, and no dynamic dispatch per pixel; the work per triangle is its
+//!    clamped bounding box, shaded [`illume_math::lanes::LANES`] pixels at a time.
 //! 8. **Points and lines** of width 1 ([`draw_points`], [`draw_lines`]) follow
 //!    llvmpipe's own rules, not the triangles': points are culled (not clipped) outside
 //!    the view volume and cover the pixel of their snapped position; segments are
@@ -50,9 +49,14 @@
 //!    4-edge quads, with attributes varying along the major axis only. They share the
 //!    per-fragment path (rule 6) with triangles.
 //!
+//! One way to draw triangles, [`draw`]; [`reference`] is the per-pixel oracle it is
+//! tested against. The layout: `raster/` (clip, setup, coverage, lanes, spans, draw:
+//! one triangle), `tiled` (binning and bands: [`draw`]), `reference`, `lines` and
+//! `points`, `framebuffer`, `state` (the GL state a draw runs under), `varying`.
+//!
 //! ```
 //! use illume_math::Vec4;
-//! use illume_raster::{draw, DrawState, Framebuffer, Vertex};
+//! use illume_raster::{Bins, DrawState, Fragment, Framebuffer, Vertex, draw};
 //!
 //! let mut fb = Framebuffer::new(8, 8);
 //! fb.clear(Vec4::new(0.0, 0.0, 0.0, 1.0));
@@ -61,7 +65,8 @@
 //!     Vertex { clip: Vec4::new(1.0, -1.0, 0.0, 1.0), varying: Vec4::new(0.0, 1.0, 0.0, 1.0) },
 //!     Vertex { clip: Vec4::new(-1.0, 1.0, 0.0, 1.0), varying: Vec4::new(0.0, 0.0, 1.0, 1.0) },
 //! ];
-//! draw(&mut fb, &DrawState::default(), &tri, &[[0, 1, 2]], |f| f.varying);
+//! let shader = |f: &Fragment<Vec4>| f.varying;
+//! draw(&mut fb, &DrawState::default(), &tri, &[[0, 1, 2]], &shader, &mut Bins::default());
 //! assert_ne!(fb.color_at(0, 0), Some([0, 0, 0, 255])); // bottom-left is covered
 //! assert_eq!(fb.color_at(7, 7), Some([0, 0, 0, 255])); // top-right is not
 //! let png_bytes = fb.to_rgba8_top_down();
@@ -72,6 +77,7 @@ mod framebuffer;
 mod lines;
 mod points;
 mod raster;
+pub mod reference;
 mod state;
 mod tiled;
 mod varying;
@@ -82,18 +88,14 @@ pub use framebuffer::{
 };
 pub use lines::draw_lines;
 pub use points::draw_points;
-pub use raster::{
-    BLOCK, Fragment, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex, VertexTable,
-    draw, rasterize, rasterize_reference, rasterize_spans, setup, setup_each,
-};
+pub use raster::{Fragment, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex};
 pub use state::{
     BlendFactor, BlendFunc, DepthFunc, DrawState, StencilFunc, StencilOp, StencilState,
     blend_src_alpha,
 };
-pub use tiled::{
-    BATCH, Bins, SETUP_CHUNK, TILE_ROWS, draw_tiled, draw_tiled_in, draw_tiled_spans,
-    draw_tiled_spans_in,
-};
+#[doc(hidden)]
+pub use tiled::set_up_only;
+pub use tiled::{BATCH, Bins, draw};
 pub use varying::Varying;
 
 /// Which faces `glCullFace` discards (front faces wind counter-clockwise in window coordinates).

@@ -355,12 +355,12 @@ pub struct DrawState {
     /// value, depth to 1.0, stencil to 0, over the whole framebuffer (no scissor, no masks).
     ///
     /// The result is exactly [`crate::Framebuffer::clear_rgba8`] followed by the draw
-    /// without it. The tiled draws ([`crate::draw_tiled`], [`crate::draw_tiled_spans`])
-    /// clear each band in the thread that draws it, just before its triangles, so a band
-    /// is drawn while its cleared bytes are still in cache, and the frame takes one pass
-    /// over memory less (llvmpipe bins its clears into tiles the same way).
-    /// [`crate::draw`] clears first; the per-triangle calls ([`crate::rasterize`],
-    /// [`crate::rasterize_spans`]) ignore it.
+    /// without it. [`crate::draw`] clears each band in the thread that draws it, just
+    /// before its triangles, so a band is drawn while its cleared bytes are still in
+    /// cache, and the frame takes one pass over memory less (llvmpipe bins its clears
+    /// into tiles the same way). [`crate::reference::draw`], [`crate::draw_points`] and
+    /// [`crate::draw_lines`] clear first; the per-triangle
+    /// [`crate::reference::rasterize`] ignores it.
     pub clear_first: Option<[u8; 4]>,
 }
 

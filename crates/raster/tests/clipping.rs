@@ -4,7 +4,8 @@ mod common;
 
 use common::{count, coverage, win};
 use illume_math::Vec4;
-use illume_raster::{DrawState, Framebuffer, Vertex, draw, setup};
+use illume_raster::reference::{draw, setup};
+use illume_raster::{DrawState, Framebuffer, Vertex};
 
 const W: u32 = 32;
 const H: u32 = 32;

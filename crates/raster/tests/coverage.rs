@@ -4,7 +4,8 @@ mod common;
 
 use common::{count, coverage, covered, verts};
 use illume_math::Vec4;
-use illume_raster::{CullFace, DrawState, Framebuffer, Vertex, draw};
+use illume_raster::reference::draw;
+use illume_raster::{CullFace, DrawState, Framebuffer, Vertex};
 use proptest::prelude::*;
 
 const W: u32 = 16;

@@ -4,7 +4,8 @@ mod common;
 
 use common::win;
 use illume_math::{Vec3, Vec4};
-use illume_raster::{DrawState, Framebuffer, Vertex, depth24, draw};
+use illume_raster::reference::draw;
+use illume_raster::{DrawState, Framebuffer, Vertex, depth24};
 use proptest::prelude::*;
 
 /// The f64 reference: window positions from clip coordinates, screen-space

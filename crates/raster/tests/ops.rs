@@ -4,9 +4,10 @@ mod common;
 
 use common::win;
 use illume_math::{Vec3, Vec4};
+use illume_raster::reference::{draw, rasterize, setup};
 use illume_raster::{
     CullFace, DrawState, Framebuffer, Rect, StencilFunc, StencilOp, StencilState, Vertex,
-    blend_src_alpha, draw, rasterize, rgba8, setup, unorm8,
+    blend_src_alpha, rgba8, unorm8,
 };
 use proptest::prelude::*;
 
@@ -362,14 +363,15 @@ proptest! {
         let mut full = Framebuffer::new(w, h);
         draw(&mut full, &state, &verts, &tris, shade);
 
-        // Scissored draw per tile.
+        // Scissored tiled draw per tile.
         let mut scissored = Framebuffer::new(w, h);
+        let mut bins = illume_raster::Bins::default();
         for r in scissored.rect().tiles(tile) {
-            draw(&mut scissored, &DrawState { scissor: Some(r), ..state }, &verts, &tris, shade);
+            illume_raster::draw(&mut scissored, &DrawState { scissor: Some(r), ..state }, &verts, &tris, &shade, &mut bins);
         }
         prop_assert_eq!(&full, &scissored);
 
-        // Setup once, rasterize band by band and tile by tile inside each band.
+        // Setup once, rasterize (the reference) band by band and tile by tile inside each band.
         let set_up = setup(w, h, state.cull, &verts, &tris);
         let mut banded = Framebuffer::new(w, h);
         let mut shader = shade;

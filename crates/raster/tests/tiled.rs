@@ -3,8 +3,8 @@
 
 use illume_math::Vec4;
 use illume_raster::{
-    CullFace, DrawState, Fragment, Framebuffer, StencilFunc, StencilOp, StencilState, Vertex, draw,
-    draw_tiled, rasterize_reference, round_half_even_unit, setup,
+    Bins, CullFace, DrawState, Fragment, Framebuffer, StencilFunc, StencilOp, StencilState, Vertex,
+    draw, reference, round_half_even_unit,
 };
 use proptest::prelude::*;
 
@@ -70,12 +70,12 @@ proptest! {
         for state in states() {
             let mut a = Framebuffer::new(w, h);
             let mut b = Framebuffer::new(w, h);
-            draw(&mut a, &state, &verts, &tris, shader);
+            reference::draw(&mut a, &state, &verts, &tris, shader);
             for threads in [1, 3] {
                 b.clear(Vec4::ZERO);
                 let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-                pool.install(|| draw_tiled(&mut b, &state, &verts, &tris, &shader));
-                prop_assert!(a == b, "{threads} threads differ from the serial draw");
+                pool.install(|| draw(&mut b, &state, &verts, &tris, &shader, &mut Bins::default()));
+                prop_assert!(a == b, "{threads} threads differ from the reference");
             }
         }
     }
@@ -85,11 +85,11 @@ proptest! {
         for state in states() {
             let mut a = Framebuffer::new(w, h);
             let mut b = Framebuffer::new(w, h);
-            draw(&mut a, &state, &verts, &tris, shader);
+            draw(&mut a, &state, &verts, &tris, &shader, &mut Bins::default());
             let rect = state.scissor.map_or(b.rect(), |s| s.intersect(&b.rect()));
             let mut t = b.target();
-            for tri in setup(w, h, state.cull, &verts, &tris) {
-                rasterize_reference(&mut t, rect, &tri, &state, &mut shader);
+            for tri in reference::setup(w, h, state.cull, &verts, &tris) {
+                reference::rasterize(&mut t, rect, &tri, &state, &mut shader);
             }
             prop_assert!(a == b);
         }

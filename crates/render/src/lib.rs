@@ -202,7 +202,7 @@ mod tests {
             }),
             ..DrawState::default()
         };
-        illume_raster::draw(&mut fb, &state, &quad, &[[0, 1, 2], [0, 2, 3]], |_| {
+        illume_raster::reference::draw(&mut fb, &state, &quad, &[[0, 1, 2], [0, 2, 3]], |_| {
             Vec4::new(0.2, 0.9, 0.4, 0.6)
         });
         fb

@@ -24,12 +24,17 @@
 //! that is neither 0 nor 1), `n_eye = (MV^-1)^T n` on the upper 3x3 ([`normal_matrix`]),
 //! then `GL_NORMALIZE` ([`transform_normal`]).
 //!
+//! One way to draw: [`draw`] with a [`Kernel`] (the lighting implementation; the
+//! default, [`Kernel::Lanes`], is what illume-render and the GL context use) in the memory
+//! of a [`Scratch`]; a [`Batch`] merges consecutive draws of equal raster state into one
+//! rasterizer draw ([`Batch::draw`], [`Batch::flush`]).
+//!
 //! ```
 //! use illume_material::{Lighting, LightModel, Material};
 //! use illume_light::Light;
 //! use illume_math::{Mat4, Vec3, Vec4};
 //! use illume_raster::{DrawState, Framebuffer};
-//! use illume_shade::{Coloring, NormalSource, ShadeModel, Surface, draw};
+//! use illume_shade::{Coloring, Kernel, NormalSource, Scratch, ShadeModel, Surface, draw};
 //!
 //! let sphere = illume_mesh::sphere(1.0, 16, 8);
 //! let view = Mat4::from_translation(Vec3::new(0.0, 0.0, -4.0));
@@ -46,16 +51,17 @@
 //!     // gluPerspective(90, 1, 1, 10) written out
 //!     projection: Mat4::from_cols(Vec4::X, Vec4::Y, Vec4::new(0.0, 0.0, -11.0 / 9.0, -1.0), Vec4::new(0.0, 0.0, -20.0 / 9.0, 0.0)),
 //! };
-//! draw(&mut fb, &DrawState::default(), &surface, &Coloring::Lit(&lighting));
+//! let mut scratch = Scratch::default();
+//! draw(&mut fb, &DrawState::default(), &surface, &Coloring::Lit(&lighting), Kernel::default(), &mut scratch);
 //! let centre = fb.color_at(16, 16).unwrap();
 //! assert!(centre[0] > 200, "the sphere faces the default light: {centre:?}");
 //! ```
 
 use illume_material::{Face, Lighting, Specialised};
+use illume_math::lanes::{F32s, LANES, Lane, U32s, V3s, dot3, load3, normalize3_or_zero};
 use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::{Bins, DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex};
-use illume_math::lanes::{F32s, LANES, Lane, U32s, V3s, dot3, load3, normalize3_or_zero};
 use rayon::prelude::*;
 
 /// Vertices per parallel task of the vertex stage.
@@ -165,27 +171,12 @@ fn face_of(front_facing: bool) -> Face {
     }
 }
 
-/// Draws `surface` into `fb` with `state` (culling, depth, stencil, blending).
-///
-/// Vertex work is done once per mesh vertex, not per triangle corner. Triangles whose
-/// indices are out of range are skipped by the rasterizer. The work is split over the
-/// threads of the current rayon pool (vertices in chunks, triangles binned into bands);
-/// the pixels do not depend on the thread count.
-///
-/// The same as [`draw_with`] with [`Kernel::Specialised`].
-pub fn draw(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    surface: &Surface<'_>,
-    coloring: &Coloring<'_>,
-) {
-    draw_with(fb, state, surface, coloring, Kernel::Specialised);
-}
-
 /// Which implementation of the lighting equation shades vertices and pixels.
 ///
-/// `General` and `Specialised` give identical pixels; `Lanes` differs from them only
-/// by its `pow` (within a quarter of an 8-bit level per channel before rounding, tested).
+/// There are three. `General` and `Specialised` give identical pixels; `Lanes`, the
+/// default, differs from them only by its `pow` (within a quarter of an 8-bit level per
+/// channel before rounding, tested), and is the kernel illume's renders are checked
+/// against Mesa's with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Kernel {
     /// [`Kernel::Specialised`] with phong pixels, and the vertices of Gouraud and flat draws
@@ -359,7 +350,8 @@ fn lit_lanes(fast: &Specialised, eyes: &[(Vec3, Vec3)], face: Face, out: &mut Ve
     }
 }
 
-/// The lit colour of one point with either kernel; both give the same bits.
+/// The lit colour of one point with the general or the specialised kernel (the lane
+/// kernel's scalar points use the specialised one); both give the same bits.
 enum Eval<'a> {
     General(&'a Lighting),
     Specialised(&'a Specialised),
@@ -375,7 +367,7 @@ impl Eval<'_> {
     }
 }
 
-/// The memory [`draw_in`] works in, kept between draws: the face-normal copy of a mesh,
+/// The memory [`draw`] works in, kept between draws: the face-normal copy of a mesh,
 /// the vertex stage's outputs (clip positions, eye-space points, lit colours, the
 /// rasterizer's vertices), the specialised lighting and the rasterizer's [`Bins`] for
 /// each varying.
@@ -404,7 +396,7 @@ pub struct Scratch {
 
 /// Lit vertices of consecutive draws waiting to be rasterized as one: draws whose raster
 /// state is equal (one-sided lighting, flat or smooth shading) are merged by
-/// [`draw_batched`] and drawn by [`flush`].
+/// [`Batch::draw`] and drawn by [`Batch::flush`].
 ///
 /// Merging gives the bytes of the separate draws: each draw's vertices are lit and
 /// projected under its own matrices and lighting when it is added, and the rasterizer
@@ -421,7 +413,7 @@ pub struct Batch {
     bins: Bins<Vec4>,
 }
 
-/// Whether [`draw_batched`] merges a draw of `surface` with `coloring` (lit, one-sided,
+/// Whether [`Batch::draw`] merges a draw of `surface` with `coloring` (lit, one-sided,
 /// flat or smooth, fewer than [`Batch::MAX_TRIANGLES`] triangles) into a batch.
 fn mergeable(surface: &Surface<'_>, coloring: &Coloring<'_>) -> bool {
     matches!(coloring, Coloring::Lit(l) if !l.model.two_side)
@@ -452,7 +444,7 @@ impl Batch {
         })
     }
 
-    /// Whether [`draw_batched`] of this draw only adds it to the batch, rasterizing
+    /// Whether [`Batch::draw`] of this draw only adds it to the batch, rasterizing
     /// nothing, with vertices few enough that its vertex stage runs on the calling thread
     /// (at most 2048 after the face-normal copy): then it needs no thread pool.
     #[must_use]
@@ -478,72 +470,74 @@ impl Batch {
     }
 }
 
-/// Rasterizes the draws waiting in `batch` (in the current rayon pool) and empties it.
-pub fn flush(fb: &mut Framebuffer, batch: &mut Batch) {
-    let Some(state) = batch.state.take() else {
-        return;
-    };
-    let Batch {
-        flat,
-        vertices,
-        triangles,
-        bins,
-        ..
-    } = batch;
-    if *flat {
-        let shader = Constant(|v: &Vec4, _| *v);
-        illume_raster::draw_tiled_spans_in(fb, &state, vertices, triangles, &shader, bins);
-    } else {
-        illume_raster::draw_tiled_spans_in(fb, &state, vertices, triangles, &Smooth, bins);
+impl Batch {
+    /// Rasterizes the draws waiting in the batch (in the current rayon pool) and empties it.
+    pub fn flush(&mut self, fb: &mut Framebuffer) {
+        let Some(state) = self.state.take() else {
+            return;
+        };
+        let Batch {
+            flat,
+            vertices,
+            triangles,
+            bins,
+            ..
+        } = self;
+        if *flat {
+            let shader = Constant(|v: &Vec4, _| *v);
+            illume_raster::draw(fb, &state, vertices, triangles, &shader, bins);
+        } else {
+            illume_raster::draw(fb, &state, vertices, triangles, &Smooth, bins);
+        }
+        vertices.clear();
+        triangles.clear();
     }
-    vertices.clear();
-    triangles.clear();
-}
 
-/// [`draw_in`], merged with the draws waiting in `batch` when it can be (lit, one-sided,
-/// flat or smooth, not larger than [`Batch::MAX_TRIANGLES`], and the same raster state
-/// with no clear of its own): the same bytes once [`flush`]ed. A draw that cannot be
-/// merged flushes the batch first and is drawn at once.
-pub fn draw_batched(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    surface: &Surface<'_>,
-    coloring: &Coloring<'_>,
-    kernel: Kernel,
-    scratch: &mut Scratch,
-    batch: &mut Batch,
-) {
-    if !mergeable(surface, coloring) {
-        flush(fb, batch);
-        draw_in(fb, state, surface, coloring, kernel, scratch);
-        return;
+    /// [`draw`], merged with the draws waiting in the batch when it can be (lit,
+    /// one-sided, flat or smooth, not larger than [`Batch::MAX_TRIANGLES`], and the same
+    /// raster state with no clear of its own): the same bytes once [`Batch::flush`]ed. A
+    /// draw that cannot be merged flushes the batch first and is drawn at once.
+    pub fn draw(
+        &mut self,
+        fb: &mut Framebuffer,
+        state: &DrawState,
+        surface: &Surface<'_>,
+        coloring: &Coloring<'_>,
+        kernel: Kernel,
+        scratch: &mut Scratch,
+    ) {
+        if !mergeable(surface, coloring) {
+            self.flush(fb);
+            draw(fb, state, surface, coloring, kernel, scratch);
+            return;
+        }
+        let flat = surface.shading == ShadeModel::Flat;
+        if !self.fits(state, surface) {
+            self.flush(fb);
+            self.state = Some(*state);
+            self.flat = flat;
+        }
+        let base = self.vertices.len();
+        lit_vertices(surface, coloring, kernel, scratch, &mut self.vertices);
+        let n = (self.vertices.len() - base) as u32;
+        let mesh: &Mesh = match surface.normals {
+            NormalSource::Mesh => surface.mesh,
+            NormalSource::Face => &scratch.face,
+        };
+        // A triangle indexing past this draw's vertices is skipped, as the rasterizer skips
+        // it in a draw of its own (in the batch it would reach another draw's vertices).
+        let base = base as u32;
+        self.triangles.extend(
+            mesh.triangles
+                .iter()
+                .filter(|t| t.iter().all(|&i| i < n))
+                .map(|t| t.map(|i| i + base)),
+        );
     }
-    let flat = surface.shading == ShadeModel::Flat;
-    if !batch.fits(state, surface) {
-        flush(fb, batch);
-        batch.state = Some(*state);
-        batch.flat = flat;
-    }
-    let base = batch.vertices.len();
-    lit_vertices(surface, coloring, kernel, scratch, &mut batch.vertices);
-    let n = (batch.vertices.len() - base) as u32;
-    let mesh: &Mesh = match surface.normals {
-        NormalSource::Mesh => surface.mesh,
-        NormalSource::Face => &scratch.face,
-    };
-    // A triangle indexing past this draw's vertices is skipped, as the rasterizer skips
-    // it in a draw of its own (in the batch it would reach another draw's vertices).
-    let base = base as u32;
-    batch.triangles.extend(
-        mesh.triangles
-            .iter()
-            .filter(|t| t.iter().all(|&i| i < n))
-            .map(|t| t.map(|i| i + base)),
-    );
 }
 
 /// The front colours of a lit, one-sided, flat or smooth draw, appended to `out` as the
-/// rasterizer's vertices (what [`draw_in`] draws them with).
+/// rasterizer's vertices (what [`draw`] draws them with).
 fn lit_vertices(
     surface: &Surface<'_>,
     coloring: &Coloring<'_>,
@@ -604,24 +598,6 @@ fn lit_vertices(
     );
 }
 
-/// [`draw`] with the lighting kernel `kernel` (the two kernels give identical pixels).
-pub fn draw_with(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    surface: &Surface<'_>,
-    coloring: &Coloring<'_>,
-    kernel: Kernel,
-) {
-    draw_in(
-        fb,
-        state,
-        surface,
-        coloring,
-        kernel,
-        &mut Scratch::default(),
-    );
-}
-
 /// The mesh a draw uses (`surface.mesh`, or its face-normal copy built in `face`) and its
 /// vertices in clip space, `projection * modelview * p`, written into `clip`.
 fn clip_space<'a>(surface: &Surface<'a>, face: &'a mut Mesh, clip: &mut Vec<Vec4>) -> &'a Mesh {
@@ -655,9 +631,15 @@ fn fill<T: Send>(out: &mut Vec<T>, n: usize, f: impl Fn(usize) -> T + Sync + Sen
         .collect_into_vec(out);
 }
 
-/// [`draw_with`] in the memory of `scratch` (see [`Scratch`]): the same bytes, and no
-/// allocation once `scratch` has served a draw as large.
-pub fn draw_in(
+/// Draws `surface` into `fb` with `state` (culling, depth, stencil, blending), lit (or
+/// coloured) by `coloring` with the lighting kernel `kernel`, in the memory of `scratch`
+/// (see [`Scratch`]: no allocation once it has served a draw as large).
+///
+/// Vertex work is done once per mesh vertex, not per triangle corner. Triangles whose
+/// indices are out of range are skipped by the rasterizer. The work is split over the
+/// threads of the current rayon pool (vertices in chunks, triangles binned into bands);
+/// the pixels do not depend on the thread count.
+pub fn draw(
     fb: &mut Framebuffer,
     state: &DrawState,
     surface: &Surface<'_>,
@@ -693,7 +675,7 @@ pub fn draw_in(
                 varying: (),
             }));
             let shader = Constant(|_: &(), _| color);
-            illume_raster::draw_tiled_spans_in(fb, state, unlit, tris, &shader, bins_unlit);
+            illume_raster::draw(fb, state, unlit, tris, &shader, bins_unlit);
             return;
         }
         Coloring::Lit(l) => l,
@@ -729,21 +711,14 @@ pub fn draw_in(
                 varying: eye(i),
             });
             if let (Kernel::Lanes, Eval::Specialised(fast)) = (kernel, &lighting) {
-                illume_raster::draw_tiled_spans_in(
-                    fb,
-                    state,
-                    phong,
-                    tris,
-                    &PhongLanes(fast),
-                    bins_phong,
-                );
+                illume_raster::draw(fb, state, phong, tris, &PhongLanes(fast), bins_phong);
             } else {
-                illume_raster::draw_tiled_in(
+                illume_raster::draw(
                     fb,
                     state,
                     phong,
                     tris,
-                    &|f| {
+                    &|f: &Fragment<(Vec3, Vec3)>| {
                         let (p, n) = f.varying;
                         lighting
                             .eval(p, renormalize(n), face_of(f.front_facing))
@@ -784,16 +759,9 @@ pub fn draw_in(
                             if front { v.0 } else { v.1 }
                         },
                     );
-                    illume_raster::draw_tiled_spans_in(
-                        fb,
-                        state,
-                        two_sided,
-                        tris,
-                        &shader,
-                        bins_two_sided,
-                    );
+                    illume_raster::draw(fb, state, two_sided, tris, &shader, bins_two_sided);
                 } else {
-                    illume_raster::draw_tiled_spans_in(
+                    illume_raster::draw(
                         fb,
                         state,
                         two_sided,
@@ -809,23 +777,9 @@ pub fn draw_in(
                 });
                 if flat {
                     let shader = Constant(|v: &Vec4, _| *v);
-                    illume_raster::draw_tiled_spans_in(
-                        fb,
-                        state,
-                        smooth,
-                        tris,
-                        &shader,
-                        bins_smooth,
-                    );
+                    illume_raster::draw(fb, state, smooth, tris, &shader, bins_smooth);
                 } else {
-                    illume_raster::draw_tiled_spans_in(
-                        fb,
-                        state,
-                        smooth,
-                        tris,
-                        &Smooth,
-                        bins_smooth,
-                    );
+                    illume_raster::draw(fb, state, smooth, tris, &Smooth, bins_smooth);
                 }
             }
         }

@@ -7,8 +7,20 @@ use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::{CullFace, DrawState, Framebuffer};
 use illume_shade::{
-    Coloring, NormalSource, ShadeModel, Surface, draw, normal_matrix, transform_normal,
+    Coloring, Kernel, NormalSource, Scratch, ShadeModel, Surface, normal_matrix, transform_normal,
 };
+
+/// [`illume_shade::draw`] with the default kernel, in new memory.
+fn draw(fb: &mut Framebuffer, state: &DrawState, surface: &Surface<'_>, coloring: &Coloring<'_>) {
+    illume_shade::draw(
+        fb,
+        state,
+        surface,
+        coloring,
+        Kernel::default(),
+        &mut Scratch::default(),
+    );
+}
 use proptest::prelude::*;
 
 /// `gluPerspective(57.3 degrees, 1, 0.5, 10)` written out: cot(0.5) on the diagonal.

@@ -18,9 +18,9 @@
 //!   span shader shades them). The inputs are the object's eye-space vertices and normals
 //!   in lane groups, cycled to that count, so that they stay in the cache.
 //! - **set-up**: every draw's vertices transformed to clip space, their window
-//!   coordinates and clip masks ([`VertexTable::new_par`]), and its triangles clipped,
-//!   snapped, culled and given edge functions and attribute planes
-//!   ([`VertexTable::setup_triangles`]) with the varying the draw interpolates (a
+//!   coordinates and clip masks, and its triangles clipped, snapped, culled and given
+//!   edge functions and attribute planes (`illume_raster::set_up_only`, the set-up of
+//!   `illume_raster::draw` without binning or rasterizing) with the varying the draw interpolates (a
 //!   colour for Gouraud and flat, eye position and normal for Phong, none for unlit
 //!   objects and shadow casters), without binning or rasterizing. Shadow casters are set
 //!   up once more per shadow, under their own matrix (clipping aside, set-up does not
@@ -36,7 +36,7 @@ use illume::material::{Face, Lighting, Specialised};
 use illume::math::lanes::LANES;
 use illume::math::{Mat4, Vec3, Vec4};
 use illume::raster::{
-    CullFace, DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex, VertexTable,
+    Bins, CullFace, DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex,
 };
 use illume::render::transform;
 use illume::scene::{Frame as LightFrame, Scene};
@@ -218,12 +218,13 @@ fn shaded_points(draws: &[Draw], projection: Mat4, w: u32, h: u32) -> Vec<u64> {
         .map(|d| {
             let Some(lit) = &d.lit else {
                 let verts = clip_vertices(d, projection, |_| ());
-                illume::raster::draw_tiled_spans(
+                illume::raster::draw(
                     &mut fb,
                     &state(d.cull),
                     &verts,
                     &d.triangles,
                     &Count(AtomicU64::new(0)),
+                    &mut Bins::default(),
                 );
                 return 0;
             };
@@ -232,7 +233,15 @@ fn shaded_points(draws: &[Draw], projection: Mat4, w: u32, h: u32) -> Vec<u64> {
             }
             let verts = clip_vertices(d, projection, |_| ());
             let count = Count(AtomicU64::new(0));
-            illume::raster::draw_tiled_spans(&mut fb, &state(d.cull), &verts, &d.triangles, &count);
+            let mut bins = Bins::default();
+            illume::raster::draw(
+                &mut fb,
+                &state(d.cull),
+                &verts,
+                &d.triangles,
+                &count,
+                &mut bins,
+            );
             count.0.load(Ordering::Relaxed).div_ceil(LANES as u64) * LANES as u64
         })
         .collect()
@@ -349,18 +358,7 @@ fn setup_with<V: Varying + Send + Sync>(
     varying: impl Fn(usize) -> V + Sync,
 ) -> usize {
     let verts = clip_vertices(d, projection, varying);
-    let table = VertexTable::new_par(w, h, &verts);
-    d.triangles
-        .par_chunks(illume::raster::SETUP_CHUNK)
-        .map(|chunk| {
-            let mut n = 0usize;
-            table.setup_triangles(d.cull, &verts, chunk, |t| {
-                std::hint::black_box(&t);
-                n += 1;
-            });
-            n
-        })
-        .sum()
+    illume::raster::set_up_only(w, h, d.cull, &verts, &d.triangles)
 }
 
 /// Clear colour and depth, write every pixel's colour and depth once, copy the frame out.

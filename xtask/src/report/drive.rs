@@ -1,7 +1,7 @@
 //! Drives the rasterizer for one shading variant, capturing every pixel's unrounded colour.
 //!
 //! The vertex stage is illume-render's and illume-shade's (the same matrices, normal
-//! matrix and `GL_NORMALIZE`); the rasterizer is `illume_raster::draw`, so coverage is
+//! matrix and `GL_NORMALIZE`); the rasterizer is `illume_raster::reference::draw`, so coverage is
 //! identical for every variant and the errors measured are pure shading errors. The
 //! fragment callback computes the variant's colour and records it (clamped to [0, 1],
 //! before the framebuffer rounds it to 8 bits) in a [`Capture`].
@@ -257,7 +257,7 @@ fn draw_object(
                 varying: (),
             })
             .collect();
-        illume::raster::draw(fb, &state, &verts, tris, |f| {
+        illume::raster::reference::draw(fb, &state, &verts, tris, |f| {
             record(f.x, f.y, clamp01(o.unlit));
             o.unlit
         });
@@ -296,7 +296,7 @@ fn draw_object(
     match (shading.interp, shading.precision) {
         (Interp::Phong, Precision::F64) => {
             let verts = vertices(&clip, &eye);
-            illume::raster::draw(fb, &state, &verts, tris, |f| {
+            illume::raster::reference::draw(fb, &state, &verts, tris, |f| {
                 let (p, n) = f.varying;
                 let n = illume::math::f64::normalize_or_zero(n.as_dvec3());
                 let c = lighting
@@ -309,7 +309,7 @@ fn draw_object(
         }
         (Interp::Phong, Precision::F32) => {
             let verts = vertices(&clip, &eye);
-            illume::raster::draw(fb, &state, &verts, tris, |f| {
+            illume::raster::reference::draw(fb, &state, &verts, tris, |f| {
                 let (p, n) = f.varying;
                 let c = if exact {
                     lighting.eval(p, renormalize(n), face(f.front_facing))
@@ -358,7 +358,7 @@ fn draw_object(
                     }
                 })
                 .collect();
-            illume::raster::draw(fb, &state, &verts, tris, |f| {
+            illume::raster::reference::draw(fb, &state, &verts, tris, |f| {
                 let (front, back) = if flat { f.provoking } else { f.varying };
                 let c = if f.front_facing { front } else { back };
                 record(f.x, f.y, clamp01(c));

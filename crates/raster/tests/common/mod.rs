@@ -2,7 +2,8 @@
 #![allow(dead_code, unreachable_pub)]
 
 use illume_math::Vec4;
-use illume_raster::{DrawState, Framebuffer, StencilFunc, StencilOp, StencilState, Vertex, draw};
+use illume_raster::reference::draw;
+use illume_raster::{DrawState, Framebuffer, StencilFunc, StencilOp, StencilState, Vertex};
 
 /// Clip coordinates (w = 1) of the window point `(x, y)` in a `w` x `h` framebuffer.
 ///

@@ -1,0 +1,110 @@
+//! The lane and span helpers against their scalar rules.
+
+use illume_math::Vec4;
+use illume_math::lanes::{F32s, LANES};
+
+use super::coverage::span;
+use super::lanes::{depth24_lanes, rgba8_lanes};
+use crate::framebuffer::{depth24, rgba8};
+
+/// `span` is the set of `k` in `0..cols` where every `e_i + k step_i >= 0`, from small
+/// edge values to ones near the i64 range the edge functions reach.
+#[test]
+fn span_is_the_per_pixel_edge_test() {
+    let mut rng = illume_testkit::Rng::new(0x8bad_f00d);
+    // The top `bits` bits, negated half the time.
+    let mut next = |bits: u32| {
+        let x = rng.next_u64();
+        let v = (x >> (64 - bits)) as i64;
+        if x & 1 == 0 { v } else { -v }
+    };
+    for round in 0..200_000 {
+        let cols = 1 + (next(8).unsigned_abs() as i64) % 200;
+        let (eb, sb) = [(12, 10), (20, 16), (40, 30), (61, 38), (61, 38)][round % 5];
+        let step: [i64; 3] = core::array::from_fn(|_| next(sb));
+        // Edges crossing the span most of the time: e = -k_cross step + noise, the noise
+        // often within 2 of a multiple of the step (edges through or next to a pixel
+        // centre, where the division's rounding decides).
+        let e: [i64; 3] = core::array::from_fn(|i| {
+            let cross = next(9) % (cols + 20);
+            let noise = if round % 3 == 0 {
+                next(3) % 3
+            } else {
+                next(eb) % (step[i].abs() + 1)
+            };
+            (-cross * step[i] + noise).clamp(-(1 << 61), 1 << 61)
+        });
+        let want: Vec<i64> = (0..cols)
+            .filter(|&k| (0..3).all(|i| e[i] + k * step[i] >= 0))
+            .collect();
+        let got: Vec<i64> = match span(&e, &step, cols) {
+            Some((k0, k1)) => (k0..k1).collect(),
+            None => Vec::new(),
+        };
+        assert_eq!(got, want, "e {e:?}, step {step:?}, cols {cols}");
+    }
+}
+
+#[test]
+fn depth24_lanes_is_depth24() {
+    let mut v = [0.0f32; LANES];
+    v[..8].copy_from_slice(&[0.0f32, 1.0, 0.5, -0.0, f32::NAN, 2.0, -1.0, 1.0e-8]);
+    let mut rng = illume_testkit::Rng::new(0x9e37_79b9);
+    for round in 0..20_000 {
+        if round > 0 {
+            for x in &mut v {
+                // Near 0 or 1 two times in three, anywhere in [-0.25, 1.25] otherwise.
+                let u = rng.unit_f32();
+                *x = match rng.below(3) {
+                    0 => u * 1.5 - 0.25,
+                    1 => 1.0 - u * 1e-6,
+                    _ => u * 1e-6,
+                };
+            }
+        }
+        let got = depth24_lanes(F32s::from_array(v)).to_array();
+        for k in 0..LANES {
+            assert_eq!(got[k], depth24(v[k]), "z = {:e}", v[k]);
+        }
+    }
+}
+
+#[test]
+fn rgba8_lanes_is_rgba8() {
+    let specials = [
+        0.0f32,
+        1.0,
+        0.5,
+        -0.0,
+        f32::NAN,
+        2.0,
+        -1.0,
+        127.5 / 255.0,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        1.0e-30,
+        0.999_999,
+        1.0 / 510.0,
+        3.0 / 510.0,
+        -1.0e-30,
+        1.5,
+    ];
+    let mut rng = illume_testkit::Rng::new(0x2545_f491);
+    for round in 0..5_000 {
+        let mut c = [[0.0f32; LANES]; 4];
+        for ch in &mut c {
+            for (k, x) in ch.iter_mut().enumerate() {
+                *x = if round == 0 {
+                    specials[k]
+                } else {
+                    rng.range_f32(-0.1, 1.1)
+                };
+            }
+        }
+        let got = rgba8_lanes(&c).to_array();
+        for k in 0..LANES {
+            let want = rgba8(Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]));
+            assert_eq!(got[k].to_le_bytes(), want);
+        }
+    }
+}
