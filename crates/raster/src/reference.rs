@@ -27,6 +27,9 @@
 //! assert!(fragments > 10_000);
 //! ```
 
+// Lane and edge loops index several arrays in lockstep, which is what vectorises.
+#![allow(clippy::needless_range_loop)]
+
 use illume_math::Vec4;
 
 use crate::framebuffer::{Rect, Target, depth24, rgba8};

@@ -1,6 +1,9 @@
 //! Coverage: the exact integer edge functions of a set-up triangle, stepped from pixel
 //! to pixel, a row's covered span solved in integers, and a lane group's coverage mask.
 
+// Lane and edge loops index several arrays in lockstep, which is what vectorises.
+#![allow(clippy::needless_range_loop)]
+
 use illume_math::lanes::{I32s, LANES};
 
 use super::lanes::BLOCK;

@@ -9,6 +9,9 @@
 //! pixel the bits of the per-pixel reference ([`crate::reference::rasterize`]): the same
 //! edge test, the same plane arithmetic, the same fragment order per pixel.
 
+// Lane and edge loops index several arrays in lockstep, which is what vectorises.
+#![allow(clippy::needless_range_loop)]
+
 use illume_math::lanes::LANES;
 
 use super::coverage::{cover_group, edge_start, span};

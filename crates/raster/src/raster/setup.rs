@@ -2,6 +2,9 @@
 //! bounding boxes and the f32 attribute planes of each triangle, with the per-vertex
 //! half ([`VertexTable`]) done once per draw.
 
+// Lane and edge loops index several arrays in lockstep, which is what vectorises.
+#![allow(clippy::needless_range_loop)]
+
 use illume_math::Vec4;
 
 use super::clip::{ClipVert, MAX_POLY, clip_mask, clip_polygon};

@@ -1,6 +1,9 @@
 //! What a shader sees: one [`Fragment`], or a [`Span`] of up to [`LANES`] of them, and
 //! the lane group that hands a span to a [`SpanShader`] between the tests and the writes.
 
+// Lane and edge loops index several arrays in lockstep, which is what vectorises.
+#![allow(clippy::needless_range_loop)]
+
 use illume_math::Vec4;
 use illume_math::lanes::{F32s, I32s, LANES, Lane, U32s};
 

@@ -1,0 +1,218 @@
+//! Merged draws: consecutive lit, one-sided, flat or smooth draws of equal raster state
+//! lit one by one and rasterized as one.
+
+use illume_material::{Face, Specialised};
+use illume_math::{Vec3, Vec4};
+use illume_mesh::Mesh;
+use illume_raster::{Bins, DrawState, Framebuffer, Vertex};
+
+use crate::draw::{VERTEX_CHUNK, clip_space, draw, fill};
+use crate::shaders::{Constant, Eval, Smooth, lit_lanes};
+use crate::{
+    Coloring, Kernel, NormalSource, Scratch, ShadeModel, Surface, eye_point, normal_matrix,
+    transform_normal,
+};
+
+/// Lit vertices of consecutive draws waiting to be rasterized as one: draws whose raster
+/// state is equal (one-sided lighting, flat or smooth shading) are merged by
+/// [`Batch::draw`] and drawn by [`Batch::flush`].
+///
+/// Merging gives the bytes of the separate draws: each draw's vertices are lit and
+/// projected under its own matrices and lighting when it is added, and the rasterizer
+/// sees the same triangles in the same order under the same state (a frame's pending
+/// clear stays on the first of them). What merging saves is the per-draw fixed cost of
+/// the rasterizer: its vertex table, binning and one parallel pass over the bands.
+#[derive(Debug, Default)]
+pub struct Batch {
+    /// The raster state of the batch (its first draw's, clear included).
+    state: Option<DrawState>,
+    flat: bool,
+    vertices: Vec<Vertex<Vec4>>,
+    triangles: Vec<[u32; 3]>,
+    bins: Bins<Vec4>,
+}
+
+/// Whether [`Batch::draw`] merges a draw of `surface` with `coloring` (lit, one-sided,
+/// flat or smooth, fewer than [`Batch::MAX_TRIANGLES`] triangles) into a batch.
+pub(crate) fn mergeable(surface: &Surface<'_>, coloring: &Coloring<'_>) -> bool {
+    matches!(coloring, Coloring::Lit(l) if !l.model.two_side)
+        && surface.shading != ShadeModel::Phong
+        && surface.mesh.triangles.len() < Batch::MAX_TRIANGLES
+}
+
+impl Batch {
+    /// The largest batch, in triangles: a draw that would take it past this is drawn
+    /// after the batch is flushed, and a draw this large alone is never batched.
+    pub const MAX_TRIANGLES: usize = illume_raster::BATCH;
+
+    /// Whether a draw of `surface` under `state` joins the waiting draws (the same raster
+    /// state and shade model, no clear of its own, room left).
+    fn fits(&self, state: &DrawState, surface: &Surface<'_>) -> bool {
+        self.state.is_some_and(|s| {
+            state.clear_first.is_none()
+                && DrawState {
+                    clear_first: None,
+                    ..s
+                } == *state
+                && self.flat == (surface.shading == ShadeModel::Flat)
+                && self.triangles.len() + surface.mesh.triangles.len() <= Batch::MAX_TRIANGLES
+                && self.vertices.len()
+                    + surface.mesh.triangles.len() * 3
+                    + surface.mesh.positions.len()
+                    < u32::MAX as usize
+        })
+    }
+
+    /// Whether [`Batch::draw`] of this draw only adds it to the batch, rasterizing
+    /// nothing, with vertices few enough that its vertex stage runs on the calling thread
+    /// (at most 2048 after the face-normal copy): then it needs no thread pool.
+    #[must_use]
+    pub fn joins_on_this_thread(
+        &self,
+        state: &DrawState,
+        surface: &Surface<'_>,
+        coloring: &Coloring<'_>,
+    ) -> bool {
+        let vertices = match surface.normals {
+            NormalSource::Mesh => surface.mesh.positions.len(),
+            NormalSource::Face => surface.mesh.triangles.len() * 3,
+        };
+        mergeable(surface, coloring)
+            && vertices <= VERTEX_CHUNK
+            && (self.is_empty() || self.fits(state, surface))
+    }
+
+    /// Whether no draw is waiting.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.state.is_none()
+    }
+}
+
+impl Batch {
+    /// Rasterizes the draws waiting in the batch (in the current rayon pool) and empties it.
+    pub fn flush(&mut self, fb: &mut Framebuffer) {
+        let Some(state) = self.state.take() else {
+            return;
+        };
+        let Batch {
+            flat,
+            vertices,
+            triangles,
+            bins,
+            ..
+        } = self;
+        if *flat {
+            let shader = Constant(|v: &Vec4, _| *v);
+            illume_raster::draw(fb, &state, vertices, triangles, &shader, bins);
+        } else {
+            illume_raster::draw(fb, &state, vertices, triangles, &Smooth, bins);
+        }
+        vertices.clear();
+        triangles.clear();
+    }
+
+    /// [`draw`], merged with the draws waiting in the batch when it can be (lit,
+    /// one-sided, flat or smooth, not larger than [`Batch::MAX_TRIANGLES`], and the same
+    /// raster state with no clear of its own): the same bytes once [`Batch::flush`]ed. A
+    /// draw that cannot be merged flushes the batch first and is drawn at once.
+    pub fn draw(
+        &mut self,
+        fb: &mut Framebuffer,
+        state: &DrawState,
+        surface: &Surface<'_>,
+        coloring: &Coloring<'_>,
+        kernel: Kernel,
+        scratch: &mut Scratch,
+    ) {
+        if !mergeable(surface, coloring) {
+            self.flush(fb);
+            draw(fb, state, surface, coloring, kernel, scratch);
+            return;
+        }
+        let flat = surface.shading == ShadeModel::Flat;
+        if !self.fits(state, surface) {
+            self.flush(fb);
+            self.state = Some(*state);
+            self.flat = flat;
+        }
+        let base = self.vertices.len();
+        lit_vertices(surface, coloring, kernel, scratch, &mut self.vertices);
+        let n = (self.vertices.len() - base) as u32;
+        let mesh: &Mesh = match surface.normals {
+            NormalSource::Mesh => surface.mesh,
+            NormalSource::Face => &scratch.face,
+        };
+        // A triangle indexing past this draw's vertices is skipped, as the rasterizer skips
+        // it in a draw of its own (in the batch it would reach another draw's vertices).
+        let base = base as u32;
+        self.triangles.extend(
+            mesh.triangles
+                .iter()
+                .filter(|t| t.iter().all(|&i| i < n))
+                .map(|t| t.map(|i| i + base)),
+        );
+    }
+}
+
+/// The front colours of a lit, one-sided, flat or smooth draw, appended to `out` as the
+/// rasterizer's vertices (what [`draw`] draws them with).
+pub(crate) fn lit_vertices(
+    surface: &Surface<'_>,
+    coloring: &Coloring<'_>,
+    kernel: Kernel,
+    scratch: &mut Scratch,
+    out: &mut Vec<Vertex<Vec4>>,
+) {
+    let Coloring::Lit(lighting) = *coloring else {
+        return;
+    };
+    let Scratch {
+        face,
+        clip,
+        eyes,
+        front,
+        fast,
+        ..
+    } = scratch;
+    let mesh = clip_space(surface, face, clip);
+    let n = mesh.positions.len();
+    let general = lighting;
+    let lighting = match kernel {
+        Kernel::General => Eval::General(lighting),
+        Kernel::Specialised | Kernel::Lanes => {
+            match fast {
+                Some(f) => f.replan(lighting),
+                None => *fast = Some(Specialised::new(lighting)),
+            }
+            match fast {
+                Some(f) => Eval::Specialised(f),
+                None => Eval::General(lighting),
+            }
+        }
+    };
+    let nm = normal_matrix(surface.modelview);
+    fill(eyes, n, |i| {
+        let p = mesh.positions[i];
+        let nrm = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
+        (
+            eye_point(surface.modelview * p.extend(1.0)),
+            transform_normal(nm, nrm, surface.normalize),
+        )
+    });
+    match (&lighting, kernel) {
+        (Eval::Specialised(fast), Kernel::Lanes) if !general.model.separate_specular => {
+            lit_lanes(fast, eyes, Face::Front, front)
+        }
+        _ => fill(front, n, |i| {
+            let (p, nrm) = eyes[i];
+            let c = lighting.eval(p, nrm, Face::Front);
+            c.primary + c.secondary
+        }),
+    }
+    out.extend(
+        clip.iter()
+            .zip(front.iter())
+            .map(|(&clip, &varying)| Vertex { clip, varying }),
+    );
+}

@@ -1,0 +1,236 @@
+//! One draw of a surface: the vertex stage into a [`Scratch`], then the rasterizer with
+//! the span shader of its shade model and kernel.
+
+use illume_material::{Face, Specialised};
+use illume_math::{Vec3, Vec4};
+use illume_mesh::Mesh;
+use illume_raster::{Bins, DrawState, Fragment, Framebuffer, Vertex};
+use rayon::prelude::*;
+
+use crate::shaders::{Constant, Eval, PhongLanes, Smooth, SmoothTwoSided, lit_lanes};
+use crate::{
+    Coloring, Kernel, NormalSource, ShadeModel, Surface, eye_point, face_of, normal_matrix,
+    renormalize, transform_normal,
+};
+
+/// Vertices per parallel task of the vertex stage.
+pub(crate) const VERTEX_CHUNK: usize = 2048;
+
+/// The memory [`draw`] works in, kept between draws: the face-normal copy of a mesh,
+/// the vertex stage's outputs (clip positions, eye-space points, lit colours, the
+/// rasterizer's vertices), the specialised lighting and the rasterizer's [`Bins`] for
+/// each varying.
+///
+/// A draw allocates nothing once these have grown to the size of the largest draw so
+/// far: a program that draws the same frame again through one `Scratch` allocates
+/// nothing in illume-shade or illume-raster. It holds no pixels and no state that
+/// changes a result: any `Scratch` gives the same bytes as a new one.
+#[derive(Debug, Default)]
+pub struct Scratch {
+    pub(crate) face: Mesh,
+    pub(crate) clip: Vec<Vec4>,
+    pub(crate) eyes: Vec<(Vec3, Vec3)>,
+    pub(crate) front: Vec<Vec4>,
+    pub(crate) back: Vec<Vec4>,
+    pub(crate) unlit: Vec<Vertex<()>>,
+    pub(crate) smooth: Vec<Vertex<Vec4>>,
+    pub(crate) two_sided: Vec<Vertex<(Vec4, Vec4)>>,
+    pub(crate) phong: Vec<Vertex<(Vec3, Vec3)>>,
+    pub(crate) fast: Option<Specialised>,
+    pub(crate) bins_unlit: Bins<()>,
+    pub(crate) bins_smooth: Bins<Vec4>,
+    pub(crate) bins_two_sided: Bins<(Vec4, Vec4)>,
+    pub(crate) bins_phong: Bins<(Vec3, Vec3)>,
+}
+
+/// The mesh a draw uses (`surface.mesh`, or its face-normal copy built in `face`) and its
+/// vertices in clip space, `projection * modelview * p`, written into `clip`.
+pub(crate) fn clip_space<'a>(
+    surface: &Surface<'a>,
+    face: &'a mut Mesh,
+    clip: &mut Vec<Vec4>,
+) -> &'a Mesh {
+    let mesh: &Mesh = match surface.normals {
+        NormalSource::Mesh => surface.mesh,
+        NormalSource::Face => {
+            surface.mesh.face_normals_into(face);
+            face
+        }
+    };
+    let mvp = surface.projection * surface.modelview;
+    fill(clip, mesh.positions.len(), |i| {
+        mvp * mesh.positions[i].extend(1.0)
+    });
+    mesh
+}
+
+/// `out` cleared and refilled with `f(0..n)` on rayon's threads, in its own memory.
+///
+/// Up to [`VERTEX_CHUNK`] items (one task) are made on this thread, without rayon.
+pub(crate) fn fill<T: Send>(out: &mut Vec<T>, n: usize, f: impl Fn(usize) -> T + Sync + Send) {
+    out.clear();
+    if n <= VERTEX_CHUNK {
+        out.extend((0..n).map(f));
+        return;
+    }
+    (0..n)
+        .into_par_iter()
+        .with_min_len(VERTEX_CHUNK)
+        .map(f)
+        .collect_into_vec(out);
+}
+
+/// Draws `surface` into `fb` with `state` (culling, depth, stencil, blending), lit (or
+/// coloured) by `coloring` with the lighting kernel `kernel`, in the memory of `scratch`
+/// (see [`Scratch`]: no allocation once it has served a draw as large).
+///
+/// Vertex work is done once per mesh vertex, not per triangle corner. Triangles whose
+/// indices are out of range are skipped by the rasterizer. The work is split over the
+/// threads of the current rayon pool (vertices in chunks, triangles binned into bands);
+/// the pixels do not depend on the thread count.
+pub fn draw(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    surface: &Surface<'_>,
+    coloring: &Coloring<'_>,
+    kernel: Kernel,
+    scratch: &mut Scratch,
+) {
+    let Scratch {
+        face,
+        clip,
+        eyes,
+        front,
+        back,
+        unlit,
+        smooth,
+        two_sided,
+        phong,
+        fast,
+        bins_unlit,
+        bins_smooth,
+        bins_two_sided,
+        bins_phong,
+    } = scratch;
+    let mesh = clip_space(surface, face, clip);
+    let n = mesh.positions.len();
+    let clip = &clip[..];
+    let tris = &mesh.triangles;
+    let lighting = match *coloring {
+        Coloring::Unlit(color) => {
+            unlit.clear();
+            unlit.extend(clip.iter().map(|&c| Vertex {
+                clip: c,
+                varying: (),
+            }));
+            let shader = Constant(|_: &(), _| color);
+            illume_raster::draw(fb, state, unlit, tris, &shader, bins_unlit);
+            return;
+        }
+        Coloring::Lit(l) => l,
+    };
+    let two_side = lighting.model.two_side;
+    let general = lighting;
+    let lighting = match kernel {
+        Kernel::General => Eval::General(lighting),
+        Kernel::Specialised | Kernel::Lanes => {
+            match fast {
+                Some(f) => f.replan(lighting),
+                None => *fast = Some(Specialised::new(lighting)),
+            }
+            match fast {
+                Some(f) => Eval::Specialised(f),
+                None => Eval::General(lighting),
+            }
+        }
+    };
+    let nm = normal_matrix(surface.modelview);
+    let eye = |i: usize| -> (Vec3, Vec3) {
+        let p = mesh.positions[i];
+        let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
+        (
+            eye_point(surface.modelview * p.extend(1.0)),
+            transform_normal(nm, n, surface.normalize),
+        )
+    };
+    match surface.shading {
+        ShadeModel::Phong => {
+            fill(phong, n, |i| Vertex {
+                clip: clip[i],
+                varying: eye(i),
+            });
+            if let (Kernel::Lanes, Eval::Specialised(fast)) = (kernel, &lighting) {
+                illume_raster::draw(fb, state, phong, tris, &PhongLanes(fast), bins_phong);
+            } else {
+                illume_raster::draw(
+                    fb,
+                    state,
+                    phong,
+                    tris,
+                    &|f: &Fragment<(Vec3, Vec3)>| {
+                        let (p, n) = f.varying;
+                        lighting
+                            .eval(p, renormalize(n), face_of(f.front_facing))
+                            .color()
+                    },
+                    bins_phong,
+                );
+            }
+        }
+        ShadeModel::Smooth | ShadeModel::Flat => {
+            let flat = surface.shading == ShadeModel::Flat;
+            fill(eyes, n, eye);
+            let eyes = &eyes[..];
+            // The vertex colours `clamp(primary) + clamp(secondary)` for one face: LANES at a
+            // time with the lane kernel when there is no separate specular (the secondary
+            // colour is then 0, so the sum is the lane kernel's clamped colour), else point
+            // by point.
+            let colours = |face: Face, out: &mut Vec<Vec4>| match (&lighting, kernel) {
+                (Eval::Specialised(fast), Kernel::Lanes) if !general.model.separate_specular => {
+                    lit_lanes(fast, eyes, face, out)
+                }
+                _ => fill(out, eyes.len(), |i| {
+                    let (p, nrm) = eyes[i];
+                    let c = lighting.eval(p, nrm, face);
+                    c.primary + c.secondary
+                }),
+            };
+            colours(Face::Front, front);
+            if two_side {
+                colours(Face::Back, back);
+                fill(two_sided, n, |i| Vertex {
+                    clip: clip[i],
+                    varying: (front[i], back[i]),
+                });
+                if flat {
+                    let shader = Constant(
+                        |v: &(Vec4, Vec4), front: bool| {
+                            if front { v.0 } else { v.1 }
+                        },
+                    );
+                    illume_raster::draw(fb, state, two_sided, tris, &shader, bins_two_sided);
+                } else {
+                    illume_raster::draw(
+                        fb,
+                        state,
+                        two_sided,
+                        tris,
+                        &SmoothTwoSided,
+                        bins_two_sided,
+                    );
+                }
+            } else {
+                fill(smooth, n, |i| Vertex {
+                    clip: clip[i],
+                    varying: front[i],
+                });
+                if flat {
+                    let shader = Constant(|v: &Vec4, _| *v);
+                    illume_raster::draw(fb, state, smooth, tris, &shader, bins_smooth);
+                } else {
+                    illume_raster::draw(fb, state, smooth, tris, &Smooth, bins_smooth);
+                }
+            }
+        }
+    }
+}

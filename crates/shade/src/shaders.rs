@@ -1,0 +1,191 @@
+//! The span shaders of the three shade models, and the lane kernel over vertices: what
+//! the rasterizer calls per lane group, in [`illume_math::lanes`] types.
+
+use illume_material::{Face, Lighting, Specialised};
+use illume_math::lanes::{F32s, LANES, Lane, U32s, V3s, dot3, load3, normalize3_or_zero};
+use illume_math::{Vec3, Vec4};
+use illume_raster::{Fragment, Span, SpanShader, Varying};
+use rayon::prelude::*;
+
+use crate::draw::VERTEX_CHUNK;
+use crate::{face_of, renormalize};
+
+/// `(w0 v0 + w1 v1) + w2 v2` of one component in lanes: [`illume_raster::Varying::combine`]'s order.
+#[inline(always)]
+pub(crate) fn combine_lanes(v: [f32; 3], w: &V3s) -> Lane {
+    (F32s::splat(v[0]) * w[0] + F32s::splat(v[1]) * w[1] + F32s::splat(v[2]) * w[2]).to_array()
+}
+
+/// `sum_i w_i[k] c_i` per channel and lane: [`illume_raster::Varying::combine`] of a `Vec4`, in lanes.
+#[inline(always)]
+pub(crate) fn combine4(v: [&Vec4; 3], w: &[Lane; 3]) -> [Lane; 4] {
+    let w = load3(w);
+    let c = |i: usize| combine_lanes([v[0][i], v[1][i], v[2][i]], &w);
+    [c(0), c(1), c(2), c(3)]
+}
+
+/// `sum_i w_i[k] v_i` per component and lane: `Vec3` [`illume_raster::Varying::combine`], in lanes.
+#[inline(always)]
+pub(crate) fn combine3(v: [&Vec3; 3], w: &V3s) -> V3s {
+    let c = |i: usize| F32s::from_array(combine_lanes([v[0][i], v[1][i], v[2][i]], w));
+    [c(0), c(1), c(2)]
+}
+
+/// Interpolated colours (Gouraud): the varying itself, combined in lanes (the same bits).
+pub(crate) struct Smooth;
+
+impl SpanShader<Vec4> for Smooth {
+    fn fragment(&self, f: &Fragment<Vec4>) -> Vec4 {
+        f.varying
+    }
+    #[inline(always)]
+    fn span(&self, s: &Span<'_, Vec4>) -> [[f32; LANES]; 4] {
+        combine4(s.varying, &s.weights)
+    }
+}
+
+/// Two-sided interpolated colours: front or back by the triangle's facing.
+pub(crate) struct SmoothTwoSided;
+
+impl SpanShader<(Vec4, Vec4)> for SmoothTwoSided {
+    fn fragment(&self, f: &Fragment<(Vec4, Vec4)>) -> Vec4 {
+        if f.front_facing {
+            f.varying.0
+        } else {
+            f.varying.1
+        }
+    }
+    #[inline(always)]
+    fn span(&self, s: &Span<'_, (Vec4, Vec4)>) -> [[f32; LANES]; 4] {
+        let [a, b, c] = s.varying;
+        if s.front_facing {
+            combine4([&a.0, &b.0, &c.0], &s.weights)
+        } else {
+            combine4([&a.1, &b.1, &c.1], &s.weights)
+        }
+    }
+}
+
+/// One colour per triangle (flat shading, unlit): `pick` of the provoking vertex.
+pub(crate) struct Constant<F>(pub(crate) F);
+
+impl<V: Varying, F: Fn(&V, bool) -> Vec4 + Sync> SpanShader<V> for Constant<F> {
+    fn fragment(&self, f: &Fragment<V>) -> Vec4 {
+        (self.0)(&f.provoking, f.front_facing)
+    }
+    #[inline(always)]
+    fn span(&self, s: &Span<'_, V>) -> [[f32; LANES]; 4] {
+        let c = (self.0)(s.provoking, s.front_facing).to_array();
+        [[c[0]; LANES], [c[1]; LANES], [c[2]; LANES], [c[3]; LANES]]
+    }
+}
+
+/// Phong with the lane kernel: position and normal combined in lanes, the normal
+/// renormalised as [`renormalize`] does, then [`Specialised::eval_lanes`].
+pub(crate) struct PhongLanes<'a>(pub(crate) &'a Specialised);
+
+impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
+    fn fragment(&self, f: &Fragment<(Vec3, Vec3)>) -> Vec4 {
+        let (p, n) = f.varying;
+        self.0
+            .eval(p, renormalize(n), face_of(f.front_facing))
+            .color()
+    }
+    fn span(&self, s: &Span<'_, (Vec3, Vec3)>) -> [[f32; LANES]; 4] {
+        let [a, b, c] = s.varying;
+        let w = load3(&s.weights);
+        let mut p = combine3([&a.0, &b.0, &c.0], &w);
+        let mut n = combine3([&a.1, &b.1, &c.1], &w);
+        // Masked-out lanes repeat a live one, so that they cannot send the group to the
+        // scalar fallback.
+        let all = (1u32 << LANES) - 1;
+        if s.live != 0 && s.live & all != all {
+            let live = s.live.trailing_zeros() as usize;
+            let mut keep = [0u32; LANES];
+            for (k, m) in keep.iter_mut().enumerate() {
+                *m = if s.is_live(k) { !0 } else { 0 };
+            }
+            let keep = U32s::from_array(keep);
+            for v in p.iter_mut().chain(n.iter_mut()) {
+                *v = keep.select(*v, F32s::splat(v.to_array()[live]));
+            }
+        }
+        // `renormalize` in lanes: n (1 / sqrt(n.n)) where n.n is positive and finite
+        // (`normalize3_or_zero`), `normalize_or_zero` lane by lane elsewhere.
+        let len2 = dot3(&n, &n);
+        let ok = len2.simd_gt(F32s::ZERO) & len2.simd_lt(F32s::INFINITY);
+        let raw = [n[0].to_array(), n[1].to_array(), n[2].to_array()];
+        let mut n = normalize3_or_zero(&n).map(F32s::to_array);
+        if !ok.all() {
+            let ok = ok.to_bitmask();
+            for k in 0..LANES {
+                if ok & (1 << k) == 0 {
+                    let v =
+                        illume_math::normalize_or_zero(Vec3::new(raw[0][k], raw[1][k], raw[2][k]));
+                    for (i, c) in n.iter_mut().enumerate() {
+                        c[k] = v[i];
+                    }
+                }
+            }
+        }
+        let p = [p[0].to_array(), p[1].to_array(), p[2].to_array()];
+        self.0.eval_lanes(&p, &n, face_of(s.front_facing))
+    }
+}
+
+/// The colours [`Specialised::eval_lanes`] gives the points `eyes` (eye position, normal)
+/// for `face`, [`LANES`] at a time, chunks over rayon's threads, into `out` (resized).
+///
+/// A last, partial group repeats its first point in the unused lanes (a real point, so
+/// the group is not sent to the scalar fallback by padding).
+pub(crate) fn lit_lanes(
+    fast: &Specialised,
+    eyes: &[(Vec3, Vec3)],
+    face: Face,
+    out: &mut Vec<Vec4>,
+) {
+    out.clear();
+    out.resize(eyes.len(), Vec4::ZERO);
+    let chunk = |(out, eyes): (&mut [Vec4], &[(Vec3, Vec3)])| {
+        for (out, group) in out.chunks_mut(LANES).zip(eyes.chunks(LANES)) {
+            let mut p = [[0.0f32; LANES]; 3];
+            let mut n = [[0.0f32; LANES]; 3];
+            for k in 0..LANES {
+                let (pk, nk) = group.get(k).unwrap_or(&group[0]);
+                for i in 0..3 {
+                    p[i][k] = pk[i];
+                    n[i][k] = nk[i];
+                }
+            }
+            let c = fast.eval_lanes(&p, &n, face);
+            for (k, o) in out.iter_mut().enumerate() {
+                *o = Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]);
+            }
+        }
+    };
+    // One chunk (one task) on this thread, without rayon.
+    if eyes.len() <= VERTEX_CHUNK {
+        chunk((out, eyes));
+    } else {
+        out.par_chunks_mut(VERTEX_CHUNK)
+            .zip(eyes.par_chunks(VERTEX_CHUNK))
+            .for_each(chunk);
+    }
+}
+
+/// The lit colour of one point with the general or the specialised kernel (the lane
+/// kernel's scalar points use the specialised one); both give the same bits.
+pub(crate) enum Eval<'a> {
+    General(&'a Lighting),
+    Specialised(&'a Specialised),
+}
+
+impl Eval<'_> {
+    #[inline(always)]
+    pub(crate) fn eval(&self, p: Vec3, n: Vec3, face: Face) -> illume_material::LitColor {
+        match self {
+            Eval::General(l) => l.eval(p, n, face),
+            Eval::Specialised(s) => s.eval(p, n, face),
+        }
+    }
+}
