@@ -49,7 +49,7 @@
 //!    4-edge quads, with attributes varying along the major axis only. They share the
 //!    per-fragment path (rule 6) with triangles.
 //!
-//! One way to draw triangles, [`draw`]; [`reference`] is the per-pixel oracle it is
+//! One way to draw triangles, [`draw`]; [`reference`](mod@reference)(mod@reference) is the per-pixel oracle it is
 //! tested against. The layout: `raster/` (clip, setup, coverage, lanes, spans, draw:
 //! one triangle), `tiled` (binning and bands: [`draw`]), `reference`, `lines` and
 //! `points`, `framebuffer`, `state` (the GL state a draw runs under), `varying`.

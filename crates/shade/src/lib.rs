@@ -182,7 +182,7 @@ pub(crate) fn face_of(front_facing: bool) -> Face {
 pub enum Kernel {
     /// [`Kernel::Specialised`] with phong pixels, and the vertices of Gouraud and flat draws
     /// without separate specular (where the vertex colour is the clamped primary colour),
-    /// lit [`illume_material::LANES`] at a time ([`Specialised::eval_lanes`]: structure of
+    /// lit [`illume_math::lanes::LANES`] at a time ([`illume_material::Specialised::eval_lanes`]: structure of
     /// arrays, `pow` by squaring or by polynomials). The default.
     #[default]
     Lanes,

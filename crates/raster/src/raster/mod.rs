@@ -14,7 +14,7 @@
 //!   tests and writes.
 //!
 //! The tiled draw over all cores is [`crate::draw`]; the per-pixel oracle is
-//! [`crate::reference`].
+//! [`crate::reference`](mod@crate::reference).
 
 mod clip;
 mod coverage;
