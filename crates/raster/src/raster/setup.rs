@@ -377,34 +377,9 @@ impl Snapped {
 
 /// Clips, snaps and culls an indexed triangle list for a `width` x `height` viewport (`glViewport(0, 0, width, height)`).
 ///
-/// Calls `emit` for every resulting triangle in draw order (a clipped
-/// triangle becomes a fan of up to 7). The rules:
-///
-/// 1. A triangle with an index out of range, or with a non-finite clip
-///    coordinate (NaN, infinity) is dropped.
-/// 2. Clipping is against the full view volume `-w <= x, y, z <= w` (no guard
-///    band), planes in Mesa's order (`x <= w`, `x >= -w`, `y <= w`,
-///    `y >= -w`, `z >= -w`, `z <= w`), only the planes some vertex is outside
-///    of; a new vertex is `out + t (in - out)` with `t = d_out / (d_out - d_in)`
-///    taken from the vertex nearer the plane. The polygon `p0..pn` is emitted
-///    as the fan `(p[i-1], p[i], p0)`, and every piece keeps the original
-///    triangle's last vertex as its provoking vertex.
-/// 3. Window coordinates: `x_w = x (1/w) (W/2) + W/2`, `z_w = z (1/w) 0.5 + 0.5`
-///    in f32; `y` is computed in llvmpipe's y-down space
-///    (`y_down = y (1/w) (-H/2) + H/2`, `y_w = H - y_down`) because that is
-///    where llvmpipe snaps. A piece whose `1/w` is not positive and finite is dropped.
-/// 4. Snapping: `X = round_half_even((x_w - 0.5) 256)`, and
-///    `Y = 256 (H - 1) - round_half_even((y_down - 0.5) 256)`: the
-///    same grid as `round_half_even((y_w - 0.5) 256)`, differing only in how
-///    exact half-subpixel ties round.
-/// 5. Zero snapped area: dropped. Facing: positive snapped area (counter-clockwise) is front; `cull` applies to it.
-///    A piece with a snapped coordinate beyond 2^21 pixels (only clipping's rounding on
-///    inputs of huge magnitude makes one) is dropped: its edge functions would overflow
-///    (so is one whose mirrored row `Y` is outside i32, which needs a viewport over 2^22
-///    rows, far beyond [`crate::MAX_DIMENSION`]).
-/// 6. A piece whose attribute planes (window z, `q_i = l_i / w_i`) are not finite at every
-///    corner of its bounding box (again only inputs near `f32::MAX`) is dropped, so no
-///    fragment ever gets a NaN depth or weight.
+/// Calls `emit` for every resulting triangle in draw order (a clipped triangle becomes a
+/// fan of up to 7), by the rules 1-6 stated on [`crate::reference::setup`] (which
+/// collects them).
 pub(crate) fn setup_each<V: Varying>(
     width: u32,
     height: u32,
