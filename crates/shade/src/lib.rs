@@ -24,12 +24,17 @@
 //! that is neither 0 nor 1), `n_eye = (MV^-1)^T n` on the upper 3x3 ([`normal_matrix`]),
 //! then `GL_NORMALIZE` ([`transform_normal`]).
 //!
+//! One way to draw: [`draw`] with a [`Kernel`] (the lighting implementation; the
+//! default, [`Kernel::Lanes`], is what illume-render and the GL context use) in the memory
+//! of a [`Scratch`]; a [`Batch`] merges consecutive draws of equal raster state into one
+//! rasterizer draw ([`Batch::draw`], [`Batch::flush`]).
+//!
 //! ```
 //! use illume_material::{Lighting, LightModel, Material};
 //! use illume_light::Light;
 //! use illume_math::{Mat4, Vec3, Vec4};
 //! use illume_raster::{DrawState, Framebuffer};
-//! use illume_shade::{Coloring, NormalSource, ShadeModel, Surface, draw};
+//! use illume_shade::{Coloring, Kernel, NormalSource, Scratch, ShadeModel, Surface, draw};
 //!
 //! let sphere = illume_mesh::sphere(1.0, 16, 8);
 //! let view = Mat4::from_translation(Vec3::new(0.0, 0.0, -4.0));
@@ -46,25 +51,22 @@
 //!     // gluPerspective(90, 1, 1, 10) written out
 //!     projection: Mat4::from_cols(Vec4::X, Vec4::Y, Vec4::new(0.0, 0.0, -11.0 / 9.0, -1.0), Vec4::new(0.0, 0.0, -20.0 / 9.0, 0.0)),
 //! };
-//! draw(&mut fb, &DrawState::default(), &surface, &Coloring::Lit(&lighting));
+//! let mut scratch = Scratch::default();
+//! draw(&mut fb, &DrawState::default(), &surface, &Coloring::Lit(&lighting), Kernel::default(), &mut scratch);
 //! let centre = fb.color_at(16, 16).unwrap();
 //! assert!(centre[0] > 200, "the sphere faces the default light: {centre:?}");
 //! ```
 
-use illume_material::{Face, Lighting, Specialised};
+mod batch;
+mod draw;
+mod shaders;
+
+use illume_material::{Face, Lighting};
 use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
-use illume_raster::{Bins, DrawState, Fragment, Framebuffer, Span, SpanShader, Varying, Vertex};
-use rayon::prelude::*;
-use wide::{f32x16, u32x16};
 
-/// [`LANES`] f32 lanes (one AVX-512 register).
-type F32s = f32x16;
-/// [`LANES`] u32 lanes.
-type U32s = u32x16;
-
-/// Vertices per parallel task of the vertex stage.
-const VERTEX_CHUNK: usize = 2048;
+pub use batch::Batch;
+pub use draw::{Scratch, draw};
 
 /// How colour varies over a triangle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -143,7 +145,7 @@ pub fn transform_normal(normal_matrix: Mat3, n: Vec3, normalize: bool) -> Vec3 {
 
 /// `v * (1 / sqrt(v.v))`, with zero for zero, denormal-underflowing or non-finite lengths.
 #[inline]
-fn renormalize(v: Vec3) -> Vec3 {
+pub(crate) fn renormalize(v: Vec3) -> Vec3 {
     let len2 = v.dot(v);
     if len2 > 0.0 && len2.is_finite() {
         v * (1.0 / len2.sqrt())
@@ -154,7 +156,7 @@ fn renormalize(v: Vec3) -> Vec3 {
 
 /// The eye-space point of a modelview product: `V.xyz / V.w`, or `V.xyz` when w is 0 or 1.
 #[inline]
-fn eye_point(v: Vec4) -> Vec3 {
+pub(crate) fn eye_point(v: Vec4) -> Vec3 {
     if v.w == 1.0 || v.w == 0.0 {
         v.truncate()
     } else {
@@ -162,7 +164,7 @@ fn eye_point(v: Vec4) -> Vec3 {
     }
 }
 
-fn face_of(front_facing: bool) -> Face {
+pub(crate) fn face_of(front_facing: bool) -> Face {
     if front_facing {
         Face::Front
     } else {
@@ -170,32 +172,17 @@ fn face_of(front_facing: bool) -> Face {
     }
 }
 
-/// Draws `surface` into `fb` with `state` (culling, depth, stencil, blending).
-///
-/// Vertex work is done once per mesh vertex, not per triangle corner. Triangles whose
-/// indices are out of range are skipped by the rasterizer. The work is split over the
-/// threads of the current rayon pool (vertices in chunks, triangles binned into bands);
-/// the pixels do not depend on the thread count.
-///
-/// The same as [`draw_with`] with [`Kernel::Specialised`].
-pub fn draw(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    surface: &Surface<'_>,
-    coloring: &Coloring<'_>,
-) {
-    draw_with(fb, state, surface, coloring, Kernel::Specialised);
-}
-
 /// Which implementation of the lighting equation shades vertices and pixels.
 ///
-/// `General` and `Specialised` give identical pixels; `Lanes` differs from them only
-/// by its `pow` (within a quarter of an 8-bit level per channel before rounding, tested).
+/// There are three. `General` and `Specialised` give identical pixels; `Lanes`, the
+/// default, differs from them only by its `pow` (within a quarter of an 8-bit level per
+/// channel before rounding, tested), and is the kernel illume's renders are checked
+/// against Mesa's with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Kernel {
     /// [`Kernel::Specialised`] with phong pixels, and the vertices of Gouraud and flat draws
     /// without separate specular (where the vertex colour is the clamped primary colour),
-    /// lit [`illume_material::LANES`] at a time ([`Specialised::eval_lanes`]: structure of
+    /// lit [`illume_math::lanes::LANES`] at a time ([`illume_material::Specialised::eval_lanes`]: structure of
     /// arrays, `pow` by squaring or by polynomials). The default.
     #[default]
     Lanes,
@@ -204,653 +191,4 @@ pub enum Kernel {
     Specialised,
     /// The straightforward reference: [`Lighting::eval`] at every vertex or pixel.
     General,
-}
-
-const _: () = assert!(illume_raster::LANES == illume_material::LANES);
-const LANES: usize = illume_raster::LANES;
-
-/// `(w0 v0 + w1 v1) + w2 v2` of one component in lanes: [`illume_raster::Varying::combine`]'s order.
-#[inline(always)]
-fn combine_lanes(v: [f32; 3], w: &[F32s; 3]) -> [f32; LANES] {
-    (F32s::splat(v[0]) * w[0] + F32s::splat(v[1]) * w[1] + F32s::splat(v[2]) * w[2]).to_array()
-}
-
-/// The span's weights in SIMD registers.
-#[inline(always)]
-fn weights(w: &[[f32; LANES]; 3]) -> [F32s; 3] {
-    [
-        F32s::from_array(w[0]),
-        F32s::from_array(w[1]),
-        F32s::from_array(w[2]),
-    ]
-}
-
-/// `sum_i w_i[k] c_i` per channel and lane: [`illume_raster::Varying::combine`] of a `Vec4`, in lanes.
-#[inline(always)]
-fn combine4(v: [&Vec4; 3], w: &[[f32; LANES]; 3]) -> [[f32; LANES]; 4] {
-    let w = weights(w);
-    let c = |i: usize| combine_lanes([v[0][i], v[1][i], v[2][i]], &w);
-    [c(0), c(1), c(2), c(3)]
-}
-
-/// `sum_i w_i[k] v_i` per component and lane: `Vec3` [`illume_raster::Varying::combine`], in lanes.
-#[inline(always)]
-fn combine3(v: [&Vec3; 3], w: &[F32s; 3]) -> [F32s; 3] {
-    let c = |i: usize| F32s::from_array(combine_lanes([v[0][i], v[1][i], v[2][i]], w));
-    [c(0), c(1), c(2)]
-}
-
-/// Interpolated colours (Gouraud): the varying itself, combined in lanes (the same bits).
-struct Smooth;
-
-impl SpanShader<Vec4> for Smooth {
-    fn fragment(&self, f: &Fragment<Vec4>) -> Vec4 {
-        f.varying
-    }
-    #[inline(always)]
-    fn span(&self, s: &Span<'_, Vec4>) -> [[f32; LANES]; 4] {
-        combine4(s.varying, &s.weights)
-    }
-}
-
-/// Two-sided interpolated colours: front or back by the triangle's facing.
-struct SmoothTwoSided;
-
-impl SpanShader<(Vec4, Vec4)> for SmoothTwoSided {
-    fn fragment(&self, f: &Fragment<(Vec4, Vec4)>) -> Vec4 {
-        if f.front_facing {
-            f.varying.0
-        } else {
-            f.varying.1
-        }
-    }
-    #[inline(always)]
-    fn span(&self, s: &Span<'_, (Vec4, Vec4)>) -> [[f32; LANES]; 4] {
-        let [a, b, c] = s.varying;
-        if s.front_facing {
-            combine4([&a.0, &b.0, &c.0], &s.weights)
-        } else {
-            combine4([&a.1, &b.1, &c.1], &s.weights)
-        }
-    }
-}
-
-/// One colour per triangle (flat shading, unlit): `pick` of the provoking vertex.
-struct Constant<F>(F);
-
-impl<V: Varying, F: Fn(&V, bool) -> Vec4 + Sync> SpanShader<V> for Constant<F> {
-    fn fragment(&self, f: &Fragment<V>) -> Vec4 {
-        (self.0)(&f.provoking, f.front_facing)
-    }
-    #[inline(always)]
-    fn span(&self, s: &Span<'_, V>) -> [[f32; LANES]; 4] {
-        let c = (self.0)(s.provoking, s.front_facing).to_array();
-        [[c[0]; LANES], [c[1]; LANES], [c[2]; LANES], [c[3]; LANES]]
-    }
-}
-
-/// Phong with the lane kernel: position and normal combined in lanes, the normal
-/// renormalised as [`renormalize`] does, then [`Specialised::eval_lanes`].
-struct PhongLanes<'a>(&'a Specialised);
-
-impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
-    fn fragment(&self, f: &Fragment<(Vec3, Vec3)>) -> Vec4 {
-        let (p, n) = f.varying;
-        self.0
-            .eval(p, renormalize(n), face_of(f.front_facing))
-            .color()
-    }
-    fn span(&self, s: &Span<'_, (Vec3, Vec3)>) -> [[f32; LANES]; 4] {
-        let [a, b, c] = s.varying;
-        let w = weights(&s.weights);
-        let mut p = combine3([&a.0, &b.0, &c.0], &w);
-        let mut n = combine3([&a.1, &b.1, &c.1], &w);
-        // Masked-out lanes repeat a live one, so that they cannot send the group to the
-        // scalar fallback.
-        let all = (1u32 << LANES) - 1;
-        if s.live != 0 && s.live & all != all {
-            let live = s.live.trailing_zeros() as usize;
-            let mut keep = [0u32; LANES];
-            for (k, m) in keep.iter_mut().enumerate() {
-                *m = if s.is_live(k) { !0 } else { 0 };
-            }
-            let keep = U32s::from_array(keep);
-            for v in p.iter_mut().chain(n.iter_mut()) {
-                *v = keep.select(*v, F32s::splat(v.to_array()[live]));
-            }
-        }
-        // `renormalize` in lanes: n (1 / sqrt(n.n)), or `normalize_or_zero` where n.n is not
-        // positive and finite.
-        let len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-        let ok = len2.simd_gt(F32s::ZERO) & len2.simd_lt(F32s::splat(f32::INFINITY));
-        let inv = ok.select(F32s::ONE / len2.sqrt(), F32s::ZERO);
-        let raw = [n[0].to_array(), n[1].to_array(), n[2].to_array()];
-        let mut n = [
-            (n[0] * inv).to_array(),
-            (n[1] * inv).to_array(),
-            (n[2] * inv).to_array(),
-        ];
-        if !ok.all() {
-            let ok = ok.to_bitmask();
-            for k in 0..LANES {
-                if ok & (1 << k) == 0 {
-                    let v =
-                        illume_math::normalize_or_zero(Vec3::new(raw[0][k], raw[1][k], raw[2][k]));
-                    for (i, c) in n.iter_mut().enumerate() {
-                        c[k] = v[i];
-                    }
-                }
-            }
-        }
-        let p = [p[0].to_array(), p[1].to_array(), p[2].to_array()];
-        self.0.eval_lanes(&p, &n, face_of(s.front_facing))
-    }
-}
-
-/// The colours [`Specialised::eval_lanes`] gives the points `eyes` (eye position, normal)
-/// for `face`, [`LANES`] at a time, chunks over rayon's threads, into `out` (resized).
-///
-/// A last, partial group repeats its first point in the unused lanes (a real point, so
-/// the group is not sent to the scalar fallback by padding).
-fn lit_lanes(fast: &Specialised, eyes: &[(Vec3, Vec3)], face: Face, out: &mut Vec<Vec4>) {
-    out.clear();
-    out.resize(eyes.len(), Vec4::ZERO);
-    let chunk = |(out, eyes): (&mut [Vec4], &[(Vec3, Vec3)])| {
-        for (out, group) in out.chunks_mut(LANES).zip(eyes.chunks(LANES)) {
-            let mut p = [[0.0f32; LANES]; 3];
-            let mut n = [[0.0f32; LANES]; 3];
-            for k in 0..LANES {
-                let (pk, nk) = group.get(k).unwrap_or(&group[0]);
-                for i in 0..3 {
-                    p[i][k] = pk[i];
-                    n[i][k] = nk[i];
-                }
-            }
-            let c = fast.eval_lanes(&p, &n, face);
-            for (k, o) in out.iter_mut().enumerate() {
-                *o = Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]);
-            }
-        }
-    };
-    // One chunk (one task) on this thread, without rayon.
-    if eyes.len() <= VERTEX_CHUNK {
-        chunk((out, eyes));
-    } else {
-        out.par_chunks_mut(VERTEX_CHUNK)
-            .zip(eyes.par_chunks(VERTEX_CHUNK))
-            .for_each(chunk);
-    }
-}
-
-/// The lit colour of one point with either kernel; both give the same bits.
-enum Eval<'a> {
-    General(&'a Lighting),
-    Specialised(&'a Specialised),
-}
-
-impl Eval<'_> {
-    #[inline(always)]
-    fn eval(&self, p: Vec3, n: Vec3, face: Face) -> illume_material::LitColor {
-        match self {
-            Eval::General(l) => l.eval(p, n, face),
-            Eval::Specialised(s) => s.eval(p, n, face),
-        }
-    }
-}
-
-/// The memory [`draw_in`] works in, kept between draws: the face-normal copy of a mesh,
-/// the vertex stage's outputs (clip positions, eye-space points, lit colours, the
-/// rasterizer's vertices), the specialised lighting and the rasterizer's [`Bins`] for
-/// each varying.
-///
-/// A draw allocates nothing once these have grown to the size of the largest draw so
-/// far: a program that draws the same frame again through one `Scratch` allocates
-/// nothing in illume-shade or illume-raster. It holds no pixels and no state that
-/// changes a result: any `Scratch` gives the same bytes as a new one.
-#[derive(Debug, Default)]
-pub struct Scratch {
-    face: Mesh,
-    clip: Vec<Vec4>,
-    eyes: Vec<(Vec3, Vec3)>,
-    front: Vec<Vec4>,
-    back: Vec<Vec4>,
-    unlit: Vec<Vertex<()>>,
-    smooth: Vec<Vertex<Vec4>>,
-    two_sided: Vec<Vertex<(Vec4, Vec4)>>,
-    phong: Vec<Vertex<(Vec3, Vec3)>>,
-    fast: Option<Specialised>,
-    bins_unlit: Bins<()>,
-    bins_smooth: Bins<Vec4>,
-    bins_two_sided: Bins<(Vec4, Vec4)>,
-    bins_phong: Bins<(Vec3, Vec3)>,
-}
-
-/// Lit vertices of consecutive draws waiting to be rasterized as one: draws whose raster
-/// state is equal (one-sided lighting, flat or smooth shading) are merged by
-/// [`draw_batched`] and drawn by [`flush`].
-///
-/// Merging gives the bytes of the separate draws: each draw's vertices are lit and
-/// projected under its own matrices and lighting when it is added, and the rasterizer
-/// sees the same triangles in the same order under the same state (a frame's pending
-/// clear stays on the first of them). What merging saves is the per-draw fixed cost of
-/// the rasterizer: its vertex table, binning and one parallel pass over the bands.
-#[derive(Debug, Default)]
-pub struct Batch {
-    /// The raster state of the batch (its first draw's, clear included).
-    state: Option<DrawState>,
-    flat: bool,
-    vertices: Vec<Vertex<Vec4>>,
-    triangles: Vec<[u32; 3]>,
-    bins: Bins<Vec4>,
-}
-
-/// Whether [`draw_batched`] merges a draw of `surface` with `coloring` (lit, one-sided,
-/// flat or smooth, fewer than [`Batch::MAX_TRIANGLES`] triangles) into a batch.
-fn mergeable(surface: &Surface<'_>, coloring: &Coloring<'_>) -> bool {
-    matches!(coloring, Coloring::Lit(l) if !l.model.two_side)
-        && surface.shading != ShadeModel::Phong
-        && surface.mesh.triangles.len() < Batch::MAX_TRIANGLES
-}
-
-impl Batch {
-    /// The largest batch, in triangles: a draw that would take it past this is drawn
-    /// after the batch is flushed, and a draw this large alone is never batched.
-    pub const MAX_TRIANGLES: usize = illume_raster::BATCH;
-
-    /// Whether a draw of `surface` under `state` joins the waiting draws (the same raster
-    /// state and shade model, no clear of its own, room left).
-    fn fits(&self, state: &DrawState, surface: &Surface<'_>) -> bool {
-        self.state.is_some_and(|s| {
-            state.clear_first.is_none()
-                && DrawState {
-                    clear_first: None,
-                    ..s
-                } == *state
-                && self.flat == (surface.shading == ShadeModel::Flat)
-                && self.triangles.len() + surface.mesh.triangles.len() <= Batch::MAX_TRIANGLES
-                && self.vertices.len()
-                    + surface.mesh.triangles.len() * 3
-                    + surface.mesh.positions.len()
-                    < u32::MAX as usize
-        })
-    }
-
-    /// Whether [`draw_batched`] of this draw only adds it to the batch, rasterizing
-    /// nothing, with vertices few enough that its vertex stage runs on the calling thread
-    /// (at most 2048 after the face-normal copy): then it needs no thread pool.
-    #[must_use]
-    pub fn joins_on_this_thread(
-        &self,
-        state: &DrawState,
-        surface: &Surface<'_>,
-        coloring: &Coloring<'_>,
-    ) -> bool {
-        let vertices = match surface.normals {
-            NormalSource::Mesh => surface.mesh.positions.len(),
-            NormalSource::Face => surface.mesh.triangles.len() * 3,
-        };
-        mergeable(surface, coloring)
-            && vertices <= VERTEX_CHUNK
-            && (self.is_empty() || self.fits(state, surface))
-    }
-
-    /// Whether no draw is waiting.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.state.is_none()
-    }
-}
-
-/// Rasterizes the draws waiting in `batch` (in the current rayon pool) and empties it.
-pub fn flush(fb: &mut Framebuffer, batch: &mut Batch) {
-    let Some(state) = batch.state.take() else {
-        return;
-    };
-    let Batch {
-        flat,
-        vertices,
-        triangles,
-        bins,
-        ..
-    } = batch;
-    if *flat {
-        let shader = Constant(|v: &Vec4, _| *v);
-        illume_raster::draw_tiled_spans_in(fb, &state, vertices, triangles, &shader, bins);
-    } else {
-        illume_raster::draw_tiled_spans_in(fb, &state, vertices, triangles, &Smooth, bins);
-    }
-    vertices.clear();
-    triangles.clear();
-}
-
-/// [`draw_in`], merged with the draws waiting in `batch` when it can be (lit, one-sided,
-/// flat or smooth, not larger than [`Batch::MAX_TRIANGLES`], and the same raster state
-/// with no clear of its own): the same bytes once [`flush`]ed. A draw that cannot be
-/// merged flushes the batch first and is drawn at once.
-pub fn draw_batched(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    surface: &Surface<'_>,
-    coloring: &Coloring<'_>,
-    kernel: Kernel,
-    scratch: &mut Scratch,
-    batch: &mut Batch,
-) {
-    if !mergeable(surface, coloring) {
-        flush(fb, batch);
-        draw_in(fb, state, surface, coloring, kernel, scratch);
-        return;
-    }
-    let flat = surface.shading == ShadeModel::Flat;
-    if !batch.fits(state, surface) {
-        flush(fb, batch);
-        batch.state = Some(*state);
-        batch.flat = flat;
-    }
-    let base = batch.vertices.len();
-    lit_vertices(surface, coloring, kernel, scratch, &mut batch.vertices);
-    let n = (batch.vertices.len() - base) as u32;
-    let mesh: &Mesh = match surface.normals {
-        NormalSource::Mesh => surface.mesh,
-        NormalSource::Face => &scratch.face,
-    };
-    // A triangle indexing past this draw's vertices is skipped, as the rasterizer skips
-    // it in a draw of its own (in the batch it would reach another draw's vertices).
-    let base = base as u32;
-    batch.triangles.extend(
-        mesh.triangles
-            .iter()
-            .filter(|t| t.iter().all(|&i| i < n))
-            .map(|t| t.map(|i| i + base)),
-    );
-}
-
-/// The front colours of a lit, one-sided, flat or smooth draw, appended to `out` as the
-/// rasterizer's vertices (what [`draw_in`] draws them with).
-fn lit_vertices(
-    surface: &Surface<'_>,
-    coloring: &Coloring<'_>,
-    kernel: Kernel,
-    scratch: &mut Scratch,
-    out: &mut Vec<Vertex<Vec4>>,
-) {
-    let Coloring::Lit(lighting) = *coloring else {
-        return;
-    };
-    let Scratch {
-        face,
-        clip,
-        eyes,
-        front,
-        fast,
-        ..
-    } = scratch;
-    let mesh = clip_space(surface, face, clip);
-    let n = mesh.positions.len();
-    let general = lighting;
-    let lighting = match kernel {
-        Kernel::General => Eval::General(lighting),
-        Kernel::Specialised | Kernel::Lanes => {
-            match fast {
-                Some(f) => f.replan(lighting),
-                None => *fast = Some(Specialised::new(lighting)),
-            }
-            match fast {
-                Some(f) => Eval::Specialised(f),
-                None => Eval::General(lighting),
-            }
-        }
-    };
-    let nm = normal_matrix(surface.modelview);
-    fill(eyes, n, |i| {
-        let p = mesh.positions[i];
-        let nrm = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
-        (
-            eye_point(surface.modelview * p.extend(1.0)),
-            transform_normal(nm, nrm, surface.normalize),
-        )
-    });
-    match (&lighting, kernel) {
-        (Eval::Specialised(fast), Kernel::Lanes) if !general.model.separate_specular => {
-            lit_lanes(fast, eyes, Face::Front, front)
-        }
-        _ => fill(front, n, |i| {
-            let (p, nrm) = eyes[i];
-            let c = lighting.eval(p, nrm, Face::Front);
-            c.primary + c.secondary
-        }),
-    }
-    out.extend(
-        clip.iter()
-            .zip(front.iter())
-            .map(|(&clip, &varying)| Vertex { clip, varying }),
-    );
-}
-
-/// [`draw`] with the lighting kernel `kernel` (the two kernels give identical pixels).
-pub fn draw_with(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    surface: &Surface<'_>,
-    coloring: &Coloring<'_>,
-    kernel: Kernel,
-) {
-    draw_in(
-        fb,
-        state,
-        surface,
-        coloring,
-        kernel,
-        &mut Scratch::default(),
-    );
-}
-
-/// The mesh a draw uses (`surface.mesh`, or its face-normal copy built in `face`) and its
-/// vertices in clip space, `projection * modelview * p`, written into `clip`.
-fn clip_space<'a>(surface: &Surface<'a>, face: &'a mut Mesh, clip: &mut Vec<Vec4>) -> &'a Mesh {
-    let mesh: &Mesh = match surface.normals {
-        NormalSource::Mesh => surface.mesh,
-        NormalSource::Face => {
-            surface.mesh.face_normals_into(face);
-            face
-        }
-    };
-    let mvp = surface.projection * surface.modelview;
-    fill(clip, mesh.positions.len(), |i| {
-        mvp * mesh.positions[i].extend(1.0)
-    });
-    mesh
-}
-
-/// `out` cleared and refilled with `f(0..n)` on rayon's threads, in its own memory.
-///
-/// Up to [`VERTEX_CHUNK`] items (one task) are made on this thread, without rayon.
-fn fill<T: Send>(out: &mut Vec<T>, n: usize, f: impl Fn(usize) -> T + Sync + Send) {
-    out.clear();
-    if n <= VERTEX_CHUNK {
-        out.extend((0..n).map(f));
-        return;
-    }
-    (0..n)
-        .into_par_iter()
-        .with_min_len(VERTEX_CHUNK)
-        .map(f)
-        .collect_into_vec(out);
-}
-
-/// [`draw_with`] in the memory of `scratch` (see [`Scratch`]): the same bytes, and no
-/// allocation once `scratch` has served a draw as large.
-pub fn draw_in(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    surface: &Surface<'_>,
-    coloring: &Coloring<'_>,
-    kernel: Kernel,
-    scratch: &mut Scratch,
-) {
-    let Scratch {
-        face,
-        clip,
-        eyes,
-        front,
-        back,
-        unlit,
-        smooth,
-        two_sided,
-        phong,
-        fast,
-        bins_unlit,
-        bins_smooth,
-        bins_two_sided,
-        bins_phong,
-    } = scratch;
-    let mesh = clip_space(surface, face, clip);
-    let n = mesh.positions.len();
-    let clip = &clip[..];
-    let tris = &mesh.triangles;
-    let lighting = match *coloring {
-        Coloring::Unlit(color) => {
-            unlit.clear();
-            unlit.extend(clip.iter().map(|&c| Vertex {
-                clip: c,
-                varying: (),
-            }));
-            let shader = Constant(|_: &(), _| color);
-            illume_raster::draw_tiled_spans_in(fb, state, unlit, tris, &shader, bins_unlit);
-            return;
-        }
-        Coloring::Lit(l) => l,
-    };
-    let two_side = lighting.model.two_side;
-    let general = lighting;
-    let lighting = match kernel {
-        Kernel::General => Eval::General(lighting),
-        Kernel::Specialised | Kernel::Lanes => {
-            match fast {
-                Some(f) => f.replan(lighting),
-                None => *fast = Some(Specialised::new(lighting)),
-            }
-            match fast {
-                Some(f) => Eval::Specialised(f),
-                None => Eval::General(lighting),
-            }
-        }
-    };
-    let nm = normal_matrix(surface.modelview);
-    let eye = |i: usize| -> (Vec3, Vec3) {
-        let p = mesh.positions[i];
-        let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
-        (
-            eye_point(surface.modelview * p.extend(1.0)),
-            transform_normal(nm, n, surface.normalize),
-        )
-    };
-    match surface.shading {
-        ShadeModel::Phong => {
-            fill(phong, n, |i| Vertex {
-                clip: clip[i],
-                varying: eye(i),
-            });
-            if let (Kernel::Lanes, Eval::Specialised(fast)) = (kernel, &lighting) {
-                illume_raster::draw_tiled_spans_in(
-                    fb,
-                    state,
-                    phong,
-                    tris,
-                    &PhongLanes(fast),
-                    bins_phong,
-                );
-            } else {
-                illume_raster::draw_tiled_in(
-                    fb,
-                    state,
-                    phong,
-                    tris,
-                    &|f| {
-                        let (p, n) = f.varying;
-                        lighting
-                            .eval(p, renormalize(n), face_of(f.front_facing))
-                            .color()
-                    },
-                    bins_phong,
-                );
-            }
-        }
-        ShadeModel::Smooth | ShadeModel::Flat => {
-            let flat = surface.shading == ShadeModel::Flat;
-            fill(eyes, n, eye);
-            let eyes = &eyes[..];
-            // The vertex colours `clamp(primary) + clamp(secondary)` for one face: LANES at a
-            // time with the lane kernel when there is no separate specular (the secondary
-            // colour is then 0, so the sum is the lane kernel's clamped colour), else point
-            // by point.
-            let colours = |face: Face, out: &mut Vec<Vec4>| match (&lighting, kernel) {
-                (Eval::Specialised(fast), Kernel::Lanes) if !general.model.separate_specular => {
-                    lit_lanes(fast, eyes, face, out)
-                }
-                _ => fill(out, eyes.len(), |i| {
-                    let (p, nrm) = eyes[i];
-                    let c = lighting.eval(p, nrm, face);
-                    c.primary + c.secondary
-                }),
-            };
-            colours(Face::Front, front);
-            if two_side {
-                colours(Face::Back, back);
-                fill(two_sided, n, |i| Vertex {
-                    clip: clip[i],
-                    varying: (front[i], back[i]),
-                });
-                if flat {
-                    let shader = Constant(
-                        |v: &(Vec4, Vec4), front: bool| {
-                            if front { v.0 } else { v.1 }
-                        },
-                    );
-                    illume_raster::draw_tiled_spans_in(
-                        fb,
-                        state,
-                        two_sided,
-                        tris,
-                        &shader,
-                        bins_two_sided,
-                    );
-                } else {
-                    illume_raster::draw_tiled_spans_in(
-                        fb,
-                        state,
-                        two_sided,
-                        tris,
-                        &SmoothTwoSided,
-                        bins_two_sided,
-                    );
-                }
-            } else {
-                fill(smooth, n, |i| Vertex {
-                    clip: clip[i],
-                    varying: front[i],
-                });
-                if flat {
-                    let shader = Constant(|v: &Vec4, _| *v);
-                    illume_raster::draw_tiled_spans_in(
-                        fb,
-                        state,
-                        smooth,
-                        tris,
-                        &shader,
-                        bins_smooth,
-                    );
-                } else {
-                    illume_raster::draw_tiled_spans_in(
-                        fb,
-                        state,
-                        smooth,
-                        tris,
-                        &Smooth,
-                        bins_smooth,
-                    );
-                }
-            }
-        }
-    }
 }

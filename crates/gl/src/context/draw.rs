@@ -322,7 +322,7 @@ impl VertexStage {
             let shader = |f: &illume_raster::Fragment<Vec4>| {
                 if flat { f.provoking } else { f.varying }
             };
-            illume_raster::draw_tiled_in(fb, state, colored, tris, &shader, colored_bins);
+            illume_raster::draw(fb, state, colored, tris, &shader, colored_bins);
             return;
         };
         if shading == ShadeModel::Phong {
@@ -358,7 +358,7 @@ impl VertexStage {
                     let n = illume_shade::transform_normal(Mat3::IDENTITY, n, true);
                     fast.eval(p, n, self.face(f.front_facing)).color()
                 };
-                illume_raster::draw_tiled_in(
+                illume_raster::draw(
                     fb,
                     &run_state,
                     eyed,
@@ -386,7 +386,7 @@ impl VertexStage {
                     Face::Back => v.1,
                 }
             };
-            illume_raster::draw_tiled_in(fb, state, two_sided, tris, &shader, two_sided_bins);
+            illume_raster::draw(fb, state, two_sided, tris, &shader, two_sided_bins);
         } else {
             colored.clear();
             colored.extend((0..verts.len()).map(|i| Vertex {
@@ -396,7 +396,7 @@ impl VertexStage {
             let shader = |f: &illume_raster::Fragment<Vec4>| {
                 if flat { f.provoking } else { f.varying }
             };
-            illume_raster::draw_tiled_in(fb, state, colored, tris, &shader, colored_bins);
+            illume_raster::draw(fb, state, colored, tris, &shader, colored_bins);
         }
     }
 }

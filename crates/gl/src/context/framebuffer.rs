@@ -8,7 +8,7 @@ impl Context {
     pub(super) fn flush_batch(&mut self) {
         if !self.merged.is_empty() {
             let (fb, batch) = (&mut self.fb, &mut self.merged);
-            install(self.pool.as_ref(), || illume_shade::flush(fb, batch));
+            install(self.pool.as_ref(), || batch.flush(fb));
         }
     }
 
