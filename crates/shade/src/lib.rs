@@ -143,9 +143,19 @@ pub fn transform_normal(normal_matrix: Mat3, n: Vec3, normalize: bool) -> Vec3 {
     if normalize { renormalize(e) } else { e }
 }
 
-/// `v * (1 / sqrt(v.v))`, with zero for zero, denormal-underflowing or non-finite lengths.
+/// `v * (1 / sqrt(v.v))`, with zero for zero, denormal-underflowing or non-finite lengths:
+/// the renormalisation of `GL_NORMALIZE` and of Phong's interpolated normal, bit for bit as
+/// the kernels do it (unlike `transform_normal(Mat3::IDENTITY, n, true)`, whose identity
+/// product turns `-0` into `+0`).
+///
+/// ```
+/// use illume_shade::renormalize;
+/// use illume_math::Vec3;
+/// assert_eq!(renormalize(Vec3::new(0.0, 3.0, 4.0)), Vec3::new(0.0, 0.6, 0.8));
+/// assert_eq!(renormalize(Vec3::ZERO), Vec3::ZERO);
+/// ```
 #[inline]
-pub(crate) fn renormalize(v: Vec3) -> Vec3 {
+pub fn renormalize(v: Vec3) -> Vec3 {
     let len2 = v.dot(v);
     if len2 > 0.0 && len2.is_finite() {
         v * (1.0 / len2.sqrt())
@@ -154,9 +164,16 @@ pub(crate) fn renormalize(v: Vec3) -> Vec3 {
     }
 }
 
-/// The eye-space point of a modelview product: `V.xyz / V.w`, or `V.xyz` when w is 0 or 1.
+/// The eye-space point of a modelview product: `V.xyz / V.w`, or `V.xyz` when w is 0 or 1
+/// (the point the kernels light; w = 0 is a point at infinity and keeps its direction).
+///
+/// ```
+/// use illume_shade::eye_point;
+/// use illume_math::{Vec3, Vec4};
+/// assert_eq!(eye_point(Vec4::new(2.0, 4.0, 6.0, 2.0)), Vec3::new(1.0, 2.0, 3.0));
+/// ```
 #[inline]
-pub(crate) fn eye_point(v: Vec4) -> Vec3 {
+pub fn eye_point(v: Vec4) -> Vec3 {
     if v.w == 1.0 || v.w == 0.0 {
         v.truncate()
     } else {

@@ -16,7 +16,7 @@ use illume::mesh::Mesh;
 use illume::raster::{CullFace, DrawState, Framebuffer, Vertex};
 use illume::render::transform;
 use illume::scene::{LightSpace, Scene};
-use illume::shade::{NormalSource, normal_matrix, transform_normal};
+use illume::shade::{NormalSource, eye_point, normal_matrix, renormalize, transform_normal};
 
 /// One object ready to draw: eye-space lighting with its materials applied, matrices, mesh.
 #[derive(Clone, Debug)]
@@ -195,31 +195,6 @@ pub struct Capture {
 fn clamp01(c: Vec4) -> [f64; 3] {
     let f = |x: f32| f64::from(x.clamp(0.0, 1.0));
     [f(c.x), f(c.y), f(c.z)]
-}
-
-/// `v * (1 / sqrt(v.v))` as illume-shade renormalises, zero for degenerate lengths.
-///
-/// A copy of illume-shade's private `renormalize` (its public `transform_normal(Mat3::IDENTITY,
-/// n, true)` is not the same bits: the identity product turns `-0` into `+0` and spreads a
-/// non-finite component); shade would have to make `renormalize` public for this to go.
-fn renormalize(v: Vec3) -> Vec3 {
-    let len2 = v.dot(v);
-    if len2 > 0.0 && len2.is_finite() {
-        v * (1.0 / len2.sqrt())
-    } else {
-        illume::math::normalize_or_zero(v)
-    }
-}
-
-/// GL's eye-space point: divided by w unless w is 0 or 1.
-///
-/// A copy of illume-shade's private `eye_point`; shade has no public function for it.
-fn eye_point(v: Vec4) -> Vec3 {
-    if v.w == 1.0 || v.w == 0.0 {
-        v.truncate()
-    } else {
-        v.truncate() / v.w
-    }
 }
 
 /// Draws `scene` with `shading`, recording the unrounded colour of every stored fragment.

@@ -17,6 +17,9 @@
 //! - `glFlush` and `glFinish` show a single-buffered GLUT window's frame
 //!   ([`crate::glut`]).
 
+// tidy: long file: the export table, one short forwarding function per GL entry point in
+// the order of gl.h; splitting it would scatter one list.
+
 use std::ffi::c_void;
 
 use illume_gl::arrays::{light_model_param_count, light_param_count, material_param_count};

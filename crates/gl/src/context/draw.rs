@@ -358,14 +358,7 @@ impl VertexStage {
                     let n = illume_shade::transform_normal(Mat3::IDENTITY, n, true);
                     fast.eval(p, n, self.face(f.front_facing)).color()
                 };
-                illume_raster::draw(
-                    fb,
-                    &run_state,
-                    eyed,
-                    &tris[start..end],
-                    &shader,
-                    eyed_bins,
-                );
+                illume_raster::draw(fb, &run_state, eyed, &tris[start..end], &shader, eyed_bins);
                 start = end;
             }
             return;

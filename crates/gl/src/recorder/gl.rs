@@ -1,5 +1,8 @@
 //! `impl Gl for Recorder`: each call as its C statement.
 
+// tidy: long file: one trait impl, a method per GL call of a line or two each; a trait
+// impl cannot be split across files by idea.
+
 use super::*;
 
 impl Gl for Recorder {
