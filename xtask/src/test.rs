@@ -7,7 +7,8 @@
 //!    `xauth` for a real GLX window, and for illume-capi's C tests `xdotool`, `x11-apps`
 //!    (xwd), libX11 and libXcursor (illume's window, which the viewer's tests in
 //!    `crates/cli/tests/view.rs` open too): installed with apt-get when missing
-//!    (`libosmesa6` when neither Mesa library is there).
+//!    (`libosmesa6` whenever OSMesa is missing and the distribution packages it: the
+//!    backend tests compare OSMesa with EGL).
 //!    For the browser tutor's end-to-end test (`xtask/src/tutor_tests.rs`), Node.js and
 //!    npm (`nodejs`, `npm`), which install playwright-core into a cache directory; the
 //!    tutor's build adds the `wasm32-unknown-unknown` target with rustup when missing.
@@ -29,6 +30,16 @@ fn present(library: &str) -> bool {
 /// OSMesa, or Mesa's EGL (which illume-mesa falls back to).
 fn mesa_present() -> bool {
     present("libOSMesa.so.8") || (present("libEGL.so.1") && present("libEGL_mesa.so.0"))
+}
+
+/// Whether apt knows `package` (after `apt-get update`).
+fn apt_offers(package: &str) -> bool {
+    Command::new("apt-cache")
+        .args(["show", package])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
 }
 
 fn sh(cmd: &mut Command) -> anyhow::Result<()> {
@@ -74,7 +85,12 @@ fn installed(file: &str) -> bool {
 /// [`C_PROGRAM_PACKAGES`]) are installed, and the tutor's WebAssembly target.
 pub fn ensure_packages() -> anyhow::Result<()> {
     let mut missing = Vec::new();
-    if !mesa_present() {
+    // OSMesa whenever it is missing, even with Mesa's EGL there: illume-mesa's backend
+    // tests (crates/mesa/tests/backends.rs) compare the two. Where the distribution no
+    // longer packages it (Mesa 25.1 removed OSMesa), the rest of the suite runs on EGL
+    // and those tests fail, saying OSMesa is missing.
+    let want_osmesa = !present("libOSMesa.so.8");
+    if want_osmesa {
         missing.push("libosmesa6");
     }
     if !chromium_present() {
@@ -94,12 +110,22 @@ pub fn ensure_packages() -> anyhow::Result<()> {
         missing.join(" ")
     );
     sh(Command::new("apt-get").arg("update").arg("-qq"))?;
+    if want_osmesa && !apt_offers("libosmesa6") {
+        anyhow::ensure!(
+            mesa_present(),
+            "neither OSMesa (libosmesa6 is not packaged here) nor Mesa's EGL is installed"
+        );
+        eprintln!(
+            "libosmesa6 is not packaged here: Mesa through EGL; the OSMesa backend tests will fail"
+        );
+        missing.retain(|&p| p != "libosmesa6");
+    }
     sh(Command::new("apt-get")
         .args(["install", "-y", "-qq"])
         .args(&missing)
         .env("DEBIAN_FRONTEND", "noninteractive"))?;
     anyhow::ensure!(
-        mesa_present(),
+        !missing.contains(&"libosmesa6") || present("libOSMesa.so.8"),
         "libosmesa6 installed but libOSMesa.so.8 not found"
     );
     anyhow::ensure!(
