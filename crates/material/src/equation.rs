@@ -517,7 +517,8 @@ pub(crate) fn finish<N: Num, A: Arithmetic<N>>(ops: &A, sums: &Sums<N>) -> (V3<N
     (sums.primary.map(N::clamp01), sums.secondary.map(N::clamp01))
 }
 
-/// One light's term `att * spot * (ambient + diffuse + specular)`, added to `sums`.
+/// One light's term `att * spot * (ambient + diffuse + specular)`, added to `sums`:
+/// [`light_reach`], then [`light_shade`] when the light reaches a lane.
 ///
 /// `kind` and `model` are what the kernel knows; the specialised kernels pass constants
 /// (each instance then keeps only its own branches). `None` when `ops` gives up.
@@ -530,9 +531,36 @@ pub(crate) fn light_term<N: Num, S: Source<N>, A: Arithmetic<N>>(
     at: &At<N>,
     sums: &mut Sums<N>,
 ) -> Option<()> {
+    if let Some(reach) = light_reach(kind, light, ops, &at.p)? {
+        light_shade(kind, model, light, ops, at, &reach, sums);
+    }
+    Some(())
+}
+
+/// What of a light reaches the point `p`: `VP` and `att * spot`, the part of the light's
+/// term that does not depend on the normal.
+pub(crate) struct Reach<N: Num> {
+    /// `VP`, the unit vector to the light.
+    pub vp: V3<N>,
+    /// `att * spot`.
+    pub scale_factor: N,
+    /// The lanes (the point) the light reaches: `att * spot` neither 0 nor NaN.
+    pub live: N::Mask,
+}
+
+/// The first half of [`light_term`]: `VP` ([`Term::Attenuation`] for a positional light)
+/// and `att * spot` ([`Term::Spot`]) at `p`. `Some(None)` when the light reaches no lane
+/// (`att * spot` 0 or NaN everywhere: it adds nothing), `None` when `ops` gives up.
+#[inline(always)]
+pub(crate) fn light_reach<N: Num, S: Source<N>, A: Arithmetic<N>>(
+    kind: LightKind,
+    light: &S,
+    ops: &A,
+    p: &V3<N>,
+) -> Option<Option<Reach<N>>> {
     let (vp, scale_factor) = if kind.positional {
         ops.term(Term::Attenuation);
-        let d = sub(&light.position(), &at.p);
+        let d = sub(&light.position(), p);
         let len2 = dot(&d, &d);
         let (vp, distance) = ops.to_light(d, len2)?;
         let att = if kind.attenuated {
@@ -552,11 +580,27 @@ pub(crate) fn light_term<N: Num, S: Source<N>, A: Arithmetic<N>>(
     } else {
         (light.direction(), N::ONE)
     };
-    // The lanes (the point) the light reaches: `att * spot` neither 0 nor NaN.
     let live = scale_factor.ne(N::ZERO) & scale_factor.eq(scale_factor);
-    if !N::any(live) {
-        return Some(());
-    }
+    Some(N::any(live).then_some(Reach {
+        vp,
+        scale_factor,
+        live,
+    }))
+}
+
+/// The second half of [`light_term`]: ambient, diffuse and specular with the normal
+/// `at.n`, scaled by `att * spot` and added to `sums` in the lanes `reach.live`.
+#[inline(always)]
+pub(crate) fn light_shade<N: Num, S: Source<N>, A: Arithmetic<N>>(
+    kind: LightKind,
+    model: ModelKind,
+    light: &S,
+    ops: &A,
+    at: &At<N>,
+    reach: &Reach<N>,
+    sums: &mut Sums<N>,
+) {
+    let (vp, scale_factor, live) = (reach.vp, reach.scale_factor, reach.live);
     let s = clamp_finite(scale_factor);
     ops.term(Term::Ambient);
     ops.term(Term::Diffuse);
@@ -608,7 +652,6 @@ pub(crate) fn light_term<N: Num, S: Source<N>, A: Arithmetic<N>>(
         sum
     };
     sums.primary = add(&sums.primary, &keep(live, &sum));
-    Some(())
 }
 
 #[cfg(test)]

@@ -83,6 +83,38 @@ pub fn normalize3_or_zero(v: &V3s) -> V3s {
     [v[0] * inv, v[1] * inv, v[2] * inv]
 }
 
+/// `v * (1 / sqrt(v.v))` per lane where `0 < v.v < inf` ([`normalize3_or_zero`]), and
+/// [`crate::normalize_or_zero`] (rescaled first; zero for a zero or non-finite vector)
+/// lane by lane elsewhere: the renormalisation of `GL_NORMALIZE` and of Phong's
+/// interpolated normal, in lanes. Every lane of the result is finite.
+#[inline(always)]
+pub fn renormalize3(v: &V3s) -> V3s {
+    let len2 = dot3(v, v);
+    let ok = len2.simd_gt(F32s::ZERO) & len2.simd_lt(F32s::INFINITY);
+    let n = normalize3_or_zero(v);
+    if ok.all() {
+        return n;
+    }
+    renormalize3_slow(v, n, ok.to_bitmask())
+}
+
+/// [`renormalize3`]'s lanes outside `ok` (a bit per lane), lane by lane.
+#[cold]
+#[inline(never)]
+fn renormalize3_slow(v: &V3s, n: V3s, ok: u32) -> V3s {
+    let raw = v.map(F32s::to_array);
+    let mut n = n.map(F32s::to_array);
+    for k in 0..LANES {
+        if ok & (1 << k) == 0 {
+            let u = crate::normalize_or_zero(Vec3::new(raw[0][k], raw[1][k], raw[2][k]));
+            for (i, c) in n.iter_mut().enumerate() {
+                c[k] = u[i];
+            }
+        }
+    }
+    n.map(F32s::from_array)
+}
+
 /// `clamp(x, 0, 1)` per lane with NaN to `0` and `-0` to `+0`: exactly
 /// `let x = if x > 0 { x } else { 0 }; if x < 1 { x } else { 1 }`.
 ///

@@ -2,7 +2,7 @@
 //! the rasterizer calls per lane group, in [`illume_math::lanes`] types.
 
 use illume_material::{Face, Lighting, Specialised};
-use illume_math::lanes::{F32s, LANES, Lane, U32s, V3s, dot3, load3, normalize3_or_zero};
+use illume_math::lanes::{F32s, LANES, Lane, U32s, V3s, load3, renormalize3};
 use illume_math::{Vec3, Vec4};
 use illume_raster::{Fragment, Span, SpanShader, Varying};
 use rayon::prelude::*;
@@ -81,7 +81,9 @@ impl<V: Varying, F: Fn(&V, bool) -> Vec4 + Sync> SpanShader<V> for Constant<F> {
 }
 
 /// Phong with the lane kernel: position and normal combined in lanes, the normal
-/// renormalised as [`renormalize`] does, then [`Specialised::eval_lanes`].
+/// renormalised as [`renormalize`] does ([`renormalize3`]), then
+/// [`Specialised::eval_lanes_with`], which asks for the normal only where a light
+/// reaches the group (outside a spotlight's cone it is neither combined nor renormalised).
 pub(crate) struct PhongLanes<'a>(pub(crate) &'a Specialised);
 
 impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
@@ -94,42 +96,25 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
     fn span(&self, s: &Span<'_, (Vec3, Vec3)>) -> [[f32; LANES]; 4] {
         let [a, b, c] = s.varying;
         let w = load3(&s.weights);
-        let mut p = combine3([&a.0, &b.0, &c.0], &w);
-        let mut n = combine3([&a.1, &b.1, &c.1], &w);
         // Masked-out lanes repeat a live one, so that they cannot send the group to the
         // scalar fallback.
         let all = (1u32 << LANES) - 1;
-        if s.live != 0 && s.live & all != all {
+        let fill = (s.live != 0 && s.live & all != all).then(|| {
             let live = s.live.trailing_zeros() as usize;
-            let mut keep = [0u32; LANES];
-            for (k, m) in keep.iter_mut().enumerate() {
-                *m = if s.is_live(k) { !0 } else { 0 };
-            }
-            let keep = U32s::from_array(keep);
-            for v in p.iter_mut().chain(n.iter_mut()) {
-                *v = keep.select(*v, F32s::splat(v.to_array()[live]));
-            }
-        }
-        // `renormalize` in lanes: n (1 / sqrt(n.n)) where n.n is positive and finite
-        // (`normalize3_or_zero`), `normalize_or_zero` lane by lane elsewhere.
-        let len2 = dot3(&n, &n);
-        let ok = len2.simd_gt(F32s::ZERO) & len2.simd_lt(F32s::INFINITY);
-        let raw = [n[0].to_array(), n[1].to_array(), n[2].to_array()];
-        let mut n = normalize3_or_zero(&n).map(F32s::to_array);
-        if !ok.all() {
-            let ok = ok.to_bitmask();
-            for k in 0..LANES {
-                if ok & (1 << k) == 0 {
-                    let v =
-                        illume_math::normalize_or_zero(Vec3::new(raw[0][k], raw[1][k], raw[2][k]));
-                    for (i, c) in n.iter_mut().enumerate() {
-                        c[k] = v[i];
-                    }
+            let keep: [u32; LANES] = core::array::from_fn(|k| if s.is_live(k) { !0 } else { 0 });
+            (U32s::from_array(keep), live)
+        });
+        let filled = |mut v: V3s| {
+            if let Some((keep, live)) = fill {
+                for c in &mut v {
+                    *c = keep.select(*c, F32s::splat(c.to_array()[live]));
                 }
             }
-        }
-        let p = [p[0].to_array(), p[1].to_array(), p[2].to_array()];
-        self.0.eval_lanes(&p, &n, face_of(s.front_facing))
+            v
+        };
+        let p = filled(combine3([&a.0, &b.0, &c.0], &w));
+        let n = || renormalize3(&filled(combine3([&a.1, &b.1, &c.1], &w)));
+        self.0.eval_lanes_with(p, n, face_of(s.front_facing))
     }
 }
 

@@ -279,44 +279,87 @@ impl Specialised {
     /// ```
     #[must_use]
     pub fn eval_lanes(&self, position: &[Lane; 3], normal: &[Lane; 3], face: Face) -> [Lane; 4] {
-        let plan = self.plan(face);
-        let p = load3(position);
         let n = load3(normal);
-        let finite = (p[0].is_finite()
-            & p[1].is_finite()
-            & p[2].is_finite()
-            & n[0].is_finite()
-            & n[1].is_finite()
-            & n[2].is_finite())
-        .all();
-        let lanes = if finite {
-            let n = if plan.flip { [-n[0], -n[1], -n[2]] } else { n };
-            self.plan_lanes(plan, p, n)
+        if (n[0].is_finite() & n[1].is_finite() & n[2].is_finite()).all() {
+            self.eval_lanes_with(load3(position), || n, face)
         } else {
-            None
-        };
-        lanes.unwrap_or_else(|| {
-            let mut out = [[0.0; LANES]; 4];
-            for k in 0..LANES {
-                let p = Vec3::new(position[0][k], position[1][k], position[2][k]);
-                let n = Vec3::new(normal[0][k], normal[1][k], normal[2][k]);
-                let c = self.eval(p, n, face).color();
-                for (i, v) in c.to_array().into_iter().enumerate() {
-                    out[i][k] = v;
-                }
-            }
-            out
-        })
+            self.eval_scalar(&load3(position), &n, face)
+        }
     }
 
-    /// The lane kernel proper; `None` when a lane is degenerate (the caller then goes scalar).
+    /// [`Specialised::eval_lanes`]`(position, normal(), face)`, bit for bit, for a
+    /// `normal()` finite in every lane (a renormalised normal always is), with `normal`
+    /// called only when it is needed: when a light reaches some lane of the group
+    /// (`att * spot` neither 0 nor NaN), or when the group goes to the scalar kernel.
+    ///
+    /// A group that no light reaches (outside every spotlight's cone) is
+    /// `clamp(e_cm + a_cm a_cs)` whatever its normal, so a Phong span need not
+    /// interpolate and renormalise its normals there.
+    #[inline]
+    #[must_use]
+    pub fn eval_lanes_with(
+        &self,
+        position: V3s,
+        normal: impl Fn() -> V3s,
+        face: Face,
+    ) -> [Lane; 4] {
+        let p = position;
+        let finite = (p[0].is_finite() & p[1].is_finite() & p[2].is_finite()).all();
+        let mut n = None;
+        if finite && let Some(c) = self.plan_lanes(self.plan(face), p, &normal, &mut n) {
+            return c;
+        }
+        let n = n.unwrap_or_else(normal);
+        self.eval_scalar(&p, &n, face)
+    }
+
+    /// [`Specialised::eval`]`(..).color()` lane by lane: the kernel's fallback.
+    #[cold]
+    #[inline(never)]
+    fn eval_scalar(&self, position: &V3s, normal: &V3s, face: Face) -> [Lane; 4] {
+        let position = position.map(F::to_array);
+        let normal = normal.map(F::to_array);
+        let mut out = [[0.0; LANES]; 4];
+        for k in 0..LANES {
+            let p = Vec3::new(position[0][k], position[1][k], position[2][k]);
+            let n = Vec3::new(normal[0][k], normal[1][k], normal[2][k]);
+            let c = self.eval(p, n, face).color();
+            for (i, v) in c.to_array().into_iter().enumerate() {
+                out[i][k] = v;
+            }
+        }
+        out
+    }
+
+    /// The lane kernel proper; `None` when a lane is degenerate (the caller then goes
+    /// scalar). The normal is `normal()`, asked for (into `n`, unflipped) by the first
+    /// light that reaches a lane; `None` too when it is not finite.
     #[inline(always)]
-    fn plan_lanes(&self, plan: &FacePlan, p: V3s, n: V3s) -> Option<[Lane; 4]> {
+    fn plan_lanes(
+        &self,
+        plan: &FacePlan,
+        p: V3s,
+        normal: &impl Fn() -> V3s,
+        n: &mut Option<V3s>,
+    ) -> Option<[Lane; 4]> {
         let model = self.model;
         let ops = LaneArithmetic;
-        let (at, mut sums) = equation::begin(model, &ops, splat3(plan.base), p, n, plan.shininess)?;
+        let zero = [ZERO; 3];
+        let (mut at, mut sums) =
+            equation::begin(model, &ops, splat3(plan.base), p, zero, plan.shininess)?;
         for l in &plan.lights {
-            equation::light_term(l.kind, model, l, &ops, &at, &mut sums)?;
+            let Some(reach) = equation::light_reach(l.kind, l, &ops, &at.p)? else {
+                continue;
+            };
+            if n.is_none() {
+                let v = normal();
+                *n = Some(v);
+                if !(v[0].is_finite() & v[1].is_finite() & v[2].is_finite()).all() {
+                    return None;
+                }
+                at.n = if plan.flip { [-v[0], -v[1], -v[2]] } else { v };
+            }
+            equation::light_shade(l.kind, model, l, &ops, &at, &reach, &mut sums);
         }
         let (primary, secondary) = equation::finish(&ops, &sums);
         let alpha = equation::lit_alpha(splat(plan.alpha));
@@ -619,6 +662,63 @@ mod tests {
         assert!(
             worst <= 0.25 / 255.0,
             "worst difference {worst} (bound 1/1020)"
+        );
+    }
+
+    #[test]
+    fn eval_lanes_with_is_eval_lanes_and_asks_for_the_normal_only_where_a_light_reaches() {
+        let mut rng = Rng::new(0x510e_527f);
+        let shiny = Material {
+            specular: Vec4::ONE,
+            shininess: 20.0,
+            ..Material::default()
+        };
+        let (mut asked, mut skipped) = (0, 0);
+        for case in 0..400 {
+            let mut lighting = Lighting::new(LightModel::default(), shiny, shiny);
+            for _ in 0..1 + case % 2 {
+                let light = Light {
+                    position: Vec4::new(0.5, 4.0, 1.0, if case % 5 == 4 { 0.0 } else { 1.0 }),
+                    spot_direction: Vec3::new(0.0, -1.0, -0.2),
+                    spot_cutoff: [10.0, 35.0, 180.0][case % 3],
+                    spot_exponent: 8.0,
+                    ..Light::gl_default(0)
+                };
+                lighting.add_light(&light, Mat4::IDENTITY);
+            }
+            let fast = Specialised::new(&lighting);
+            // A group on a floor: inside, outside or across the cone.
+            let (cx, cz) = (rng.range_f32(-6.0, 6.0), rng.range_f32(-6.0, 6.0));
+            let p: [Lane; 3] = [
+                core::array::from_fn(|_| cx + rng.range_f32(-0.5, 0.5)),
+                [0.0; LANES],
+                core::array::from_fn(|_| cz + rng.range_f32(-0.5, 0.5)),
+            ];
+            let n: [Lane; 3] = [[0.0; LANES], [1.0; LANES], [0.0; LANES]];
+            let calls = core::cell::Cell::new(0);
+            let got = fast.eval_lanes_with(
+                load3(&p),
+                || {
+                    calls.set(calls.get() + 1);
+                    load3(&n)
+                },
+                Face::Front,
+            );
+            let want = fast.eval_lanes(&p, &n, Face::Front);
+            assert_eq!(
+                got.map(|c| c.map(f32::to_bits)),
+                want.map(|c| c.map(f32::to_bits))
+            );
+            assert!(calls.get() <= 1);
+            if calls.get() == 1 {
+                asked += 1;
+            } else {
+                skipped += 1;
+            }
+        }
+        assert!(
+            asked > 50 && skipped > 50,
+            "asked {asked}, skipped {skipped}"
         );
     }
 
