@@ -210,6 +210,32 @@ mod tests {
     }
 
     #[test]
+    fn renormalize3_is_the_scalar_renormalisation_per_lane_and_finite() {
+        let xs = specials();
+        for c in xs.chunks_exact(3 * LANES) {
+            let comp = |k: usize| -> Lane { std::array::from_fn(|i| c[3 * i + k]) };
+            let v = load3(&[comp(0), comp(1), comp(2)]);
+            let n = renormalize3(&v).map(|f| f.to_array());
+            for i in 0..LANES {
+                let s = Vec3::new(c[3 * i], c[3 * i + 1], c[3 * i + 2]);
+                let len2 = s.dot(s);
+                let want = if len2 > 0.0 && len2.is_finite() {
+                    s * (1.0 / len2.sqrt())
+                } else {
+                    crate::normalize_or_zero(s)
+                };
+                let got = Vec3::new(n[0][i], n[1][i], n[2][i]);
+                assert!(got.is_finite(), "{s} -> {got}");
+                assert_eq!(
+                    got.to_array().map(f32::to_bits),
+                    want.to_array().map(f32::to_bits),
+                    "{s}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn degenerate_lanes_normalize_to_zero() {
         let v = [
             F32s::from_array([
