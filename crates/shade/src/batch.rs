@@ -1,7 +1,7 @@
 //! Merged draws: consecutive lit, one-sided, flat or smooth draws of equal raster state
 //! lit one by one and rasterized as one.
 
-use illume_material::{Face, Specialised};
+use illume_material::Face;
 use illume_math::{Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::{Bins, DrawState, Framebuffer, Vertex};
@@ -178,19 +178,7 @@ pub(crate) fn lit_vertices(
     let mesh = clip_space(surface, face, clip);
     let n = mesh.positions.len();
     let general = lighting;
-    let lighting = match kernel {
-        Kernel::General => Eval::General(lighting),
-        Kernel::Specialised | Kernel::Lanes => {
-            match fast {
-                Some(f) => f.replan(lighting),
-                None => *fast = Some(Specialised::new(lighting)),
-            }
-            match fast {
-                Some(f) => Eval::Specialised(f),
-                None => Eval::General(lighting),
-            }
-        }
-    };
+    let lighting = Eval::planned(kernel, lighting, fast);
     let nm = normal_matrix(surface.modelview);
     fill(eyes, n, |i| {
         let p = mesh.positions[i];

@@ -131,19 +131,7 @@ pub fn draw(
     };
     let two_side = lighting.model.two_side;
     let general = lighting;
-    let lighting = match kernel {
-        Kernel::General => Eval::General(lighting),
-        Kernel::Specialised | Kernel::Lanes => {
-            match fast {
-                Some(f) => f.replan(lighting),
-                None => *fast = Some(Specialised::new(lighting)),
-            }
-            match fast {
-                Some(f) => Eval::Specialised(f),
-                None => Eval::General(lighting),
-            }
-        }
-    };
+    let lighting = Eval::planned(kernel, lighting, fast);
     let nm = normal_matrix(surface.modelview);
     let eye = |i: usize| -> (Vec3, Vec3) {
         let p = mesh.positions[i];

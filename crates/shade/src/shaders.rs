@@ -8,7 +8,7 @@ use illume_raster::{Fragment, Span, SpanShader, Varying};
 use rayon::prelude::*;
 
 use crate::draw::VERTEX_CHUNK;
-use crate::{face_of, renormalize};
+use crate::{Kernel, face_of, renormalize};
 
 /// `(w0 v0 + w1 v1) + w2 v2` of one component in lanes: [`illume_raster::Varying::combine`]'s order.
 #[inline(always)]
@@ -165,7 +165,27 @@ pub(crate) enum Eval<'a> {
     Specialised(&'a Specialised),
 }
 
-impl Eval<'_> {
+impl<'a> Eval<'a> {
+    /// The evaluator `kernel` asks for: `lighting` itself for [`Kernel::General`], else the
+    /// plan kept in `fast`, replanned for `lighting` (made on first use).
+    pub(crate) fn planned(
+        kernel: Kernel,
+        lighting: &'a Lighting,
+        fast: &'a mut Option<Specialised>,
+    ) -> Eval<'a> {
+        if kernel == Kernel::General {
+            return Eval::General(lighting);
+        }
+        match fast {
+            Some(f) => f.replan(lighting),
+            None => *fast = Some(Specialised::new(lighting)),
+        }
+        match fast {
+            Some(f) => Eval::Specialised(f),
+            None => Eval::General(lighting),
+        }
+    }
+
     #[inline(always)]
     pub(crate) fn eval(&self, p: Vec3, n: Vec3, face: Face) -> illume_material::LitColor {
         match self {
