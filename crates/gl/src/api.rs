@@ -128,8 +128,10 @@ pub trait Gl {
     /// `glPixelStorei(pname, param)`: PACK_ALIGNMENT and UNPACK_ALIGNMENT (1, 2, 4, 8).
     fn pixel_storei(&mut self, pname: u32, param: i32);
     /// `glReadPixels(x, y, width, height, format, type, pixels)`: RGBA or RGB,
-    /// UNSIGNED_BYTE; rows bottom-up, each padded to PACK_ALIGNMENT. Pixels outside the
-    /// framebuffer are left as they are in `pixels`.
+    /// UNSIGNED_BYTE, or DEPTH_COMPONENT, UNSIGNED_INT (4 bytes a pixel in native byte
+    /// order: the 24-bit depth `d` as [`crate::depth_uint`]`(d)`, so `value >> 8 == d`);
+    /// rows bottom-up, each padded to PACK_ALIGNMENT. Pixels outside the framebuffer are
+    /// left as they are in `pixels`.
     #[allow(clippy::too_many_arguments)]
     fn read_pixels(
         &mut self,

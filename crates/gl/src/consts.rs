@@ -153,6 +153,8 @@ pub const UNPACK_ALIGNMENT: u32 = 0x0CF5;
 pub const PACK_ALIGNMENT: u32 = 0x0D05;
 pub const RGB: u32 = 0x1907;
 pub const RGBA: u32 = 0x1908;
+/// `glReadPixels` format of the depth buffer.
+pub const DEPTH_COMPONENT: u32 = 0x1902;
 
 // Queries (glGet).
 pub const CURRENT_COLOR: u32 = 0x0B00;

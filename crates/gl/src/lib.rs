@@ -60,7 +60,7 @@ pub mod wire;
 
 pub use api::{Gl, draw_mesh};
 pub use consts::*;
-pub use context::Context;
+pub use context::{Context, depth_uint};
 pub use illume_shade::Kernel;
 pub use recorder::Recorder;
 

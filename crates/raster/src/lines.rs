@@ -489,6 +489,7 @@ pub fn draw_lines<V: Varying>(
         Some(ClipVert {
             clip: v.clip,
             varying: v.varying,
+            made: false,
         })
     };
     for &[ia, ib] in segments {

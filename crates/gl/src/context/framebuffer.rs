@@ -85,7 +85,9 @@ impl Context {
         }
     }
 
-    /// `glReadPixels` of RGBA or RGB bytes, rows `PACK_ALIGNMENT`-aligned; pixels outside the framebuffer left as they are.
+    /// `glReadPixels` of RGBA or RGB bytes, or of DEPTH_COMPONENT as UNSIGNED_INT (native
+    /// byte order, [`depth_uint`] of the 24-bit value), rows `PACK_ALIGNMENT`-aligned;
+    /// pixels outside the framebuffer left as they are.
     #[allow(clippy::too_many_arguments)] // GL's arguments, as the call takes them
     pub(super) fn read_pixels_into(
         &mut self,
@@ -100,14 +102,12 @@ impl Context {
         if !self.outside() {
             return;
         }
-        let bpp = match format {
-            RGBA => 4,
-            RGB => 3,
+        let (bpp, depth) = match (format, type_) {
+            (RGBA, UNSIGNED_BYTE) => (4, false),
+            (RGB, UNSIGNED_BYTE) => (3, false),
+            (DEPTH_COMPONENT, UNSIGNED_INT) => (4, true),
             _ => return self.error(INVALID_ENUM),
         };
-        if type_ != UNSIGNED_BYTE {
-            return self.error(INVALID_ENUM);
-        }
         if width < 0 || height < 0 {
             return self.error(INVALID_VALUE);
         }
@@ -124,7 +124,7 @@ impl Context {
         }
         self.resolve_clear();
         let (fw, fh) = (i64::from(self.fb.width()), i64::from(self.fb.height()));
-        let color = self.fb.color();
+        let (color, depths) = (self.fb.color(), self.fb.depth());
         for r in 0..h {
             let gy = i64::from(y) + r as i64;
             if !(0..fh).contains(&gy) {
@@ -136,9 +136,29 @@ impl Context {
                 if !(0..fw).contains(&gx) {
                     continue;
                 }
-                let px = color[(gy * fw + gx) as usize];
-                out[c * bpp..(c + 1) * bpp].copy_from_slice(&px[..bpp]);
+                let i = (gy * fw + gx) as usize;
+                if depth {
+                    out[c * 4..(c + 1) * 4].copy_from_slice(&depth_uint(depths[i]).to_ne_bytes());
+                } else {
+                    out[c * bpp..(c + 1) * bpp].copy_from_slice(&color[i][..bpp]);
+                }
             }
         }
     }
+}
+
+/// A 24-bit depth `d` as `glReadPixels` returns it in an UNSIGNED_INT: the bit
+/// replication `(d << 8) | (d >> 16)` (Mesa's `Z24` to `uint` unpacking, measured equal
+/// in illume-mesa's `depth_vs_mesa` test), so 0 stays 0 and `2^24 - 1` becomes
+/// `2^32 - 1`, and `value >> 8` gives `d` back.
+///
+/// ```
+/// # use illume_gl::depth_uint;
+/// assert_eq!(depth_uint(0xFF_FFFF), u32::MAX);
+/// assert_eq!(depth_uint(0x80_0000), 0x8000_0080);
+/// ```
+#[must_use]
+pub fn depth_uint(d: u32) -> u32 {
+    let d = d & 0xFF_FFFF;
+    (d << 8) | (d >> 16)
 }

@@ -359,6 +359,7 @@ fn int_color(c: i32) -> f32 {
 mod capabilities;
 mod draw;
 mod framebuffer;
+pub use framebuffer::depth_uint;
 mod gl;
 mod lighting;
 mod matrices;

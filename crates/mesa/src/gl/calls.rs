@@ -200,7 +200,8 @@ impl Gl for MesaGl {
         let components = match (format, type_) {
             (RGBA, UNSIGNED_BYTE) => 4,
             (RGB, UNSIGNED_BYTE) => 3,
-            // Mesa knows other formats and types, but the slice is RGB(A) bytes.
+            (DEPTH_COMPONENT, UNSIGNED_INT) => 4,
+            // Mesa knows other formats and types; the slice holds these three.
             _ => return self.record_error(INVALID_ENUM),
         };
         let (w, h) = (width as usize, height as usize);

@@ -37,6 +37,10 @@ pub(crate) fn clip_mask(c: Vec4) -> u8 {
 pub(crate) struct ClipVert<V> {
     pub(crate) clip: Vec4,
     pub(crate) varying: V,
+    /// Made by the clipper ([`interp`]), not one of the primitive's vertices: its window
+    /// coordinates are the clipper's C arithmetic ([`super::Viewport::window`]), not the
+    /// vertex stage's fused one ([`super::Viewport::window_fused`]).
+    pub(crate) made: bool,
 }
 
 /// Mesa's bound: `2 * (6 + PIPE_MAX_CLIP_PLANES) + 1`; 6 planes need at most 9.
@@ -126,6 +130,7 @@ pub(crate) fn interp<V: Varying>(t: f32, out: &ClipVert<V>, inn: &ClipVert<V>) -
             o.z + t * (i.z - o.z),
             o.w + t * (i.w - o.w),
         ),
+        made: true,
         varying: V::lerp(&out.varying, &inn.varying, t),
     }
 }

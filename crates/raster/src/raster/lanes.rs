@@ -11,10 +11,12 @@ use super::setup::SetupTriangle;
 use crate::framebuffer::Target;
 use crate::{DepthFunc, DrawState, StencilFunc, StencilOp, StencilState};
 
-/// The planes of one triangle on one row: `c + b dy`, then `+ a dx` per pixel.
+/// The planes of one triangle on one row: llvmpipe's row of the z plane, and the `q`
+/// planes' `c + b dy`, then `+ a dx` per pixel.
 #[derive(Clone, Copy)]
 pub(crate) struct RowPlanes {
-    z: f32,
+    /// The top-down row `H - 1 - y` ([`super::setup::ZPlane`]).
+    row: f32,
     q: [f32; 3],
 }
 
@@ -32,7 +34,8 @@ impl RowPlanes {
         let dy = (y as f32 + 0.5) - tri.oy;
         let p = &tri.planes;
         RowPlanes {
-            z: p.z[0] + p.z[2] * dy,
+            // Exact: both are integers below 2^24.
+            row: tri.top - y as f32,
             q: [
                 p.q[0][0] + p.q[0][2] * dy,
                 p.q[1][0] + p.q[1][2] * dy,
@@ -51,7 +54,7 @@ impl RowPlanes {
             self.q[1] + p.q[1][1] * dx,
             self.q[2] + p.q[2][1] * dx,
         ];
-        (self.z + p.z[1] * dx, q, 1.0 / (q[0] + q[1] + q[2]))
+        (p.z.at(x as f32, self.row), q, 1.0 / (q[0] + q[1] + q[2]))
     }
 
     /// [`Self::at`] for the pixels `x..x + LANES`, the same arithmetic in [`F32s`] lanes.
@@ -59,8 +62,9 @@ impl RowPlanes {
     pub(crate) fn lanes<V>(&self, tri: &SetupTriangle<V>, x: u32) -> Lanes {
         let p = &tri.planes;
         // x + k is exact in f32 (x < 2^24), as in `at`.
-        let dx = (F32s::splat(x as f32) + STEPS + F32s::splat(0.5)) - F32s::splat(tri.ox);
-        let z = F32s::splat(self.z) + F32s::splat(p.z[1]) * dx;
+        let col = F32s::splat(x as f32) + STEPS;
+        let dx = (col + F32s::splat(0.5)) - F32s::splat(tri.ox);
+        let z = z_lanes(tri, col, F32s::splat(self.row));
         let q = [
             F32s::splat(self.q[0]) + F32s::splat(p.q[0][1]) * dx,
             F32s::splat(self.q[1]) + F32s::splat(p.q[1][1]) * dx,
@@ -92,17 +96,19 @@ pub(crate) const BLOCK_DY: F32s = F32s::from_array([
 ]);
 
 /// [`RowPlanes::lanes`] for the block of pixels `(x + k % BLOCK, y + k / BLOCK)`: per lane
-/// the same operations in the same order (`(c + b dy) + a dx`), so each pixel gets the
-/// bits the row form gives it.
+/// the same operations in the same order (`(c + b dy) + a dx`, and z's two FMAs), so each
+/// pixel gets the bits the row form gives it.
 #[inline(always)]
 pub(crate) fn block_lanes<V>(tri: &SetupTriangle<V>, x: u32, y: u32) -> Lanes {
     let p = &tri.planes;
-    // x + col and y + row are exact in f32 (both below 2^24).
-    let dx = (F32s::splat(x as f32) + BLOCK_DX + F32s::splat(0.5)) - F32s::splat(tri.ox);
-    let dy = (F32s::splat(y as f32) + BLOCK_DY + F32s::splat(0.5)) - F32s::splat(tri.oy);
+    // x + col, y + row and top - (y + row) are exact in f32 (all below 2^24).
+    let col = F32s::splat(x as f32) + BLOCK_DX;
+    let gl_row = F32s::splat(y as f32) + BLOCK_DY;
+    let dx = (col + F32s::splat(0.5)) - F32s::splat(tri.ox);
+    let dy = (gl_row + F32s::splat(0.5)) - F32s::splat(tri.oy);
     let plane =
         |c: &[f32; 3]| (F32s::splat(c[0]) + F32s::splat(c[2]) * dy) + F32s::splat(c[1]) * dx;
-    let z = plane(&p.z);
+    let z = z_lanes(tri, col, F32s::splat(tri.top) - gl_row);
     let q = [plane(&p.q[0]), plane(&p.q[1]), plane(&p.q[2])];
     let inv = F32s::ONE / (q[0] + q[1] + q[2]);
     Lanes {
@@ -110,6 +116,36 @@ pub(crate) fn block_lanes<V>(tri: &SetupTriangle<V>, x: u32, y: u32) -> Lanes {
         depth: depth24_lanes(z),
         q,
         inv,
+    }
+}
+
+/// [`super::setup::ZPlane::at`] in lanes: `fma(dady, row, fma(dadx, col, a0))` per lane.
+#[inline(always)]
+fn z_lanes<V>(tri: &SetupTriangle<V>, col: F32s, row: F32s) -> F32s {
+    let z = &tri.planes.z;
+    let inner = fma_lanes(F32s::splat(z.dadx), col, F32s::splat(z.a0));
+    fma_lanes(F32s::splat(z.dady), row, inner)
+}
+
+/// `a b + c` rounded once per lane (`f32::mul_add` lane by lane): one fused instruction
+/// where the target has FMA (wide's `mul_add` fuses there), else lane by lane in
+/// software, so the bits never depend on the target.
+#[inline(always)]
+pub(crate) fn fma_lanes(a: F32s, b: F32s, c: F32s) -> F32s {
+    #[cfg(any(
+        all(target_arch = "x86_64", target_feature = "fma"),
+        all(target_arch = "aarch64", target_feature = "neon")
+    ))]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(any(
+        all(target_arch = "x86_64", target_feature = "fma"),
+        all(target_arch = "aarch64", target_feature = "neon")
+    )))]
+    {
+        let (a, b, c) = (a.to_array(), b.to_array(), c.to_array());
+        F32s::from_array(std::array::from_fn(|k| a[k].mul_add(b[k], c[k])))
     }
 }
 

@@ -57,9 +57,10 @@ impl Viewport {
         }
     }
 
-    /// The window coordinates as llvmpipe's vertex stage computes them for points and
-    /// lines: `fma(x (1/w), W/2, W/2)` (LLVM's `fmuladd`, fused on FMA hardware), where
-    /// [`Self::window`] rounds the product first (the clipper's C arithmetic).
+    /// The window coordinates as llvmpipe's vertex stage computes them (draw's
+    /// `generate_viewport`), for every vertex of a primitive: `fma(x (1/w), W/2, W/2)`
+    /// (LLVM's `fmuladd`, fused on FMA hardware; `f32::mul_add` is fused everywhere),
+    /// where [`Self::window`] rounds the product first (the clipper's C arithmetic).
     #[inline]
     pub(crate) fn window_fused(&self, c: Vec4) -> Window {
         let oow = 1.0 / c.w;
@@ -71,6 +72,20 @@ impl Viewport {
         }
     }
 
+    /// The window coordinates llvmpipe's set-up receives for a vertex of a clipped
+    /// polygon: the vertex stage's ([`Self::window_fused`]) for one of the primitive's
+    /// own vertices, the clipper's ([`Self::window`]) for one it made.
+    #[inline]
+    pub(crate) fn window_of<V>(&self, v: &ClipVert<V>) -> Window {
+        if v.made {
+            self.window(v.clip)
+        } else {
+            self.window_fused(v.clip)
+        }
+    }
+
+    /// The window coordinates as Mesa's clipper computes them for the vertices it makes
+    /// (C, each operation rounded): `x (1/w) (W/2) + W/2`.
     #[inline]
     pub(crate) fn window(&self, c: Vec4) -> Window {
         let oow = 1.0 / c.w;
@@ -102,8 +117,12 @@ pub struct SetupTriangle<V> {
     /// The origin of the planes: vertex 0's unsnapped window position (GL orientation).
     pub(crate) ox: f32,
     pub(crate) oy: f32,
-    /// f32 planes `c + a dx + b dy` (`dx = x + 0.5 - ox`, `dy = y + 0.5 - oy`) of window z
-    /// and of the perspective numerators `q_i = l_i / w_i` (see [`Planes`]).
+    /// `H - 1` for a viewport `H` rows high: pixel row `y` (GL, bottom up) is llvmpipe's
+    /// row `top - y` (top down), where window z is interpolated ([`ZPlane`]).
+    pub(crate) top: f32,
+    /// llvmpipe's plane of window z ([`ZPlane`]) and the f32 planes `c + a dx + b dy`
+    /// (`dx = x + 0.5 - ox`, `dy = y + 0.5 - oy`) of the perspective numerators
+    /// `q_i = l_i / w_i` (see [`Planes`]).
     pub(crate) planes: Planes,
     /// `1/w` of the three vertices (the fallback weights `q_i w_i` when `sum q_i` is not positive).
     pub(crate) oow: [f32; 3],
@@ -210,7 +229,6 @@ pub(crate) fn setup_one<V: Varying>(
     let (ex1, ey1) = (px[1] - px[0], py[1] - py[0]);
     let (ex2, ey2) = (px[2] - px[0], py[2] - py[0]);
     let farea = ex1 * ey2 - ex2 * ey1;
-    let z = [f64::from(w[0].z), f64::from(w[1].z), f64::from(w[2].z)];
     let oow = [
         f64::from(w[0].oow),
         f64::from(w[1].oow),
@@ -222,11 +240,7 @@ pub(crate) fn setup_one<V: Varying>(
         let (a1, b1, a2, b2) = (ey2 * inv, -ex2 * inv, -ey1 * inv, ex1 * inv);
         let plane = |c: f64, a: f64, b: f64| [c as f32, a as f32, b as f32];
         Planes {
-            z: plane(
-                z[0],
-                (z[1] - z[0]) * a1 + (z[2] - z[0]) * a2,
-                (z[1] - z[0]) * b1 + (z[2] - z[0]) * b2,
-            ),
+            z: ZPlane::new(&w),
             q: [
                 plane(oow[0], -oow[0] * (a1 + a2), -oow[0] * (b1 + b2)),
                 plane(0.0, oow[1] * a1, oow[1] * b1),
@@ -237,7 +251,7 @@ pub(crate) fn setup_one<V: Varying>(
         // No float area: every point takes the vertices' mean.
         let third = 1.0 / 3.0;
         Planes {
-            z: [((z[0] + z[1] + z[2]) * third) as f32, 0.0, 0.0],
+            z: ZPlane::new(&w),
             q: [
                 [(oow[0] * third) as f32, 0.0, 0.0],
                 [(oow[1] * third) as f32, 0.0, 0.0],
@@ -255,10 +269,12 @@ pub(crate) fn setup_one<V: Varying>(
         (bounds.x0, bounds.y1),
         (bounds.x1, bounds.y1),
     ];
+    let top = (vp.height as f32) - 1.0;
     let eval = |p: &[f32; 3], x: u32, y: u32| {
         let (dx, dy) = (x as f32 + 0.5 - ox, y as f32 + 0.5 - oy);
         (p[0] + p[2] * dy) + p[1] * dx
     };
+    let eval_z = |x: u32, y: u32| planes.z.at(x as f32, top - y as f32);
     // Fast path: when `|c| + |a| max|dx| + |b| max|dy|` is far below f32::MAX for every
     // plane, no evaluation in the box can overflow (nor is any coefficient NaN, which
     // fails the comparison), so the exact corner test below cannot fail.
@@ -271,11 +287,16 @@ pub(crate) fn setup_one<V: Varying>(
             .max((bounds.y1 as f32 + 0.5 - oy).abs()),
     );
     let small = |p: &[f32; 3]| p[0].abs() + p[1].abs() * mdx + p[2].abs() * mdy < 1.0e37;
-    let surely_finite =
-        small(&planes.z) && small(&planes.q[0]) && small(&planes.q[1]) && small(&planes.q[2]);
+    // The z plane's columns and rows lie in 0..2^21 (the bounds are clamped to the framebuffer).
+    let z = &planes.z;
+    let small_z = z.a0.abs() + (z.dadx.abs() + z.dady.abs()) * 2.1e6 < 1.0e37;
+    let surely_finite = small_z
+        && small(&planes.q[0])
+        && small(&planes.q[1])
+        && small(&planes.q[2]);
     if !surely_finite
         && !corners.iter().all(|&(x, y)| {
-            eval(&planes.z, x, y).is_finite() && planes.q.iter().all(|q| eval(q, x, y).is_finite())
+            eval_z(x, y).is_finite() && planes.q.iter().all(|q| eval(q, x, y).is_finite())
         })
     {
         return None;
@@ -288,6 +309,7 @@ pub(crate) fn setup_one<V: Varying>(
         bounds,
         ox,
         oy,
+        top,
         planes,
         oow: [w[0].oow, w[1].oow, w[2].oow],
         varying: [*varying[0], *varying[1], *varying[2]],
@@ -309,20 +331,76 @@ pub(crate) fn setup_piece<V: Varying>(
     setup_one(vp, width, cull, v, varying, provoking)
 }
 
-/// The attribute planes of a set-up triangle, f32, relative to its vertex 0.
+/// The attribute planes of a set-up triangle: window z as llvmpipe computes it
+/// ([`ZPlane`]), and the perspective numerators in f32 relative to vertex 0.
 ///
-/// Each plane `[c, a, b]` is evaluated at a pixel centre as `(c + b dy) + a dx`
+/// Each `q` plane `[c, a, b]` is evaluated at a pixel centre as `(c + b dy) + a dx`
 /// (in that order, f32, no FMA) with `dx = (x + 0.5) - ox`, `dy = (y + 0.5) - oy`:
-/// window z is `l0 z0 + l1 z1 + l2 z2`, and `q_i = l_i / w_i`, where `l_i` are
-/// the screen-space barycentrics of the unsnapped triangle (computed in f64 at
-/// setup, then rounded). The perspective-correct weights are `q_i / sum q`.
-/// Evaluating from absolute pixel coordinates keeps the output independent of
-/// tiling, and the span loop ([`rasterize`]) and the per-pixel loop
+/// `q_i = l_i / w_i`, where `l_i` are the screen-space barycentrics of the unsnapped
+/// triangle (computed in f64 at setup, then rounded). The perspective-correct weights
+/// are `q_i / sum q`. Evaluating from absolute pixel coordinates keeps the output
+/// independent of tiling, and the span loop ([`rasterize`]) and the per-pixel loop
 /// ([`rasterize_reference`]) use the same arithmetic, so they agree bit for bit.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Planes {
-    pub(crate) z: [f32; 3],
+    pub(crate) z: ZPlane,
     pub(crate) q: [[f32; 3]; 3],
+}
+
+/// Window z as llvmpipe 22.3 interpolates it: the plane `a0 + dadx col + dady row` in
+/// its pixel coordinates (column `col = x`, top-down row `row = H - 1 - y`, the pixel
+/// centre offset folded into `a0`), evaluated as `fma(dady, row, fma(dadx, col, a0))`
+/// (its interpolator's two `fmuladd`s, fused on FMA hardware).
+///
+/// The coefficients are its set-up's (`lp_state_setup.c`), in f32 with every product
+/// rounded, from the unsnapped y-down window positions `(x_i, y_i, z_i)` of the
+/// vertices in set-up order (counter-clockwise: a clockwise triangle has v0 and v1
+/// swapped):
+///
+/// ```text
+/// ooa  = 1 / ((x0 - x1)(y2 - y0) - (y0 - y1)(x2 - x0))
+/// dadx = (z0 - z1)((y2 - y0) ooa) - (z2 - z0)((y0 - y1) ooa)
+/// dady = (z2 - z0)((x0 - x1) ooa) - (z0 - z1)((x2 - x0) ooa)
+/// a0   = z0 - (dadx (x0 - 1/2) + dady (y0 - 1/2))
+/// ```
+///
+/// Total: when a coefficient is not finite (a float area of 0, which a non-zero snapped
+/// area can have), the plane is the constant `((z0 + z1) + z2) / 3` instead.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct ZPlane {
+    pub(crate) a0: f32,
+    pub(crate) dadx: f32,
+    pub(crate) dady: f32,
+}
+
+impl ZPlane {
+    /// The plane of the vertices `w` (set-up order), by the formulas above.
+    #[inline(always)]
+    pub(crate) fn new(w: &[Window; 3]) -> Self {
+        let (dx01, dy01) = (w[0].x - w[1].x, w[0].y_down - w[1].y_down);
+        let (dx20, dy20) = (w[2].x - w[0].x, w[2].y_down - w[0].y_down);
+        let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+        let (dx01, dy01, dx20, dy20) = (dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa);
+        let (da01, da20) = (w[0].z - w[1].z, w[2].z - w[0].z);
+        let dadx = da01 * dy20 - da20 * dy01;
+        let dady = da20 * dx01 - da01 * dx20;
+        let a0 = w[0].z - (dadx * (w[0].x - 0.5) + dady * (w[0].y_down - 0.5));
+        if a0.is_finite() && dadx.is_finite() && dady.is_finite() {
+            ZPlane { a0, dadx, dady }
+        } else {
+            ZPlane {
+                a0: ((w[0].z + w[1].z) + w[2].z) / 3.0,
+                dadx: 0.0,
+                dady: 0.0,
+            }
+        }
+    }
+
+    /// `fma(dady, row, fma(dadx, col, a0))`.
+    #[inline(always)]
+    pub(crate) fn at(&self, col: f32, row: f32) -> f32 {
+        self.dady.mul_add(row, self.dadx.mul_add(col, self.a0))
+    }
 }
 
 /// Per-vertex work shared by all triangles of a draw: clip mask, window coordinates, snapped.
@@ -454,6 +532,7 @@ impl VertexTable {
         let (vp, width, info) = (&self.vp, self.width, &self.info);
         let n = vertices.len().min(info.len());
         let mut poly = [ClipVert {
+            made: false,
             clip: Vec4::ZERO,
             varying: match vertices.first() {
                 Some(v) => v.varying,
@@ -493,14 +572,15 @@ impl VertexTable {
             let tri = [i0, i1, i2].map(|i| ClipVert {
                 clip: vertices[i].clip,
                 varying: vertices[i].varying,
+                made: false,
             });
             let n = clip_polygon(tri, or, &mut poly);
             for i in 2..n {
                 let p = [poly[i - 1], poly[i], poly[0]];
                 let snapped = (
-                    Snapped::new(vp, vp.window(p[0].clip)),
-                    Snapped::new(vp, vp.window(p[1].clip)),
-                    Snapped::new(vp, vp.window(p[2].clip)),
+                    Snapped::new(vp, vp.window_of(&p[0])),
+                    Snapped::new(vp, vp.window_of(&p[1])),
+                    Snapped::new(vp, vp.window_of(&p[2])),
                 );
                 if let (Some(a), Some(b), Some(c)) = snapped
                     && let Some(s) = setup_piece(
@@ -525,6 +605,6 @@ pub(crate) fn vertex_info(vp: &Viewport, clip: Vec4) -> VertexInfo {
     VertexInfo {
         finite,
         mask: if finite { clip_mask(clip) } else { 0x3F },
-        snapped: Snapped::new(vp, vp.window(clip)),
+        snapped: Snapped::new(vp, vp.window_fused(clip)),
     }
 }

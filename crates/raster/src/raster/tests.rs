@@ -4,7 +4,7 @@ use illume_math::Vec4;
 use illume_math::lanes::{F32s, LANES};
 
 use super::coverage::span;
-use super::lanes::{depth24_lanes, rgba8_lanes};
+use super::lanes::{depth24_lanes, fma_lanes, rgba8_lanes};
 use crate::framebuffer::{depth24, rgba8};
 
 /// `span` is the set of `k` in `0..cols` where every `e_i + k step_i >= 0`, from small
@@ -107,4 +107,45 @@ fn rgba8_lanes_is_rgba8() {
             assert_eq!(got[k].to_le_bytes(), want);
         }
     }
+}
+
+/// `fma_lanes` rounds once, as `f32::mul_add` does, lane by lane, including products
+/// whose separate rounding would change the sum (and non-finite lanes).
+#[test]
+fn fma_lanes_is_mul_add() {
+    let mut rng = illume_testkit::Rng::new(0xfa57_f00d);
+    let mut fused_differs = 0;
+    for round in 0..20_000 {
+        let mut a = [0.0f32; LANES];
+        let mut b = [0.0f32; LANES];
+        let mut c = [0.0f32; LANES];
+        for k in 0..LANES {
+            a[k] = rng.range_f32(-2.0, 2.0);
+            b[k] = rng.range_f32(-64.0, 64.0);
+            // Often nearly cancelling the product: where fusing shows.
+            c[k] = if rng.below(2) == 0 {
+                -(a[k] * b[k]) * (1.0 + rng.range_f32(-1e-6, 1e-6))
+            } else {
+                rng.range_f32(-1.0, 1.0)
+            };
+        }
+        if round == 0 {
+            (a[0], b[0], c[0]) = (f32::INFINITY, 0.0, 1.0);
+            (a[1], b[1], c[1]) = (f32::MAX, 2.0, -f32::MAX);
+            (a[2], b[2], c[2]) = (f32::NAN, 1.0, 1.0);
+        }
+        let got = fma_lanes(F32s::from_array(a), F32s::from_array(b), F32s::from_array(c));
+        for (k, g) in got.to_array().into_iter().enumerate() {
+            let want = a[k].mul_add(b[k], c[k]);
+            assert!(
+                g.to_bits() == want.to_bits() || (g.is_nan() && want.is_nan()),
+                "lane {k}: fma({}, {}, {}) = {want}, got {g}",
+                a[k],
+                b[k],
+                c[k]
+            );
+            fused_differs += usize::from(want != a[k] * b[k] + c[k]);
+        }
+    }
+    assert!(fused_differs > 1000, "{fused_differs} cases tell fused from unfused");
 }
