@@ -187,3 +187,164 @@ fn the_vertex_order_changes_depths_as_on_mesa() {
     assert_identical("orders", &t);
     assert_eq!(t.order_dependent[0], t.order_dependent[1], "{t:?}");
 }
+
+/// How a primitive reaches GL.
+#[derive(Clone, Copy, Debug)]
+enum Path {
+    Immediate,
+    Arrays,
+    Elements,
+}
+
+/// Non-overlapping vertices for `mode` (ortho, eye space), random z; `spread` > 1 puts
+/// the outer ones outside the view volume (clipping).
+fn primitive_vertices(rng: &mut Rng, mode: u32, spread: f32) -> Vec<[f32; 3]> {
+    let mut out = Vec::new();
+    if spread <= 0.0 {
+        // Anywhere (`-spread` past the view volume's sides): primitives that fold over
+        // themselves (twisted quads, strips and fans overlapping), where the order of the
+        // triangles decides the pixels.
+        let r = 0.9 - spread;
+        let n = match mode {
+            TRIANGLES => 9,
+            QUADS => 8,
+            _ => 7,
+        };
+        for _ in 0..n {
+            out.push([
+                rng.range_f32(-r, r),
+                rng.range_f32(-r, r),
+                rng.range_f32(-0.9, 0.9),
+            ]);
+        }
+        return out;
+    }
+    let mut j = |v: f32| v + rng.range_f32(-0.04, 0.04);
+    match mode {
+        TRIANGLE_STRIP | QUAD_STRIP => {
+            for k in 0..10 {
+                let x = -0.9 + 1.8 * (k / 2) as f32 / 4.0;
+                let y = if k % 2 == 0 { -0.7 } else { 0.7 };
+                out.push([j(x) * spread, j(y) * spread, 0.0]);
+            }
+        }
+        QUADS | TRIANGLES => {
+            for c in 0..4 {
+                let (x0, x1) = (-0.9 + 0.45 * c as f32, -0.5 + 0.45 * c as f32);
+                let q = [[x0, -0.7], [x1, -0.7], [x1, 0.7], [x0, 0.7]];
+                let corners: &[usize] = if mode == QUADS { &[0, 1, 2, 3] } else { &[0, 1, 3] };
+                for &i in corners {
+                    out.push([j(q[i][0]) * spread, j(q[i][1]) * spread, 0.0]);
+                }
+            }
+        }
+        _ => {
+            // TRIANGLE_FAN (centre first) and POLYGON (the rim only), counter-clockwise.
+            if mode == TRIANGLE_FAN {
+                out.push([j(0.0), j(0.0), 0.0]);
+            }
+            for k in 0..7 {
+                let a = std::f32::consts::TAU * k as f32 / 7.0;
+                out.push([j(0.8 * a.cos()) * spread, j(0.8 * a.sin()) * spread, 0.0]);
+            }
+        }
+    }
+    for v in &mut out {
+        v[2] = rng.range_f32(-0.9, 0.9);
+    }
+    out
+}
+
+/// The depth buffer after drawing `verts` as one `mode` primitive by `path` (ortho,
+/// `GL_ALWAYS`), smooth and unlit, or flat and lit two-sided.
+fn primitive_depth(gl: &mut dyn Gl, mode: u32, path: Path, flat: bool, verts: &[[f32; 3]]) -> Vec<u32> {
+    gl.viewport(0, 0, W, H);
+    gl.matrix_mode(PROJECTION);
+    gl.load_identity();
+    gl.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
+    gl.matrix_mode(MODELVIEW);
+    gl.load_identity();
+    gl.enable(DEPTH_TEST);
+    gl.depth_func(ALWAYS);
+    gl.shade_model(if flat { FLAT } else { SMOOTH });
+    // Flat shading comes with two-sided lighting here, which Mesa may handle in its
+    // pipeline (it changes no depth on either side).
+    if flat {
+        gl.enable(LIGHTING);
+        gl.enable(LIGHT0);
+    } else {
+        gl.disable(LIGHTING);
+    }
+    gl.light_modeli(LIGHT_MODEL_TWO_SIDE, i32::from(flat));
+    gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT);
+    let colours: Vec<f32> = (0..verts.len() * 3).map(|i| (i % 7) as f32 / 7.0).collect();
+    let flat_verts: Vec<f32> = verts.iter().flatten().copied().collect();
+    match path {
+        Path::Immediate => {
+            gl.begin(mode);
+            for (v, c) in verts.iter().zip(colours.chunks(3)) {
+                gl.color3f(c[0], c[1], c[2]);
+                gl.vertex3f(v[0], v[1], v[2]);
+            }
+            gl.end();
+        }
+        Path::Arrays | Path::Elements => {
+            gl.enable_client_state(VERTEX_ARRAY);
+            gl.vertex_pointer(3, FLOAT, 0, &flat_verts);
+            gl.enable_client_state(COLOR_ARRAY);
+            gl.color_pointer(3, FLOAT, 0, &colours);
+            if let Path::Arrays = path {
+                gl.draw_arrays(mode, 0, verts.len() as i32);
+            } else {
+                let idx: Vec<u32> = (0..verts.len() as u32).collect();
+                gl.draw_elements(mode, idx.len() as i32, UNSIGNED_INT, &idx);
+            }
+            gl.disable_client_state(VERTEX_ARRAY);
+            gl.disable_client_state(COLOR_ARRAY);
+        }
+    }
+    let mut bytes = vec![0u8; (W * H * 4) as usize];
+    gl.read_pixels(0, 0, W, H, DEPTH_COMPONENT, UNSIGNED_INT, &mut bytes);
+    assert_eq!(gl.get_error(), NO_ERROR);
+    bytes
+        .chunks_exact(4)
+        .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) >> 8)
+        .collect()
+}
+
+/// Every polygon mode by every path, smooth and flat, inside the view volume, clipped
+/// and folding over itself: the same depths as Mesa's under `GL_ALWAYS`, so the same
+/// triangles with their vertices in the same order (a triangle's depths depend on its
+/// vertex order, see above), drawn in the same order (where they overlap, the last one
+/// drawn holds the pixel).
+#[test]
+fn primitives_decompose_as_on_mesa() {
+    let mut ours = Context::with_threads(W as u32, H as u32, Some(1));
+    let mut mesa = MesaGl::new(W as u32, H as u32)
+        .expect("Mesa (libosmesa6 or libEGL with llvmpipe) is required for this test");
+    let mut rng = Rng::new(4);
+    let mut failures = Vec::new();
+    let mut compared = 0;
+    for mode in [TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN, QUADS, QUAD_STRIP, POLYGON] {
+        for path in [Path::Immediate, Path::Arrays, Path::Elements] {
+            for flat in [false, true] {
+                for spread in [1.0, 1.3, 0.0, -0.5] {
+                    for _ in 0..3 {
+                        let verts = primitive_vertices(&mut rng, mode, spread);
+                        let a = primitive_depth(&mut ours, mode, path, flat, &verts);
+                        let b = primitive_depth(&mut mesa, mode, path, flat, &verts);
+                        let differ = a.iter().zip(&b).filter(|(x, y)| x != y).count();
+                        compared += a.iter().filter(|&&d| d != CLEARED).count();
+                        if differ > 0 {
+                            failures.push(format!(
+                                "mode {mode} {path:?} flat {flat} spread {spread}: {differ} pixels"
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(compared > 100_000, "{compared} pixels compared");
+    assert!(failures.is_empty(), "{} cases differ:\n{}", failures.len(), failures.join("\n"));
+}

@@ -68,12 +68,18 @@ impl Context {
         };
         let DrawWork { mesh, stage, .. } = work;
         triangles(mode, indices, split, &mut mesh.triangles);
-        if matches!(mode, QUADS | QUAD_STRIP)
-            && !indexed
-            && self.shading != Shading::Flat
-            && !self.clips(verts, &mesh.triangles)
-        {
+        // Quads: llvmpipe's own split for smooth `glBegin`/`glDrawArrays` draws that need
+        // no clipping. Quad strips: its own order unless the draw clips, indexed or not,
+        // flat or smooth (measured by the depths of folded strips, depth_vs_mesa.rs).
+        let setup = match mode {
+            QUADS => !indexed && self.shading != Shading::Flat,
+            QUAD_STRIP => true,
+            _ => false,
+        };
+        if setup && !self.clips(verts, &mesh.triangles) {
             triangles(mode, indices, QuadSplit::Setup, &mut mesh.triangles);
+        } else if mode == QUAD_STRIP && indexed {
+            triangles(mode, indices, QuadSplit::Pipeline, &mut mesh.triangles);
         }
         let tris = &mesh.triangles;
         if tris.is_empty() {

@@ -358,18 +358,21 @@ impl Context {
 /// How quads and quad strips become triangles: Mesa's three paths differ (in the
 /// diagonal, or in the order of the two triangles, which shows where they overlap).
 /// Measured on llvmpipe with quads of four colours (the two diagonals differ in 732 of
-/// 1024 pixels) and twisted quad strips (the two orders differ in 21 of 1024).
+/// 1024 pixels), twisted quad strips (the two orders differ in 21 of 1024), and the
+/// depth buffers of folded primitives by every path (illume-mesa's `depth_vs_mesa`:
+/// which triangle is drawn last, and each triangle's vertex order, show in the depths).
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(super) enum QuadSplit {
-    /// `glDrawElements`: Mesa translates the indices (u_indices, provoking vertex last):
-    /// quads `(0, 1, 3), (1, 2, 3)`, quad strips `(i, i+1, i+3), (i+2, i, i+3)`.
+    /// `glDrawElements` of quads: `(0, 1, 3), (1, 2, 3)`; of quad strips (the draw needing no
+    /// clipping, as [`QuadSplit::Setup`]): `(i, i+1, i+3), (i+2, i, i+3)`.
     Indexed,
-    /// Mesa's draw pipeline, taken by flat shading and by every draw with a vertex
-    /// outside the view volume: quads `(0, 1, 3), (1, 2, 3)`, quad strips
+    /// Mesa's draw pipeline, taken by every draw with a vertex outside the view volume
+    /// (and by flat-shaded quads): quads `(0, 1, 3), (1, 2, 3)`, quad strips
     /// `(i+2, i, i+3), (i, i+1, i+3)`.
     Pipeline,
-    /// llvmpipe's own setup, for smooth immediate-mode and `glDrawArrays` draws needing
-    /// no clipping: quads `(0, 1, 2), (0, 2, 3)`, quad strips `(i, i+1, i+3), (i+2, i, i+3)`.
+    /// llvmpipe's own setup, for draws needing no clipping: smooth immediate-mode and
+    /// `glDrawArrays` quads `(0, 1, 2), (0, 2, 3)`; quad strips of any draw, flat or
+    /// smooth, `(i, i+1, i+3), (i+2, i, i+3)`.
     Setup,
 }
 
