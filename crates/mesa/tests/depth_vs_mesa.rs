@@ -56,7 +56,11 @@ fn depth_of(gl: &mut dyn Gl, projection: Projection, tri: &[[f32; 3]; 3]) -> Vec
         .chunks_exact(4)
         .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
         .map(|d| {
-            assert_eq!(depth_uint(d >> 8), d, "UNSIGNED_INT depth is bit replication");
+            assert_eq!(
+                depth_uint(d >> 8),
+                d,
+                "UNSIGNED_INT depth is bit replication"
+            );
             d >> 8
         })
         .collect()
@@ -153,7 +157,9 @@ fn probe(projection: Projection, triangles: &[[[f32; 3]; 3]]) -> Tally {
 
 fn random(projection: Projection, seed: u64, n: usize) -> Tally {
     let mut rng = Rng::new(seed);
-    let triangles: Vec<_> = (0..n).map(|_| random_triangle(&mut rng, projection)).collect();
+    let triangles: Vec<_> = (0..n)
+        .map(|_| random_triangle(&mut rng, projection))
+        .collect();
     probe(projection, &triangles)
 }
 
@@ -232,7 +238,11 @@ fn primitive_vertices(rng: &mut Rng, mode: u32, spread: f32) -> Vec<[f32; 3]> {
             for c in 0..4 {
                 let (x0, x1) = (-0.9 + 0.45 * c as f32, -0.5 + 0.45 * c as f32);
                 let q = [[x0, -0.7], [x1, -0.7], [x1, 0.7], [x0, 0.7]];
-                let corners: &[usize] = if mode == QUADS { &[0, 1, 2, 3] } else { &[0, 1, 3] };
+                let corners: &[usize] = if mode == QUADS {
+                    &[0, 1, 2, 3]
+                } else {
+                    &[0, 1, 3]
+                };
                 for &i in corners {
                     out.push([j(q[i][0]) * spread, j(q[i][1]) * spread, 0.0]);
                 }
@@ -255,9 +265,30 @@ fn primitive_vertices(rng: &mut Rng, mode: u32, spread: f32) -> Vec<[f32; 3]> {
     out
 }
 
+/// How a primitive is shaded: what decides Mesa's path for quads.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Shade {
+    /// Smooth, unlit, a colour per vertex.
+    Smooth,
+    /// Flat, lit two-sided (Mesa may take its pipeline for two-sided lighting).
+    FlatLit,
+    /// Flat, unlit, a colour per vertex.
+    FlatColours,
+    /// Flat, unlit, one colour for all vertices (no colour array, no `glColor` inside).
+    FlatConstant,
+}
+
 /// The depth buffer after drawing `verts` as one `mode` primitive by `path` (ortho,
-/// `GL_ALWAYS`), smooth and unlit, or flat and lit two-sided.
-fn primitive_depth(gl: &mut dyn Gl, mode: u32, path: Path, flat: bool, verts: &[[f32; 3]]) -> Vec<u32> {
+/// `GL_ALWAYS`), shaded as `shade`.
+fn primitive_depth(
+    gl: &mut dyn Gl,
+    mode: u32,
+    path: Path,
+    shade: Shade,
+    verts: &[[f32; 3]],
+) -> Vec<u32> {
+    let flat = shade != Shade::Smooth;
+    let colours = shade != Shade::FlatConstant;
     gl.viewport(0, 0, W, H);
     gl.matrix_mode(PROJECTION);
     gl.load_identity();
@@ -267,23 +298,25 @@ fn primitive_depth(gl: &mut dyn Gl, mode: u32, path: Path, flat: bool, verts: &[
     gl.enable(DEPTH_TEST);
     gl.depth_func(ALWAYS);
     gl.shade_model(if flat { FLAT } else { SMOOTH });
-    // Flat shading comes with two-sided lighting here, which Mesa may handle in its
-    // pipeline (it changes no depth on either side).
-    if flat {
+    let lit = shade == Shade::FlatLit;
+    if lit {
         gl.enable(LIGHTING);
         gl.enable(LIGHT0);
     } else {
         gl.disable(LIGHTING);
     }
-    gl.light_modeli(LIGHT_MODEL_TWO_SIDE, i32::from(flat));
+    gl.light_modeli(LIGHT_MODEL_TWO_SIDE, i32::from(lit));
     gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT);
-    let colours: Vec<f32> = (0..verts.len() * 3).map(|i| (i % 7) as f32 / 7.0).collect();
+    let rgb: Vec<f32> = (0..verts.len() * 3).map(|i| (i % 7) as f32 / 7.0).collect();
     let flat_verts: Vec<f32> = verts.iter().flatten().copied().collect();
     match path {
         Path::Immediate => {
             gl.begin(mode);
-            for (v, c) in verts.iter().zip(colours.chunks(3)) {
-                gl.color3f(c[0], c[1], c[2]);
+            gl.color3f(0.2, 0.4, 0.6);
+            for (v, c) in verts.iter().zip(rgb.chunks(3)) {
+                if colours {
+                    gl.color3f(c[0], c[1], c[2]);
+                }
                 gl.vertex3f(v[0], v[1], v[2]);
             }
             gl.end();
@@ -291,8 +324,10 @@ fn primitive_depth(gl: &mut dyn Gl, mode: u32, path: Path, flat: bool, verts: &[
         Path::Arrays | Path::Elements => {
             gl.enable_client_state(VERTEX_ARRAY);
             gl.vertex_pointer(3, FLOAT, 0, &flat_verts);
-            gl.enable_client_state(COLOR_ARRAY);
-            gl.color_pointer(3, FLOAT, 0, &colours);
+            if colours {
+                gl.enable_client_state(COLOR_ARRAY);
+                gl.color_pointer(3, FLOAT, 0, &rgb);
+            }
             if let Path::Arrays = path {
                 gl.draw_arrays(mode, 0, verts.len() as i32);
             } else {
@@ -312,7 +347,8 @@ fn primitive_depth(gl: &mut dyn Gl, mode: u32, path: Path, flat: bool, verts: &[
         .collect()
 }
 
-/// Every polygon mode by every path, smooth and flat, inside the view volume, clipped
+/// Every polygon mode by every path, smooth and flat (lit, or unlit with one colour or
+/// a colour per vertex: what decides how Mesa splits quads), inside the view volume, clipped
 /// and folding over itself: the same depths as Mesa's under `GL_ALWAYS`, so the same
 /// triangles with their vertices in the same order (a triangle's depths depend on its
 /// vertex order, see above), drawn in the same order (where they overlap, the last one
@@ -325,19 +361,31 @@ fn primitives_decompose_as_on_mesa() {
     let mut rng = Rng::new(4);
     let mut failures = Vec::new();
     let mut compared = 0;
-    for mode in [TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN, QUADS, QUAD_STRIP, POLYGON] {
+    for mode in [
+        TRIANGLES,
+        TRIANGLE_STRIP,
+        TRIANGLE_FAN,
+        QUADS,
+        QUAD_STRIP,
+        POLYGON,
+    ] {
         for path in [Path::Immediate, Path::Arrays, Path::Elements] {
-            for flat in [false, true] {
+            for shade in [
+                Shade::Smooth,
+                Shade::FlatLit,
+                Shade::FlatColours,
+                Shade::FlatConstant,
+            ] {
                 for spread in [1.0, 1.3, 0.0, -0.5] {
                     for _ in 0..3 {
                         let verts = primitive_vertices(&mut rng, mode, spread);
-                        let a = primitive_depth(&mut ours, mode, path, flat, &verts);
-                        let b = primitive_depth(&mut mesa, mode, path, flat, &verts);
+                        let a = primitive_depth(&mut ours, mode, path, shade, &verts);
+                        let b = primitive_depth(&mut mesa, mode, path, shade, &verts);
                         let differ = a.iter().zip(&b).filter(|(x, y)| x != y).count();
                         compared += a.iter().filter(|&&d| d != CLEARED).count();
                         if differ > 0 {
                             failures.push(format!(
-                                "mode {mode} {path:?} flat {flat} spread {spread}: {differ} pixels"
+                                "mode {mode} {path:?} {shade:?} spread {spread}: {differ} pixels"
                             ));
                         }
                     }
@@ -346,5 +394,10 @@ fn primitives_decompose_as_on_mesa() {
         }
     }
     assert!(compared > 100_000, "{compared} pixels compared");
-    assert!(failures.is_empty(), "{} cases differ:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} cases differ:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }

@@ -29,7 +29,8 @@
 //! `GL_VS_MESA_TRACE=1` for a checkpoint and a picture after every step (which step
 //! differs), `GL_VS_MESA_LOG=1` to print illume's calls, `GL_VS_MESA_DUMP=1` to print
 //! what illume observed, `GL_VS_MESA_OPEN=1` to compare the pictures of the seeds of
-//! `PIXELS_OPEN` too.
+//! `PIXELS_OPEN` too, `GL_VS_MESA_DEPTH=1` to compare the depth buffers (exactly) with
+//! every picture.
 //!
 //! 400 seeds, each 6 to 15 steps (some hundreds of GL calls, a few thousand triangles
 //! with the GLUT solids), run in about 5 s on two cores.
@@ -176,6 +177,9 @@ enum Obs {
     Bools(String, Vec<bool>),
     /// `read_pixels` of the whole framebuffer, RGBA, rows bottom-up.
     Pixels(String, Vec<u8>),
+    /// With `GL_VS_MESA_DEPTH=1`, the 24-bit depth buffer at each picture, rows bottom-up:
+    /// compared exactly (the count of differing depths and the largest difference).
+    Depth(String, Vec<u32>),
 }
 
 /// Enums and masks read back through `get_integerv` (with their value counts).
@@ -407,6 +411,16 @@ impl<G: Gl> Gen<'_, G> {
         self.gl
             .read_pixels(0, 0, W, H, RGBA, UNSIGNED_BYTE, &mut px);
         self.obs.push(Obs::Pixels(what.to_owned(), px));
+        if std::env::var_os("GL_VS_MESA_DEPTH").is_some() {
+            let mut bytes = vec![0u8; (W * H * 4) as usize];
+            self.gl
+                .read_pixels(0, 0, W, H, DEPTH_COMPONENT, UNSIGNED_INT, &mut bytes);
+            let depth = bytes
+                .chunks_exact(4)
+                .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) >> 8)
+                .collect();
+            self.obs.push(Obs::Depth(what.to_owned(), depth));
+        }
     }
 
     // ---- the program ----
@@ -1569,7 +1583,7 @@ fn compare_with(seed: u64, ours: &[Obs], mesa: &[Obs], pixels: bool) -> Vec<Stri
             (Obs::Bools(at, x), Obs::Bools(_, y)) if x != y => {
                 out.push(format!("{at}: {x:?}, Mesa {y:?}"));
             }
-            (Obs::Pixels(..), Obs::Pixels(..)) if !pixels => {}
+            (Obs::Pixels(..), Obs::Pixels(..)) | (Obs::Depth(..), Obs::Depth(..)) if !pixels => {}
             (Obs::Pixels(at, x), Obs::Pixels(_, y)) => {
                 let (off, worst) = pixel_difference(x, y);
                 // At least 99.9% of the pixels within 1 level.
@@ -1579,6 +1593,22 @@ fn compare_with(seed: u64, ours: &[Obs], mesa: &[Obs], pixels: bool) -> Vec<Stri
                          pictures in {}",
                         W * H,
                         write_pictures(seed, at, x, y).display()
+                    ));
+                }
+            }
+            (Obs::Depth(at, x), Obs::Depth(_, y)) => {
+                let off = x.iter().zip(y).filter(|(a, b)| a != b).count();
+                let worst = x.iter().zip(y).map(|(a, b)| a.abs_diff(*b)).max();
+                if off > 0 {
+                    let first: Vec<_> = (0..x.len())
+                        .filter(|&i| x[i] != y[i])
+                        .take(4)
+                        .map(|i| (i as i32 % W, i as i32 / W, x[i], y[i]))
+                        .collect();
+                    out.push(format!(
+                        "depth ({at}): {off} of {} differ (by up to {worst:?}; first \
+                         (x, y, illume, Mesa): {first:?})",
+                        W * H
                     ));
                 }
             }
@@ -1680,7 +1710,10 @@ fn run_seeds(seeds: std::ops::Range<u64>) {
         };
         let b = program(&mut mesa, seed);
         if std::env::var_os("GL_VS_MESA_DUMP").is_some() {
-            for o in a.iter().filter(|o| !matches!(o, Obs::Pixels(..))) {
+            for o in a
+                .iter()
+                .filter(|o| !matches!(o, Obs::Pixels(..) | Obs::Depth(..)))
+            {
                 eprintln!("{o:?}");
             }
         }

@@ -68,11 +68,14 @@ impl Context {
         };
         let DrawWork { mesh, stage, .. } = work;
         triangles(mode, indices, split, &mut mesh.triangles);
-        // Quads: llvmpipe's own split for smooth `glBegin`/`glDrawArrays` draws that need
-        // no clipping. Quad strips: its own order unless the draw clips, indexed or not,
-        // flat or smooth (measured by the depths of folded strips, depth_vs_mesa.rs).
+        // Quads: llvmpipe's own split for `glBegin`/`glDrawArrays` draws that need no
+        // clipping, unless flat with a colour varying from vertex to vertex. Quad strips:
+        // its own order unless the draw clips, indexed or not, flat or smooth (measured by
+        // the depths of folded primitives, illume-mesa's depth_vs_mesa.rs).
+        let flat_varying =
+            self.shading == Shading::Flat && (self.caps.lighting || self.colour_per_vertex);
         let setup = match mode {
-            QUADS => !indexed && self.shading != Shading::Flat,
+            QUADS => !indexed && !flat_varying,
             QUAD_STRIP => true,
             _ => false,
         };

@@ -506,6 +506,9 @@ impl Gl for Context {
 
     fn color4f(&mut self, red: f32, green: f32, blue: f32, alpha: f32) {
         self.color = Vec4::new(red, green, blue, alpha);
+        if self.begin.is_some() {
+            self.colour_per_vertex = true;
+        }
         if self.caps.color_material {
             self.update_color_material();
         }

@@ -118,6 +118,10 @@ pub struct Context {
     unpack_alignment: i32,
     normal: Vec3,
     color: Vec4,
+    /// Whether the draw being made has a colour per vertex in Mesa's vertex format
+    /// (`glColor` between this `glBegin` and `glEnd`, or an enabled colour array): with
+    /// flat shading it changes how Mesa splits quads ([`QuadSplit`]).
+    colour_per_vertex: bool,
     /// The primitive of the `glBegin` in progress.
     begin: Option<u32>,
     /// The vertices since `glBegin`.
@@ -249,6 +253,7 @@ impl Context {
             normal: Vec3::Z,
             color: Vec4::ONE,
             begin: None,
+            colour_per_vertex: false,
             batch: Vec::new(),
             materials: Vec::new(),
             vertex_array: Array::default(),

@@ -204,6 +204,7 @@ impl Context {
             return;
         }
         self.begin = Some(mode);
+        self.colour_per_vertex = false;
         self.batch.clear();
         self.materials.clear();
         self.materials.push(self.material);
@@ -310,6 +311,7 @@ impl Context {
     /// polygon whole, a strip's or fan's own triangles, a loop's segments); the others are
     /// drawn as `glDrawElements` of them, as there.
     fn draw_elements_of(&mut self, mode: u32, indices: &[u32], indexed: bool, work: &mut Work) {
+        self.colour_per_vertex = self.color_array.enabled;
         let n = self.readable();
         if indices.iter().any(|&i| i as usize >= n) {
             for (mode, kept) in crate::arrays::primitives_within(mode, indices, n) {
@@ -367,12 +369,13 @@ pub(super) enum QuadSplit {
     /// clipping, as [`QuadSplit::Setup`]): `(i, i+1, i+3), (i+2, i, i+3)`.
     Indexed,
     /// Mesa's draw pipeline, taken by every draw with a vertex outside the view volume
-    /// (and by flat-shaded quads): quads `(0, 1, 3), (1, 2, 3)`, quad strips
-    /// `(i+2, i, i+3), (i, i+1, i+3)`.
+    /// (and by flat-shaded quads whose colour varies from vertex to vertex): quads
+    /// `(0, 1, 3), (1, 2, 3)`, quad strips `(i+2, i, i+3), (i, i+1, i+3)`.
     Pipeline,
-    /// llvmpipe's own setup, for draws needing no clipping: smooth immediate-mode and
-    /// `glDrawArrays` quads `(0, 1, 2), (0, 2, 3)`; quad strips of any draw, flat or
-    /// smooth, `(i, i+1, i+3), (i+2, i, i+3)`.
+    /// llvmpipe's own setup, for draws needing no clipping: immediate-mode and
+    /// `glDrawArrays` quads `(0, 1, 2), (0, 2, 3)` when smooth, or flat with one colour
+    /// for all vertices (unlit, no `glColor` between begin and end nor colour array);
+    /// quad strips of any draw, flat or smooth, `(i, i+1, i+3), (i+2, i, i+3)`.
     Setup,
 }
 

@@ -290,10 +290,8 @@ pub(crate) fn setup_one<V: Varying>(
     // The z plane's columns and rows lie in 0..2^21 (the bounds are clamped to the framebuffer).
     let z = &planes.z;
     let small_z = z.a0.abs() + (z.dadx.abs() + z.dady.abs()) * 2.1e6 < 1.0e37;
-    let surely_finite = small_z
-        && small(&planes.q[0])
-        && small(&planes.q[1])
-        && small(&planes.q[2]);
+    let surely_finite =
+        small_z && small(&planes.q[0]) && small(&planes.q[1]) && small(&planes.q[2]);
     if !surely_finite
         && !corners.iter().all(|&(x, y)| {
             eval_z(x, y).is_finite() && planes.q.iter().all(|q| eval(q, x, y).is_finite())

@@ -134,7 +134,11 @@ fn fma_lanes_is_mul_add() {
             (a[1], b[1], c[1]) = (f32::MAX, 2.0, -f32::MAX);
             (a[2], b[2], c[2]) = (f32::NAN, 1.0, 1.0);
         }
-        let got = fma_lanes(F32s::from_array(a), F32s::from_array(b), F32s::from_array(c));
+        let got = fma_lanes(
+            F32s::from_array(a),
+            F32s::from_array(b),
+            F32s::from_array(c),
+        );
         for (k, g) in got.to_array().into_iter().enumerate() {
             let want = a[k].mul_add(b[k], c[k]);
             assert!(
@@ -147,5 +151,8 @@ fn fma_lanes_is_mul_add() {
             fused_differs += usize::from(want != a[k] * b[k] + c[k]);
         }
     }
-    assert!(fused_differs > 1000, "{fused_differs} cases tell fused from unfused");
+    assert!(
+        fused_differs > 1000,
+        "{fused_differs} cases tell fused from unfused"
+    );
 }
