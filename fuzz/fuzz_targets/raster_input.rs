@@ -82,6 +82,11 @@ pub(crate) fn check(data: &[u8]) {
             write_mask: 0xFF,
         }),
         scissor: (flags & 64 != 0).then_some(scissor),
+        // Off the origin, past the framebuffer, empty or mirrored.
+        viewport: (byte(3) & 1 != 0).then(|| {
+            let v = |b: u8| i32::from(b as i8);
+            [v(byte(4)), v(byte(5)), v(byte(6)), v(byte(9))]
+        }),
         clear_first: None,
     };
     let triangle_count = usize::from(byte(9) % 32);

@@ -67,7 +67,11 @@ fn draw_state() -> impl Strategy<Value = DrawState> {
         any::<[bool; 4]>(),
         prop::option::of((0usize..11, 0usize..11)),
         prop::option::of((0u8..8, any::<u8>(), 0u8..8)),
-        prop::option::of([0u32..40, 0u32..40, 0u32..40, 0u32..40]),
+        (
+            prop::option::of([0u32..40, 0u32..40, 0u32..40, 0u32..40]),
+            // Viewports off the origin, past the framebuffer, empty and mirrored.
+            prop::option::of([-50i32..50, -50i32..50, -80i32..80, -80i32..80]),
+        ),
     )
         .prop_map(
             |(
@@ -76,7 +80,7 @@ fn draw_state() -> impl Strategy<Value = DrawState> {
                 color_mask,
                 blend,
                 stencil,
-                scissor,
+                (scissor, viewport),
             )| {
                 let (funcs, ops) = (StencilFunc::ALL, StencilOp::ALL);
                 use illume::raster::{BlendFactor as F, BlendFunc, DepthFunc};
@@ -113,6 +117,7 @@ fn draw_state() -> impl Strategy<Value = DrawState> {
                         write_mask: 0xFF,
                     }),
                     scissor: scissor.map(|[x0, y0, x1, y1]| Rect::new(x0, y0, x1, y1)),
+                    viewport,
                     clear_first: None,
                 }
             },

@@ -20,6 +20,11 @@ const W: i32 = 64;
 const H: i32 = 48;
 const CLEARED: u32 = 0xFF_FFFF;
 
+thread_local! {
+    /// The `glViewport` of [`depth_of`]: the whole window unless a test says otherwise.
+    static VIEWPORT: std::cell::Cell<[i32; 4]> = const { std::cell::Cell::new([0, 0, W, H]) };
+}
+
 #[derive(Clone, Copy, Debug)]
 enum Projection {
     /// `glOrtho(-1, 1, -1, 1, -1, 1)`: window z is `(1 - z_eye) / 2`... linear in the vertices.
@@ -31,7 +36,8 @@ enum Projection {
 /// The 24-bit depth buffer (bottom row first) after drawing `tri` (eye-space vertices)
 /// alone under `GL_ALWAYS` on a buffer cleared to 1.0.
 fn depth_of(gl: &mut dyn Gl, projection: Projection, tri: &[[f32; 3]; 3]) -> Vec<u32> {
-    gl.viewport(0, 0, W, H);
+    let [x, y, w, h] = VIEWPORT.with(|v| v.get());
+    gl.viewport(x, y, w, h);
     gl.matrix_mode(PROJECTION);
     gl.load_identity();
     match projection {
@@ -183,6 +189,23 @@ fn orthographic_depths_are_mesas() {
 #[test]
 fn perspective_depths_are_mesas() {
     assert_identical("frustum", &random(Projection::Frustum, 2, 60));
+}
+
+/// A viewport off the window's origin, partly outside it: Mesa maps clip space to it
+/// with its own scale and offset (not the window's), which the depths' last bits show.
+#[test]
+fn offset_viewport_depths_are_mesas() {
+    for (i, vp) in [[5, -7, 50, 40], [-9, 6, 71, 33], [20, 8, 49, 33]]
+        .into_iter()
+        .enumerate()
+    {
+        VIEWPORT.with(|v| v.set(vp));
+        let ortho = random(Projection::Ortho, 10 + i as u64, 20);
+        let frustum = random(Projection::Frustum, 20 + i as u64, 20);
+        VIEWPORT.with(|v| v.set([0, 0, W, H]));
+        assert_identical(&format!("ortho in {vp:?}"), &ortho);
+        assert_identical(&format!("frustum in {vp:?}"), &frustum);
+    }
 }
 
 #[test]

@@ -90,30 +90,29 @@ fn held_out(open: bool, name: &str) -> bool {
 ///   bytes, illume's) comes out (10, 0, 0) or (10, 255, 255) from run to run; with
 ///   `GL_AMBIENT_AND_DIFFUSE`, GL's (10, 42, 5) came out (10, 177, 177).
 ///   `GL_FRONT` and `GL_FRONT_AND_BACK` agree (tests/mesa_quirks.rs).
-/// - The other 18 first differ at a client-array step (88 102 103 106 119 140 154
-///   170 179 182 186 205 243 299: 14 of them) or an immediate-mode step (57 169 212
-///   218), in 4 to 46 pixels, along primitives that fold over themselves (twisted quads
-///   and strips, repeated vertices). Seed 106: a triangle strip of 2 triangles folding over
-///   its shared edge, where single pixels of the overlap are won by the other triangle;
-///   seed 182: a quad strip of twisted quads (with `GL_RESCALE_NORMAL` and two-sided
-///   lighting) whose diagonals differ; seed 140: a flat-shaded, lit strip over the
-///   elements 7, 8, 4, 7, 8, 0, 4, 4, which draws the triangle (7, 8, 4) twice with its
-///   vertices in other orders, and 45 pixels of it in a regular pattern (every other row
-///   and column) take the other copy's flat colour (at most 4 levels away) under
-///   `GL_LESS`. What these show: where two triangles of one primitive lie at (nearly) equal
-///   depth, which one passes the depth test is decided by the last bits of the
-///   interpolated depth, and illume-raster's depth plane is not llvmpipe's bit for bit
-///   when the same triangle comes with its vertices in another order (illume-raster's
-///   arithmetic, not this crate's). Seed 140's pattern fits this best (one triangle
-///   drawn twice, a regular pattern inside it); for the others it is suspected, not
-///   confirmed.
+///
+/// Seeds 57 88 102 103 106 119 140 154 169 170 179 182 186 205 212 218 243 299 left the
+/// list when illume's window depth became llvmpipe's bit for bit (measured with
+/// `depth_vs_mesa.rs`, which reads both depth buffers back). They differed in 4 to 46
+/// pixels along primitives that fold over themselves, where two triangles of one
+/// primitive lie at (nearly) equal depth and the last bits of the interpolated depth
+/// decide which passes `GL_LESS`. The causes, each measured by depth read-back, in the
+/// order they were fixed: illume-raster's z plane (f64 from vertex 0, evaluated at pixel
+/// centres) was not llvmpipe's (an f32 set-up plane, evaluated with two FMAs in its
+/// top-down pixel coordinates): 50% of the depths of random triangles differed, by up to
+/// 74 in 2^24, and still 8-12% with llvmpipe's plane until the window positions of a
+/// primitive's own vertices were the vertex stage's fused `fma(x/w, W/2, W/2)` rather
+/// than the clipper's rounded steps (0 then: seeds 88 103 106 119 140 154 170 179 243
+/// 299); quad strips take llvmpipe's own triangle order unless the draw clips, indexed
+/// or not (169 218), and flat quads llvmpipe's own split unless their colour varies per
+/// vertex (57 212): splits that were Mesa's in coverage but not in order, which folded
+/// primitives show; and a viewport off the window's origin was folded into the
+/// projection, other last bits than Mesa's own viewport transform (102 182 186 205).
 ///
 /// Seeds 23, 114 and 235 left the list when `Context` skipped a primitive reaching past
 /// an enabled array's end whole (a quad, a polygon) rather than triangle by triangle, as
 /// `Gl::draw_elements` documents and the Mesa backend draws.
-const PIXELS_OPEN: [u64; 19] = [
-    32, 57, 88, 102, 103, 106, 119, 140, 154, 169, 170, 179, 182, 186, 205, 212, 218, 243, 299,
-];
+const PIXELS_OPEN: [u64; 1] = [32];
 
 // ---- A small deterministic generator ------------------------------------------------
 

@@ -7,9 +7,9 @@
 //! Conventions (GL-REFERENCE.md section 4, measured on Mesa 22.3 llvmpipe):
 //!
 //! 1. **Window coordinates are GL's**: origin bottom-left, y up; pixel `(x, y)`
-//!    has its centre at `(x + 0.5, y + 0.5)`. The viewport is the whole
-//!    framebuffer (`glViewport(0, 0, W, H)`), depth range [0, 1]:
-//!    `z_w = 0.5 z_ndc + 0.5`.
+//!    has its centre at `(x + 0.5, y + 0.5)`. The viewport is
+//!    [`DrawState::viewport`] (the whole framebuffer by default) with Mesa's
+//!    transform, depth range [0, 1]: `z_w = 0.5 z_ndc + 0.5`.
 //! 2. **Clipping** against the full view volume `-w <= x, y, z <= w`, no guard
 //!    band, in Mesa's plane order and arithmetic; attributes are interpolated
 //!    linearly in clip space; only `w > 0` survives. Non-finite clip
@@ -23,10 +23,13 @@
 //!    snapped area (counter-clockwise) is front; [`CullFace`] uses it.
 //! 4. **Attributes** come from the *unsnapped* positions, as in llvmpipe's
 //!    setup: per triangle, f32 plane equations (computed in f64, then rounded)
-//!    of window z and of `q_i = l_i / w_i`, evaluated at the pixel centre as
-//!    `(c + b dy) + a dx` relative to the triangle's vertex 0; varyings are
-//!    perspective-correct with weights `q_i / sum q` (one reciprocal per
-//!    pixel), window z linear in screen space.
+//!    of `q_i = l_i / w_i`, evaluated at the pixel centre as `(c + b dy) + a dx`
+//!    relative to the triangle's vertex 0; varyings are perspective-correct with
+//!    weights `q_i / sum q` (one reciprocal per pixel). Window z is linear in
+//!    screen space and bit for bit llvmpipe's: its f32 set-up plane from vertex 0
+//!    (after the clockwise swap) and its interpolator's two FMAs in its top-down
+//!    pixel coordinates (see [`reference::setup`], rule 7), so depth ties between
+//!    overlapping triangles resolve as on llvmpipe.
 //! 5. **Depth** is 24-bit: [`depth24`]`(z) = round_half_even(z * 16777215)`,
 //!    compared as integers with `GL_LESS`, cleared to [`DEPTH_MAX`].
 //!    **Colour** is RGBA8: [`unorm8`]`(c) = round_half_even(clamp(c) * 255)`,

@@ -18,8 +18,8 @@
 //!    distance is not finite. An end that was outside any plane moves to
 //!    `a + t_a (b - a)` (clip position and varying, Mesa's `LINTERP`). Window
 //!    coordinates are in llvmpipe's y-down space: for an end the clipper made,
-//!    `x (1/w) (W/2) + W/2` rounded step by step (the clipper's C code), for an original
-//!    end `fma(x (1/w), W/2, W/2)` (the vertex stage's LLVM `fmuladd`, fused on this
+//!    `x (1/w) sx + tx` rounded step by step (the clipper's C code), for an original
+//!    end `fma(x (1/w), sx, tx)` (the vertex stage's LLVM `fmuladd`, fused on this
 //!    hardware: the one-ulp difference decides the major axis of near-diagonal
 //!    segments).
 //! 3. **Major axis**: x-major when `|dx| >= |dy|` (window space, `d = a - b`).
@@ -438,7 +438,7 @@ pub(crate) fn shade_pixel<V: Copy>(
     store::<false>(target, idx, rgba8(c), state);
 }
 
-/// Draws line segments of width 1 into `fb` (`glViewport(0, 0, width, height)`, depth range [0, 1]).
+/// Draws line segments of width 1 into `fb` (the viewport `state.viewport`, depth range [0, 1]).
 ///
 /// Each `[a, b]` indexes `vertices`; the segment is clipped, set up and covered with
 /// llvmpipe's rules (the module docs list them), and `shader` is called for every covered
@@ -482,7 +482,7 @@ pub fn draw_lines<V: Varying>(
     if rect.is_empty() {
         return;
     }
-    let vp = Viewport::new(width, height);
+    let vp = Viewport::of(width, height, state.viewport);
     let mut target = fb.target_writing(state.stencil.is_some());
     let vert = |i: u32| {
         let v = vertices.get(usize::try_from(i).ok()?)?;

@@ -16,7 +16,7 @@
 //!    bottom-edge adjustment), so a point exactly on a pixel boundary belongs to the
 //!    pixel right of it and above it, as GL's `floor(x_w)`, `floor(y_w)`. No half-pixel
 //!    offset is subtracted.
-//!    Window coordinates are the vertex stage's, `fma(x (1/w), W/2, W/2)` (see
+//!    Window coordinates are the vertex stage's, `fma(x (1/w), sx, tx)` (see
 //!    [`crate::draw_lines`]).
 //! 3. **Attributes are the vertex's**: window z is constant (linear z of the vertex),
 //!    [`Fragment::varying`] and [`Fragment::provoking`] are the vertex's varying
@@ -31,7 +31,7 @@ use crate::lines::{shade_pixel, snap_iround};
 use crate::raster::{Viewport, clip_mask};
 use crate::{DrawState, Fragment, Framebuffer, SUBPIXEL_BITS, Varying, Vertex};
 
-/// Draws points of size 1 into `fb` (`glViewport(0, 0, width, height)`, depth range [0, 1]).
+/// Draws points of size 1 into `fb` (the viewport `state.viewport`, depth range [0, 1]).
 ///
 /// Each entry of `points` indexes `vertices`; a point inside the view volume covers one
 /// pixel (the module docs give the rule), which takes the per-fragment path of
@@ -73,7 +73,7 @@ pub fn draw_points<V: Varying>(
     if rect.is_empty() {
         return;
     }
-    let vp = Viewport::new(width, height);
+    let vp = Viewport::of(width, height, state.viewport);
     let mut target = fb.target_writing(state.stencil.is_some());
     for &i in points {
         let Some(v) = usize::try_from(i).ok().and_then(|i| vertices.get(i)) else {

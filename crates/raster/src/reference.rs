@@ -4,7 +4,8 @@
 //! mutates (`FnMut`), such as one recording every fragment.
 //!
 //! It shares the set-up ([`setup`]) and the per-pixel rules with [`crate::draw`]: the
-//! same exact edge functions, the same f32 plane arithmetic `(c + b dy) + a dx`, the
+//! same exact edge functions, the same f32 plane arithmetic (`(c + b dy) + a dx`, and
+//! window z's two FMAs), the
 //! same stencil, depth and colour operations in the same order. What it does not share
 //! is how the pixels are found (no span solving, no lanes, no bands), which is what the
 //! comparison checks.
@@ -49,10 +50,13 @@ use crate::{CullFace, DrawState, Fragment, Framebuffer, Varying, Vertex};
 ///    `out + t (in - out)` with `t = d_out / (d_out - d_in)` taken from the vertex nearer
 ///    the plane. The polygon `p0..pn` is emitted as the fan `(p[i-1], p[i], p0)`, and
 ///    every piece keeps the original triangle's last vertex as its provoking vertex.
-/// 3. Window coordinates: `x_w = x (1/w) (W/2) + W/2`, `z_w = z (1/w) 0.5 + 0.5` in f32;
-///    `y` is computed in llvmpipe's y-down space (`y_down = y (1/w) (-H/2) + H/2`,
-///    `y_w = H - y_down`) because that is where llvmpipe snaps. A piece whose `1/w` is
-///    not positive and finite is dropped.
+/// 3. Window coordinates, for the viewport `(x0, y0, w, h)` ([`crate::DrawState::viewport`];
+///    `reference::setup` takes the whole framebuffer): `x_w = x (1/w) (w/2) + (w/2 + x0)`,
+///    `z_w = z (1/w) 0.5 + 0.5` in f32; `y` is computed in llvmpipe's y-down space
+///    (`y_down = y (1/w) (-h/2) + (H - (h/2 + y0))`, `y_w = H - y_down`) because that is
+///    where llvmpipe snaps. A vertex of the primitive gets the vertex stage's fused
+///    `fma(x (1/w), w/2, w/2 + x0)`, a vertex the clipper made the rounded-step form (Mesa's
+///    C clipper). A piece whose `1/w` is not positive and finite is dropped.
 /// 4. Snapping: `X = round_half_even((x_w - 0.5) 256)`, and
 ///    `Y = 256 (H - 1) - round_half_even((y_down - 0.5) 256)`: the same grid as
 ///    `round_half_even((y_w - 0.5) 256)`, differing only in how exact half-subpixel ties
@@ -65,6 +69,16 @@ use crate::{CullFace, DrawState, Fragment, Framebuffer, Varying, Vertex};
 /// 6. A piece whose attribute planes (window z, `q_i = l_i / w_i`) are not finite at
 ///    every corner of its bounding box (again only inputs near `f32::MAX`) is dropped, so
 ///    no fragment ever gets a NaN depth or weight.
+/// 7. Window z is llvmpipe's plane (`lp_state_setup.c`, `lp_bld_interp.c`): from the
+///    unsnapped y-down window positions of the vertices in set-up order (a clockwise
+///    triangle has v0 and v1 swapped), in f32 with every product rounded,
+///    `ooa = 1 / ((x0 - x1)(y2 - y0) - (y0 - y1)(x2 - x0))`,
+///    `dzdx = (z0 - z1)((y2 - y0) ooa) - (z2 - z0)((y0 - y1) ooa)`,
+///    `dzdy = (z2 - z0)((x0 - x1) ooa) - (z0 - z1)((x2 - x0) ooa)`,
+///    `a0 = z0 - (dzdx (x0 - 1/2) + dzdy (y0 - 1/2))`; pixel `(x, y)` (GL row `y`) gets
+///    `fma(dzdy, H - 1 - y, fma(dzdx, x, a0))` (`f32::mul_add`). When a coefficient is not
+///    finite the plane is the constant `((z0 + z1) + z2) / 3`. So the same triangle with
+///    its vertices in another order may get other last bits, as on llvmpipe.
 #[must_use]
 pub fn setup<V: Varying>(
     width: u32,
@@ -74,7 +88,9 @@ pub fn setup<V: Varying>(
     triangles: &[[u32; 3]],
 ) -> Vec<SetupTriangle<V>> {
     let mut out = Vec::new();
-    setup_each(width, height, cull, vertices, triangles, |t| out.push(t));
+    setup_each(width, height, None, cull, vertices, triangles, |t| {
+        out.push(t)
+    });
     out
 }
 
@@ -148,7 +164,7 @@ fn fragment<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
     store::<false>(target, idx, rgba8(c), state);
 }
 
-/// Draws an indexed triangle list into `fb` (`glViewport(0, 0, width, height)`, depth
+/// Draws an indexed triangle list into `fb` (the viewport `state.viewport`, depth
 /// range [0, 1]) on the calling thread: `state.clear_first`, then [`setup`] and
 /// [`rasterize`] for each triangle in order, restricted to `state.scissor` when set.
 ///
@@ -189,7 +205,7 @@ pub fn draw<V: Varying>(
         return;
     }
     let mut target = fb.target_writing(state.stencil.is_some());
-    setup_each(w, h, state.cull, vertices, triangles, |t| {
+    setup_each(w, h, state.viewport, state.cull, vertices, triangles, |t| {
         rasterize(&mut target, rect, &t, state, &mut shader);
     });
 }

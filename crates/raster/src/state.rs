@@ -351,6 +351,13 @@ pub struct DrawState {
     pub stencil: Option<StencilState>,
     /// `GL_SCISSOR_TEST` rectangle; `None`: the whole framebuffer.
     pub scissor: Option<Rect>,
+    /// `glViewport(x, y, width, height)` in framebuffer pixels (rows bottom-up); `None`:
+    /// `(0, 0, W, H)`, the whole framebuffer. Window coordinates are Mesa's transform of
+    /// it (f32): `x_w = x_ndc (width/2) + (width/2 + x)` and, in llvmpipe's y-down space
+    /// where it snaps, `y_down = y_ndc (-height/2) + (H - (height/2 + y))`. The view
+    /// volume is clipped as ever, so nothing is drawn outside the viewport but what
+    /// rounding puts on its border; it cuts no fragments (pass it in [`Self::scissor`]).
+    pub viewport: Option<[i32; 4]>,
     /// Not GL state but a `glClear` issued just before this draw: colour to this RGBA8
     /// value, depth to 1.0, stencil to 0, over the whole framebuffer (no scissor, no masks).
     ///
@@ -374,7 +381,7 @@ impl DrawState {
 }
 
 impl Default for DrawState {
-    /// The scene defaults: no culling, depth test `GL_LESS` with writes, colour writes, no blending, no stencil, no scissor, no clear.
+    /// The scene defaults: no culling, depth test `GL_LESS` with writes, colour writes, no blending, no stencil, no scissor, the whole framebuffer as viewport, no clear.
     fn default() -> Self {
         DrawState {
             cull: CullFace::None,
@@ -385,6 +392,7 @@ impl Default for DrawState {
             blend: None,
             stencil: None,
             scissor: None,
+            viewport: None,
             clear_first: None,
         }
     }

@@ -66,7 +66,7 @@ impl<V> std::fmt::Debug for Bins<V> {
 }
 
 /// Draws an indexed triangle list into `fb` with `shader`, on the threads of the current
-/// rayon pool (`glViewport(0, 0, width, height)`, depth range [0, 1]).
+/// rayon pool (the viewport `state.viewport`, depth range [0, 1]).
 ///
 /// `state.clear_first` clears first, `state.scissor` restricts the draw, `state.cull`
 /// culls. The triangles are set up [`BATCH`] at a time in parallel chunks, binned into
@@ -128,7 +128,7 @@ pub fn draw<V, S>(
         return;
     }
     let table = std::mem::replace(&mut bins.table, VertexTable::empty());
-    let table = VertexTable::new_par_in(w, h, vertices, table);
+    let table = VertexTable::new_par_in(w, h, state.viewport, vertices, table);
     let nbands = h.div_ceil(TILE_ROWS) as usize;
     // Set up and binned chunk by chunk on all threads; the bands then walk the chunks in
     // order, so every band sees its triangles in draw order. A set-up triangle is a few
@@ -217,7 +217,7 @@ pub fn set_up_only<V: Varying + Send + Sync>(
     vertices: &[Vertex<V>],
     triangles: &[[u32; 3]],
 ) -> usize {
-    let table = VertexTable::new_par_in(width, height, vertices, VertexTable::empty());
+    let table = VertexTable::new_par_in(width, height, None, vertices, VertexTable::empty());
     triangles
         .par_chunks(SETUP_CHUNK)
         .map(|chunk| {

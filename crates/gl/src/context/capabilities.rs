@@ -104,8 +104,11 @@ impl Context {
             depth_pass: stencil_op(s.depth_pass).unwrap_or_default(),
             write_mask: s.write_mask as u8,
         });
-        // The viewport is applied as a scissor too (see `viewport_matrix`).
+        // The raster maps clip space to the viewport as Mesa does (`DrawState::viewport`);
+        // the viewport also cuts fragments, as a scissor (llvmpipe's draw region).
         let vp = rect_of(self.viewport);
+        let (fw, fh) = (self.fb.width() as i32, self.fb.height() as i32);
+        let viewport = (self.viewport != [0, 0, fw, fh]).then_some(self.viewport);
         let scissor = match self.scissor_rect() {
             Some(s) => s.intersect(&vp),
             None => vp,
@@ -125,30 +128,13 @@ impl Context {
             blend,
             stencil,
             scissor: (!full).then_some(scissor),
+            viewport,
             clear_first: if full {
                 self.pending_clear.take()
             } else {
                 None
             },
         }
-    }
-
-    /// The matrix that maps GL's viewport into the whole framebuffer's clip space: the
-    /// raster draws with `glViewport(0, 0, W, H)`, so `V P` with `V` taking NDC of the
-    /// viewport `(x, y, w, h)` to NDC of the framebuffer; fragments outside the viewport
-    /// are cut by the scissor of [`Self::draw_state`].
-    pub(super) fn viewport_matrix(&self) -> Mat4 {
-        let [x, y, w, h] = self.viewport.map(|v| v as f32);
-        let (fw, fh) = (self.fb.width() as f32, self.fb.height() as f32);
-        if (x, y, w, h) == (0.0, 0.0, fw, fh) {
-            return Mat4::IDENTITY;
-        }
-        Mat4::from_cols(
-            Vec4::new(w / fw, 0.0, 0.0, 0.0),
-            Vec4::new(0.0, h / fh, 0.0, 0.0),
-            Vec4::Z,
-            Vec4::new((2.0 * x + w) / fw - 1.0, (2.0 * y + h) / fh - 1.0, 0.0, 1.0),
-        )
     }
 
     /// The raster's culling for GL's `glCullFace` and `glFrontFace`; `None` when every

@@ -127,7 +127,7 @@ impl Context {
             );
             return;
         }
-        let projection = self.viewport_matrix() * self.projection_top();
+        let projection = self.projection_top();
         let modelview = self.modelview_top();
         let shading = self.shade_model_of_draw();
         self.update_lighting();
@@ -185,7 +185,7 @@ impl Context {
             return;
         }
         let state = self.draw_state();
-        let projection = self.viewport_matrix() * self.projection_top();
+        let projection = self.projection_top();
         let modelview = self.modelview_top();
         let stage = VertexStage {
             modelview,

@@ -236,7 +236,7 @@ impl Context {
         material: [Material; 2],
         unlit: illume_math::Vec4,
     ) {
-        let projection = self.viewport_matrix() * self.projection_top();
+        let projection = self.projection_top();
         let surface = Surface {
             mesh,
             normals,

@@ -31,9 +31,9 @@ pub struct Vertex<V> {
 /// Window coordinates of one vertex, computed exactly as Mesa's draw module does (f32, no FMA).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Window {
-    /// `x_ndc * (W/2) + W/2`, with `x_ndc = x * (1/w)`.
+    /// `x_ndc sx + tx` ([`Viewport`]), with `x_ndc = x * (1/w)`.
     pub(crate) x: f32,
-    /// llvmpipe's y-down window y: `y_ndc * (-H/2) + H/2` (GL's `y_w` is `H - y_down`).
+    /// llvmpipe's y-down window y: `y_ndc sy + ty` (GL's `y_w` is `H - y_down`).
     pub(crate) y_down: f32,
     /// `z_ndc * 0.5 + 0.5`.
     pub(crate) z: f32,
@@ -41,32 +41,50 @@ pub(crate) struct Window {
     pub(crate) oow: f32,
 }
 
+/// The viewport transform to llvmpipe's window space: `x_w = x_ndc sx + tx`,
+/// `y_down = y_ndc sy + ty` ([`crate::DrawState::viewport`]), for a framebuffer `height`
+/// rows high.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Viewport {
-    half_w: f32,
-    half_h: f32,
+    sx: f32,
+    tx: f32,
+    sy: f32,
+    ty: f32,
     pub(crate) height: u32,
 }
 
 impl Viewport {
+    /// `glViewport(0, 0, width, height)` on a `width` x `height` framebuffer.
     pub(crate) fn new(width: u32, height: u32) -> Self {
+        Self::of(width, height, None)
+    }
+
+    /// `glViewport(x, y, w, h)` (`None`: `(0, 0, width, height)`) on a `width` x
+    /// `height` framebuffer, as Mesa computes it: `sx = w/2`, `tx = w/2 + x`,
+    /// `sy = -(h/2)`, `ty = height - (h/2 + y)` in f32 (`_mesa_get_viewport_xform`, then
+    /// the state tracker's flip to y-down).
+    pub(crate) fn of(width: u32, height: u32, viewport: Option<[i32; 4]>) -> Self {
+        let [x, y, w, h] = viewport.unwrap_or([0, 0, width as i32, height as i32]);
+        let (hw, hh) = (w as f32 * 0.5, h as f32 * 0.5);
         Viewport {
-            half_w: width as f32 * 0.5,
-            half_h: height as f32 * 0.5,
+            sx: hw,
+            tx: hw + x as f32,
+            sy: -hh,
+            ty: height as f32 - (hh + y as f32),
             height,
         }
     }
 
     /// The window coordinates as llvmpipe's vertex stage computes them (draw's
-    /// `generate_viewport`), for every vertex of a primitive: `fma(x (1/w), W/2, W/2)`
+    /// `generate_viewport`), for every vertex of a primitive: `fma(x (1/w), sx, tx)`
     /// (LLVM's `fmuladd`, fused on FMA hardware; `f32::mul_add` is fused everywhere),
     /// where [`Self::window`] rounds the product first (the clipper's C arithmetic).
     #[inline]
     pub(crate) fn window_fused(&self, c: Vec4) -> Window {
         let oow = 1.0 / c.w;
         Window {
-            x: (c.x * oow).mul_add(self.half_w, self.half_w),
-            y_down: (c.y * oow).mul_add(-self.half_h, self.half_h),
+            x: (c.x * oow).mul_add(self.sx, self.tx),
+            y_down: (c.y * oow).mul_add(self.sy, self.ty),
             z: (c.z * oow).mul_add(0.5, 0.5),
             oow,
         }
@@ -85,13 +103,13 @@ impl Viewport {
     }
 
     /// The window coordinates as Mesa's clipper computes them for the vertices it makes
-    /// (C, each operation rounded): `x (1/w) (W/2) + W/2`.
+    /// (C, each operation rounded): `x (1/w) sx + tx`.
     #[inline]
     pub(crate) fn window(&self, c: Vec4) -> Window {
         let oow = 1.0 / c.w;
         Window {
-            x: c.x * oow * self.half_w + self.half_w,
-            y_down: c.y * oow * -self.half_h + self.half_h,
+            x: c.x * oow * self.sx + self.tx,
+            y_down: c.y * oow * self.sy + self.ty,
             z: c.z * oow * 0.5 + 0.5,
             oow,
         }
@@ -451,7 +469,7 @@ impl Snapped {
     }
 }
 
-/// Clips, snaps and culls an indexed triangle list for a `width` x `height` viewport (`glViewport(0, 0, width, height)`).
+/// Clips, snaps and culls an indexed triangle list for a `width` x `height` framebuffer and `viewport` (`None`: `glViewport(0, 0, width, height)`).
 ///
 /// Calls `emit` for every resulting triangle in draw order (a clipped triangle becomes a
 /// fan of up to 7), by the rules 1-6 stated on [`crate::reference::setup`] (which
@@ -459,12 +477,13 @@ impl Snapped {
 pub(crate) fn setup_each<V: Varying>(
     width: u32,
     height: u32,
+    viewport: Option<[i32; 4]>,
     cull: CullFace,
     vertices: &[Vertex<V>],
     triangles: &[[u32; 3]],
     emit: impl FnMut(SetupTriangle<V>),
 ) {
-    let info = VertexTable::new(width, height, vertices);
+    let info = VertexTable::new(width, height, viewport, vertices);
     info.setup_triangles(cull, vertices, triangles, emit);
 }
 
@@ -482,8 +501,13 @@ pub(crate) struct VertexTable {
 impl VertexTable {
     /// Clip mask and window coordinates (rule 3 of [`setup_each`]) of every vertex, for a `width` x `height` viewport.
     #[must_use]
-    pub(crate) fn new<V>(width: u32, height: u32, vertices: &[Vertex<V>]) -> Self {
-        let vp = Viewport::new(width, height);
+    pub(crate) fn new<V>(
+        width: u32,
+        height: u32,
+        viewport: Option<[i32; 4]>,
+        vertices: &[Vertex<V>],
+    ) -> Self {
+        let vp = Viewport::of(width, height, viewport);
         let info = vertices.iter().map(|v| vertex_info(&vp, v.clip)).collect();
         VertexTable { vp, width, info }
     }
@@ -495,11 +519,12 @@ impl VertexTable {
     pub(crate) fn new_par_in<V: Sync>(
         width: u32,
         height: u32,
+        viewport: Option<[i32; 4]>,
         vertices: &[Vertex<V>],
         info: VertexTable,
     ) -> Self {
         use rayon::prelude::*;
-        let vp = Viewport::new(width, height);
+        let vp = Viewport::of(width, height, viewport);
         let mut info = info.info;
         vertices
             .par_iter()
