@@ -50,16 +50,14 @@ const BAD: u32 = 0x1234;
 // these out until they are fixed. Each was measured with `GL_VS_MESA_HELD_OUT=NAME` (the
 // part back in; every seed then makes another program), `GL_VS_MESA_TRACE=1` (the first
 // step that differs) and the pictures.
-/// The planar-shadow step (tag, occluder, shadow through the stencil buffer). With it in,
-/// 14 of the 400 seeds differ (17 31 38 41 67 69 77 81 83 85 123 146 150 160), each first
-/// at a shadow step, in 4 to 174 pixels, with the depth test on or off: rows of the
-/// flattened occluder's sliver triangles (faces nearly edge-on to the light, projected
-/// through the singular shadow matrix) that one side rasterizes and the other does not
-/// (seed 83: horizontal dark runs across the floor at other rows). Not yet attributed:
-/// the slivers' coverage depends on the last bits of the clip-space positions under a
-/// singular, projective modelview (Mesa multiplies `P M S` in float in its own order and
-/// clips with llvmpipe's clipper), which illume does not reproduce bit for bit.
-const OPEN_SHADOWS: bool = true;
+/// The planar-shadow step (tag, occluder, shadow through the stencil buffer): back in,
+/// as all 400 seeds agree with it (measured with `GL_VS_MESA_HELD_OUT=shadows` when
+/// window depth, the vertex stage's window positions and the viewport transform became
+/// Mesa's). Before, 14 of the 400 seeds differed (17 31 38 41 67 69 77 81 83 85 123 146
+/// 150 160), each first at a shadow step, in 4 to 174 pixels: rows of the flattened
+/// occluder's sliver triangles, nearly edge-on, that one side rasterized and the other
+/// did not, which the last bits of their window positions decide.
+const OPEN_SHADOWS: bool = false;
 /// `glMaterial` between begin and end. With it in, 9 seeds differ (8 28 81 85 121 133
 /// 148 158 195); 81 and 85 first at an immediate-mode step with two-sided lighting, the
 /// others first at a client-array step of the `PIXELS_OPEN` kind (their programs change
