@@ -424,3 +424,35 @@ fn primitives_decompose_as_on_mesa() {
         failures.join("\n")
     );
 }
+
+/// `glClearDepth(d)` then `glClear`: the same 24-bit values as Mesa's for clear depths
+/// all over [0, 1] (the f32 values the random programs use, and doubles between them).
+#[test]
+fn clear_depths_are_mesas() {
+    let mut ours = Context::with_threads(W as u32, H as u32, Some(1));
+    let mut mesa = MesaGl::new(W as u32, H as u32)
+        .expect("Mesa (libosmesa6 or libEGL with llvmpipe) is required for this test");
+    let mut rng = Rng::new(5);
+    let mut differ = Vec::new();
+    for i in 0..2000 {
+        let d = match i {
+            0 => 0.0,
+            1 => 1.0,
+            2 => 0.5,
+            _ if i % 2 == 0 => f64::from(rng.unit_f32()),
+            _ => rng.unit_f64(),
+        };
+        let read = |gl: &mut dyn Gl| {
+            gl.clear_depth(d);
+            gl.clear(DEPTH_BUFFER_BIT);
+            let mut px = [0u8; 4];
+            gl.read_pixels(3, 2, 1, 1, DEPTH_COMPONENT, UNSIGNED_INT, &mut px);
+            u32::from_ne_bytes(px) >> 8
+        };
+        let (a, b) = (read(&mut ours), read(&mut mesa));
+        if a != b {
+            differ.push((d, a, b));
+        }
+    }
+    assert!(differ.is_empty(), "{} clear depths differ: {:?}", differ.len(), &differ[..differ.len().min(5)]);
+}

@@ -60,7 +60,7 @@ impl Context {
         self.fb.clear_region(
             rect,
             color.then_some((c8, self.color_mask)),
-            (depth && self.depth_mask).then(|| illume_raster::depth24(self.clear_depth as f32)),
+            (depth && self.depth_mask).then(|| clear_depth24(self.clear_depth)),
             stencil.then_some((self.clear_stencil as u8, self.stencil.write_mask as u8)),
         );
     }
@@ -161,4 +161,19 @@ impl Context {
 pub fn depth_uint(d: u32) -> u32 {
     let d = d & 0xFF_FFFF;
     (d << 8) | (d >> 16)
+}
+
+/// The 24-bit value `glClear` writes for the clear depth `d` (in [0, 1], as
+/// `glClearDepth` clamps it): `round_half_even(d * 16777215)` in f64, 1.0 exactly
+/// `2^24 - 1` (Mesa's `util_pack_z`: `lrint(z * 0xffffff)` on the double, where a
+/// fragment's depth is converted from f32 with an f32 product). Measured equal to Mesa's
+/// in illume-mesa's `depth_vs_mesa` test.
+fn clear_depth24(d: f64) -> u32 {
+    if d >= 1.0 {
+        0xFF_FFFF
+    } else if d > 0.0 {
+        (d * 16_777_215.0).round_ties_even() as u32
+    } else {
+        0
+    }
 }
