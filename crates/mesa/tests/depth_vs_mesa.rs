@@ -425,8 +425,9 @@ fn primitives_decompose_as_on_mesa() {
     );
 }
 
-/// `glClearDepth(d)` then `glClear`: the same 24-bit values as Mesa's for clear depths
-/// all over [0, 1] (the f32 values the random programs use, and doubles between them).
+/// `glClearDepth(d)` then `glClear`, of the whole window and scissored: the same 24-bit
+/// values as Mesa's for clear depths all over [0, 1] (the f32 values the random programs
+/// use, and doubles between them).
 #[test]
 fn clear_depths_are_mesas() {
     let mut ours = Context::with_threads(W as u32, H as u32, Some(1));
@@ -436,14 +437,22 @@ fn clear_depths_are_mesas() {
     let mut differ = Vec::new();
     for i in 0..2000 {
         let d = match i {
-            0 => 0.0,
-            1 => 1.0,
-            2 => 0.5,
-            _ if i % 2 == 0 => f64::from(rng.unit_f32()),
+            0 | 2 => 0.0,
+            1 | 3 => 1.0,
+            4 | 6 => 0.5,
+            _ if i % 8 < 4 => f64::from(rng.unit_f32()),
             _ => rng.unit_f64(),
         };
+        // Every other clear scissored: Mesa clears those with a quad.
+        let scissored = i % 4 >= 2;
         let read = |gl: &mut dyn Gl| {
             gl.clear_depth(d);
+            if scissored {
+                gl.enable(SCISSOR_TEST);
+                gl.scissor(1, 1, 10, 10);
+            } else {
+                gl.disable(SCISSOR_TEST);
+            }
             gl.clear(DEPTH_BUFFER_BIT);
             let mut px = [0u8; 4];
             gl.read_pixels(3, 2, 1, 1, DEPTH_COMPONENT, UNSIGNED_INT, &mut px);
@@ -451,7 +460,7 @@ fn clear_depths_are_mesas() {
         };
         let (a, b) = (read(&mut ours), read(&mut mesa));
         if a != b {
-            differ.push((d, a, b));
+            differ.push((d, scissored, a, b));
         }
     }
     assert!(differ.is_empty(), "{} clear depths differ: {:?}", differ.len(), &differ[..differ.len().min(5)]);
