@@ -425,7 +425,8 @@ fn primitives_decompose_as_on_mesa() {
     );
 }
 
-/// `glClearDepth(d)` then `glClear`, of the whole window and scissored: the same 24-bit
+/// `glClearDepth(d)` then `glClear`, of the whole window, scissored, and with the stencil
+/// under a partial write mask: the same 24-bit
 /// values as Mesa's for clear depths all over [0, 1] (the f32 values the random programs
 /// use, and doubles between them).
 #[test]
@@ -437,14 +438,15 @@ fn clear_depths_are_mesas() {
     let mut differ = Vec::new();
     for i in 0..2000 {
         let d = match i {
-            0 | 2 => 0.0,
-            1 | 3 => 1.0,
-            4 | 6 => 0.5,
+            0..4 => 0.0,
+            4..8 => 1.0,
+            8..12 => 0.5,
             _ if i % 8 < 4 => f64::from(rng.unit_f32()),
             _ => rng.unit_f64(),
         };
-        // Every other clear scissored: Mesa clears those with a quad.
-        let scissored = i % 4 >= 2;
+        // Half the clears scissored, or with the stencil under a partial write mask:
+        // Mesa clears those with a quad.
+        let (scissored, masked) = (i % 4 == 2, i % 4 == 3);
         let read = |gl: &mut dyn Gl| {
             gl.clear_depth(d);
             if scissored {
@@ -453,15 +455,21 @@ fn clear_depths_are_mesas() {
             } else {
                 gl.disable(SCISSOR_TEST);
             }
-            gl.clear(DEPTH_BUFFER_BIT);
+            gl.stencil_mask(if masked { 0x0F } else { 0xFF });
+            gl.clear(DEPTH_BUFFER_BIT | if masked { STENCIL_BUFFER_BIT } else { 0 });
             let mut px = [0u8; 4];
             gl.read_pixels(3, 2, 1, 1, DEPTH_COMPONENT, UNSIGNED_INT, &mut px);
             u32::from_ne_bytes(px) >> 8
         };
         let (a, b) = (read(&mut ours), read(&mut mesa));
         if a != b {
-            differ.push((d, scissored, a, b));
+            differ.push((d, scissored, masked, a, b));
         }
     }
-    assert!(differ.is_empty(), "{} clear depths differ: {:?}", differ.len(), &differ[..differ.len().min(5)]);
+    assert!(
+        differ.is_empty(),
+        "{} clear depths differ: {:?}",
+        differ.len(),
+        &differ[..differ.len().min(5)]
+    );
 }

@@ -58,8 +58,12 @@ const BAD: u32 = 0x1234;
 /// occluder's sliver triangles, nearly edge-on, that one side rasterized and the other
 /// did not, which the last bits of their window positions decide.
 const OPEN_SHADOWS: bool = false;
-/// `glMaterial` between begin and end. With it in, 9 seeds differ (8 28 81 85 121 133
-/// 148 158 195); 81 and 85 first at an immediate-mode step with two-sided lighting, the
+/// `glMaterial` between begin and end. With it in, 17 of the 400 seeds differ (38 41 81
+/// 114 121 133 148 158 185 239 245 257 264 271 308 315 335; measured with window depth
+/// and the viewport Mesa's, against 46 with the planar shadows in before; seed 41 first at
+/// an immediate-mode step, by whole triangles: other depths in 48 pixels, so other
+/// triangles or another order). When shadows were held out too, 9 seeds differed (8 28
+/// 81 85 121 133 148 158 195); 81 and 85 first at an immediate-mode step with two-sided lighting, the
 /// others first at a client-array step of the `PIXELS_OPEN` kind (their programs change
 /// with the step). Seed 81: a triangle strip of 8 vertices with `glMaterial` at vertices
 /// 3, 4 and 6 (clockwise fronts), whose triangles after the second change take other

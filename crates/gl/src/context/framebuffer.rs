@@ -56,11 +56,14 @@ impl Context {
             return;
         }
         self.resolve_clear();
+        // Mesa clears the depth with its quad when scissored, or when the stencil is
+        // cleared with a partial write mask (it clears depth and stencil together).
+        let quad = !whole || (stencil && self.stencil.write_mask & 0xFF != 0xFF);
         let rect = rect.unwrap_or(self.fb.rect());
         self.fb.clear_region(
             rect,
             color.then_some((c8, self.color_mask)),
-            (depth && self.depth_mask).then(|| clear_depth24(self.clear_depth, whole)),
+            (depth && self.depth_mask).then(|| clear_depth24(self.clear_depth, quad)),
             stencil.then_some((self.clear_stencil as u8, self.stencil.write_mask as u8)),
         );
     }
@@ -164,14 +167,14 @@ pub fn depth_uint(d: u32) -> u32 {
 }
 
 /// The 24-bit value `glClear` writes for the clear depth `d` (in [0, 1], as
-/// `glClearDepth` clamps it), as Mesa does it. A clear of the `whole` framebuffer is
-/// llvmpipe's: `round_half_even(d * 16777215)` in f64, 1.0 exactly `2^24 - 1`
-/// (`util_pack_z`: `lrint(z * 0xffffff)` on the double). A scissored one is the state
-/// tracker's quad at `z_ndc = f32(2 d - 1)`, so a fragment's depth:
-/// [`illume_raster::depth24`]`(fma(z_ndc, 0.5, 0.5))`. Measured equal to Mesa's in
+/// `glClearDepth` clamps it), as Mesa does it. A clear by llvmpipe's `clear`:
+/// `round_half_even(d * 16777215)` in f64, 1.0 exactly `2^24 - 1` (`util_pack_z`:
+/// `lrint(z * 0xffffff)` on the double). One by the state tracker's `quad` (scissored,
+/// or with the stencil under a partial write mask): a fragment at `z_ndc = f32(2 d - 1)`,
+/// so [`illume_raster::depth24`]`(fma(z_ndc, 0.5, 0.5))`. Measured equal to Mesa's in
 /// illume-mesa's `depth_vs_mesa` test.
-fn clear_depth24(d: f64, whole: bool) -> u32 {
-    if !whole {
+fn clear_depth24(d: f64, quad: bool) -> u32 {
+    if quad {
         let z_ndc = (d * 2.0 - 1.0) as f32;
         return illume_raster::depth24(z_ndc.mul_add(0.5, 0.5));
     }
