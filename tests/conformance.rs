@@ -104,10 +104,28 @@ fn every_catalogue_scene_matches_mesa() {
         "the catalogue lost scenes: {}",
         scenes.len()
     );
+    let identical = std::cell::Cell::new(0);
     let failures: Vec<String> = scenes
         .iter()
-        .filter_map(|e| check(e, &|s| illume::render::render(s)))
+        .filter_map(|e| {
+            check(e, &|s| {
+                let frame = illume::render::render(s);
+                let reference = root().join("tests/reference").join(format!("{}.png", e.name));
+                if let Ok(img) = image::open(&reference) {
+                    let img = img.to_rgba8();
+                    let same = img.dimensions() == (frame.width, frame.height)
+                        && img.pixels().zip(&frame.pixels).all(|(a, b)| a.0 == *b);
+                    identical.set(identical.get() + usize::from(same));
+                }
+                frame
+            })
+        })
         .collect();
+    eprintln!(
+        "{} of {} scenes byte-identical to Mesa's reference",
+        identical.get(),
+        scenes.len()
+    );
     assert!(
         failures.is_empty(),
         "{} of {} scenes differ from Mesa:\n{}",

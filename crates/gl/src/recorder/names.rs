@@ -133,6 +133,7 @@ pub(super) const NAMES: &[(u32, &str)] = names![
     PACK_ALIGNMENT,
     RGB,
     RGBA,
+    DEPTH_COMPONENT,
     CURRENT_COLOR,
     CURRENT_NORMAL,
     SHADE_MODEL,
