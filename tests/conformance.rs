@@ -110,7 +110,9 @@ fn every_catalogue_scene_matches_mesa() {
         .filter_map(|e| {
             check(e, &|s| {
                 let frame = illume::render::render(s);
-                let reference = root().join("tests/reference").join(format!("{}.png", e.name));
+                let reference = root()
+                    .join("tests/reference")
+                    .join(format!("{}.png", e.name));
                 if let Ok(img) = image::open(&reference) {
                     let img = img.to_rgba8();
                     let same = img.dimensions() == (frame.width, frame.height)
