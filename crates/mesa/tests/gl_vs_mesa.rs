@@ -29,7 +29,8 @@
 //! `GL_VS_MESA_TRACE=1` for a checkpoint and a picture after every step (which step
 //! differs), `GL_VS_MESA_LOG=1` to print illume's calls, `GL_VS_MESA_DUMP=1` to print
 //! what illume observed, `GL_VS_MESA_OPEN=1` to compare the pictures of the seeds of
-//! `PIXELS_OPEN` too.
+//! `PIXELS_OPEN` too, `GL_VS_MESA_DEPTH=1` to compare the depth buffers (exactly) with
+//! every picture.
 //!
 //! 400 seeds, each 6 to 15 steps (some hundreds of GL calls, a few thousand triangles
 //! with the GLUT solids), run in about 5 s on two cores.
@@ -49,18 +50,20 @@ const BAD: u32 = 0x1234;
 // these out until they are fixed. Each was measured with `GL_VS_MESA_HELD_OUT=NAME` (the
 // part back in; every seed then makes another program), `GL_VS_MESA_TRACE=1` (the first
 // step that differs) and the pictures.
-/// The planar-shadow step (tag, occluder, shadow through the stencil buffer). With it in,
-/// 14 of the 400 seeds differ (17 31 38 41 67 69 77 81 83 85 123 146 150 160), each first
-/// at a shadow step, in 4 to 174 pixels, with the depth test on or off: rows of the
-/// flattened occluder's sliver triangles (faces nearly edge-on to the light, projected
-/// through the singular shadow matrix) that one side rasterizes and the other does not
-/// (seed 83: horizontal dark runs across the floor at other rows). Not yet attributed:
-/// the slivers' coverage depends on the last bits of the clip-space positions under a
-/// singular, projective modelview (Mesa multiplies `P M S` in float in its own order and
-/// clips with llvmpipe's clipper), which illume does not reproduce bit for bit.
-const OPEN_SHADOWS: bool = true;
-/// `glMaterial` between begin and end. With it in, 9 seeds differ (8 28 81 85 121 133
-/// 148 158 195); 81 and 85 first at an immediate-mode step with two-sided lighting, the
+/// The planar-shadow step (tag, occluder, shadow through the stencil buffer): back in,
+/// as all 400 seeds agree with it (measured with `GL_VS_MESA_HELD_OUT=shadows` when
+/// window depth, the vertex stage's window positions and the viewport transform became
+/// Mesa's). Before, 14 of the 400 seeds differed (17 31 38 41 67 69 77 81 83 85 123 146
+/// 150 160), each first at a shadow step, in 4 to 174 pixels: rows of the flattened
+/// occluder's sliver triangles, nearly edge-on, that one side rasterized and the other
+/// did not, which the last bits of their window positions decide.
+const OPEN_SHADOWS: bool = false;
+/// `glMaterial` between begin and end. With it in, 17 of the 400 seeds differ (38 41 81
+/// 114 121 133 148 158 185 239 245 257 264 271 308 315 335; measured with window depth
+/// and the viewport Mesa's, against 46 with the planar shadows in before; seed 41 first at
+/// an immediate-mode step, by whole triangles: other depths in 48 pixels, so other
+/// triangles or another order). When shadows were held out too, 9 seeds differed (8 28
+/// 81 85 121 133 148 158 195); 81 and 85 first at an immediate-mode step with two-sided lighting, the
 /// others first at a client-array step of the `PIXELS_OPEN` kind (their programs change
 /// with the step). Seed 81: a triangle strip of 8 vertices with `glMaterial` at vertices
 /// 3, 4 and 6 (clockwise fronts), whose triangles after the second change take other
@@ -89,30 +92,29 @@ fn held_out(open: bool, name: &str) -> bool {
 ///   bytes, illume's) comes out (10, 0, 0) or (10, 255, 255) from run to run; with
 ///   `GL_AMBIENT_AND_DIFFUSE`, GL's (10, 42, 5) came out (10, 177, 177).
 ///   `GL_FRONT` and `GL_FRONT_AND_BACK` agree (tests/mesa_quirks.rs).
-/// - The other 18 first differ at a client-array step (88 102 103 106 119 140 154
-///   170 179 182 186 205 243 299: 14 of them) or an immediate-mode step (57 169 212
-///   218), in 4 to 46 pixels, along primitives that fold over themselves (twisted quads
-///   and strips, repeated vertices). Seed 106: a triangle strip of 2 triangles folding over
-///   its shared edge, where single pixels of the overlap are won by the other triangle;
-///   seed 182: a quad strip of twisted quads (with `GL_RESCALE_NORMAL` and two-sided
-///   lighting) whose diagonals differ; seed 140: a flat-shaded, lit strip over the
-///   elements 7, 8, 4, 7, 8, 0, 4, 4, which draws the triangle (7, 8, 4) twice with its
-///   vertices in other orders, and 45 pixels of it in a regular pattern (every other row
-///   and column) take the other copy's flat colour (at most 4 levels away) under
-///   `GL_LESS`. What these show: where two triangles of one primitive lie at (nearly) equal
-///   depth, which one passes the depth test is decided by the last bits of the
-///   interpolated depth, and illume-raster's depth plane is not llvmpipe's bit for bit
-///   when the same triangle comes with its vertices in another order (illume-raster's
-///   arithmetic, not this crate's). Seed 140's pattern fits this best (one triangle
-///   drawn twice, a regular pattern inside it); for the others it is suspected, not
-///   confirmed.
+///
+/// Seeds 57 88 102 103 106 119 140 154 169 170 179 182 186 205 212 218 243 299 left the
+/// list when illume's window depth became llvmpipe's bit for bit (measured with
+/// `depth_vs_mesa.rs`, which reads both depth buffers back). They differed in 4 to 46
+/// pixels along primitives that fold over themselves, where two triangles of one
+/// primitive lie at (nearly) equal depth and the last bits of the interpolated depth
+/// decide which passes `GL_LESS`. The causes, each measured by depth read-back, in the
+/// order they were fixed: illume-raster's z plane (f64 from vertex 0, evaluated at pixel
+/// centres) was not llvmpipe's (an f32 set-up plane, evaluated with two FMAs in its
+/// top-down pixel coordinates): 50% of the depths of random triangles differed, by up to
+/// 74 in 2^24, and still 8-12% with llvmpipe's plane until the window positions of a
+/// primitive's own vertices were the vertex stage's fused `fma(x/w, W/2, W/2)` rather
+/// than the clipper's rounded steps (0 then: seeds 88 103 106 119 140 154 170 179 243
+/// 299); quad strips take llvmpipe's own triangle order unless the draw clips, indexed
+/// or not (169 218), and flat quads llvmpipe's own split unless their colour varies per
+/// vertex (57 212): splits that were Mesa's in coverage but not in order, which folded
+/// primitives show; and a viewport off the window's origin was folded into the
+/// projection, other last bits than Mesa's own viewport transform (102 182 186 205).
 ///
 /// Seeds 23, 114 and 235 left the list when `Context` skipped a primitive reaching past
 /// an enabled array's end whole (a quad, a polygon) rather than triangle by triangle, as
 /// `Gl::draw_elements` documents and the Mesa backend draws.
-const PIXELS_OPEN: [u64; 19] = [
-    32, 57, 88, 102, 103, 106, 119, 140, 154, 169, 170, 179, 182, 186, 205, 212, 218, 243, 299,
-];
+const PIXELS_OPEN: [u64; 1] = [32];
 
 // ---- A small deterministic generator ------------------------------------------------
 
@@ -176,6 +178,9 @@ enum Obs {
     Bools(String, Vec<bool>),
     /// `read_pixels` of the whole framebuffer, RGBA, rows bottom-up.
     Pixels(String, Vec<u8>),
+    /// With `GL_VS_MESA_DEPTH=1`, the 24-bit depth buffer at each picture, rows bottom-up:
+    /// compared exactly (the count of differing depths and the largest difference).
+    Depth(String, Vec<u32>),
 }
 
 /// Enums and masks read back through `get_integerv` (with their value counts).
@@ -407,6 +412,16 @@ impl<G: Gl> Gen<'_, G> {
         self.gl
             .read_pixels(0, 0, W, H, RGBA, UNSIGNED_BYTE, &mut px);
         self.obs.push(Obs::Pixels(what.to_owned(), px));
+        if std::env::var_os("GL_VS_MESA_DEPTH").is_some() {
+            let mut bytes = vec![0u8; (W * H * 4) as usize];
+            self.gl
+                .read_pixels(0, 0, W, H, DEPTH_COMPONENT, UNSIGNED_INT, &mut bytes);
+            let depth = bytes
+                .chunks_exact(4)
+                .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) >> 8)
+                .collect();
+            self.obs.push(Obs::Depth(what.to_owned(), depth));
+        }
     }
 
     // ---- the program ----
@@ -1569,7 +1584,7 @@ fn compare_with(seed: u64, ours: &[Obs], mesa: &[Obs], pixels: bool) -> Vec<Stri
             (Obs::Bools(at, x), Obs::Bools(_, y)) if x != y => {
                 out.push(format!("{at}: {x:?}, Mesa {y:?}"));
             }
-            (Obs::Pixels(..), Obs::Pixels(..)) if !pixels => {}
+            (Obs::Pixels(..), Obs::Pixels(..)) | (Obs::Depth(..), Obs::Depth(..)) if !pixels => {}
             (Obs::Pixels(at, x), Obs::Pixels(_, y)) => {
                 let (off, worst) = pixel_difference(x, y);
                 // At least 99.9% of the pixels within 1 level.
@@ -1579,6 +1594,22 @@ fn compare_with(seed: u64, ours: &[Obs], mesa: &[Obs], pixels: bool) -> Vec<Stri
                          pictures in {}",
                         W * H,
                         write_pictures(seed, at, x, y).display()
+                    ));
+                }
+            }
+            (Obs::Depth(at, x), Obs::Depth(_, y)) => {
+                let off = x.iter().zip(y).filter(|(a, b)| a != b).count();
+                let worst = x.iter().zip(y).map(|(a, b)| a.abs_diff(*b)).max();
+                if off > 0 {
+                    let first: Vec<_> = (0..x.len())
+                        .filter(|&i| x[i] != y[i])
+                        .take(4)
+                        .map(|i| (i as i32 % W, i as i32 / W, x[i], y[i]))
+                        .collect();
+                    out.push(format!(
+                        "depth ({at}): {off} of {} differ (by up to {worst:?}; first \
+                         (x, y, illume, Mesa): {first:?})",
+                        W * H
                     ));
                 }
             }
@@ -1680,7 +1711,10 @@ fn run_seeds(seeds: std::ops::Range<u64>) {
         };
         let b = program(&mut mesa, seed);
         if std::env::var_os("GL_VS_MESA_DUMP").is_some() {
-            for o in a.iter().filter(|o| !matches!(o, Obs::Pixels(..))) {
+            for o in a
+                .iter()
+                .filter(|o| !matches!(o, Obs::Pixels(..) | Obs::Depth(..)))
+            {
                 eprintln!("{o:?}");
             }
         }

@@ -68,12 +68,21 @@ impl Context {
         };
         let DrawWork { mesh, stage, .. } = work;
         triangles(mode, indices, split, &mut mesh.triangles);
-        if matches!(mode, QUADS | QUAD_STRIP)
-            && !indexed
-            && self.shading != Shading::Flat
-            && !self.clips(verts, &mesh.triangles)
-        {
+        // Quads: llvmpipe's own split for `glBegin`/`glDrawArrays` draws that need no
+        // clipping, unless flat with a colour varying from vertex to vertex. Quad strips:
+        // its own order unless the draw clips, indexed or not, flat or smooth (measured by
+        // the depths of folded primitives, illume-mesa's depth_vs_mesa.rs).
+        let flat_varying =
+            self.shading == Shading::Flat && (self.caps.lighting || self.colour_per_vertex);
+        let setup = match mode {
+            QUADS => !indexed && !flat_varying,
+            QUAD_STRIP => true,
+            _ => false,
+        };
+        if setup && !self.clips(verts, &mesh.triangles) {
             triangles(mode, indices, QuadSplit::Setup, &mut mesh.triangles);
+        } else if mode == QUAD_STRIP && indexed {
+            triangles(mode, indices, QuadSplit::Pipeline, &mut mesh.triangles);
         }
         let tris = &mesh.triangles;
         if tris.is_empty() {
@@ -118,7 +127,7 @@ impl Context {
             );
             return;
         }
-        let projection = self.viewport_matrix() * self.projection_top();
+        let projection = self.projection_top();
         let modelview = self.modelview_top();
         let shading = self.shade_model_of_draw();
         self.update_lighting();
@@ -176,7 +185,7 @@ impl Context {
             return;
         }
         let state = self.draw_state();
-        let projection = self.viewport_matrix() * self.projection_top();
+        let projection = self.projection_top();
         let modelview = self.modelview_top();
         let stage = VertexStage {
             modelview,

@@ -56,11 +56,14 @@ impl Context {
             return;
         }
         self.resolve_clear();
+        // Mesa clears the depth with its quad when scissored, or when the stencil is
+        // cleared with a partial write mask (it clears depth and stencil together).
+        let quad = !whole || (stencil && self.stencil.write_mask & 0xFF != 0xFF);
         let rect = rect.unwrap_or(self.fb.rect());
         self.fb.clear_region(
             rect,
             color.then_some((c8, self.color_mask)),
-            (depth && self.depth_mask).then(|| illume_raster::depth24(self.clear_depth as f32)),
+            (depth && self.depth_mask).then(|| clear_depth24(self.clear_depth, quad)),
             stencil.then_some((self.clear_stencil as u8, self.stencil.write_mask as u8)),
         );
     }
@@ -85,7 +88,9 @@ impl Context {
         }
     }
 
-    /// `glReadPixels` of RGBA or RGB bytes, rows `PACK_ALIGNMENT`-aligned; pixels outside the framebuffer left as they are.
+    /// `glReadPixels` of RGBA or RGB bytes, or of DEPTH_COMPONENT as UNSIGNED_INT (native
+    /// byte order, [`depth_uint`] of the 24-bit value), rows `PACK_ALIGNMENT`-aligned;
+    /// pixels outside the framebuffer left as they are.
     #[allow(clippy::too_many_arguments)] // GL's arguments, as the call takes them
     pub(super) fn read_pixels_into(
         &mut self,
@@ -100,14 +105,12 @@ impl Context {
         if !self.outside() {
             return;
         }
-        let bpp = match format {
-            RGBA => 4,
-            RGB => 3,
+        let (bpp, depth) = match (format, type_) {
+            (RGBA, UNSIGNED_BYTE) => (4, false),
+            (RGB, UNSIGNED_BYTE) => (3, false),
+            (DEPTH_COMPONENT, UNSIGNED_INT) => (4, true),
             _ => return self.error(INVALID_ENUM),
         };
-        if type_ != UNSIGNED_BYTE {
-            return self.error(INVALID_ENUM);
-        }
         if width < 0 || height < 0 {
             return self.error(INVALID_VALUE);
         }
@@ -124,7 +127,7 @@ impl Context {
         }
         self.resolve_clear();
         let (fw, fh) = (i64::from(self.fb.width()), i64::from(self.fb.height()));
-        let color = self.fb.color();
+        let (color, depths) = (self.fb.color(), self.fb.depth());
         for r in 0..h {
             let gy = i64::from(y) + r as i64;
             if !(0..fh).contains(&gy) {
@@ -136,9 +139,50 @@ impl Context {
                 if !(0..fw).contains(&gx) {
                     continue;
                 }
-                let px = color[(gy * fw + gx) as usize];
-                out[c * bpp..(c + 1) * bpp].copy_from_slice(&px[..bpp]);
+                let i = (gy * fw + gx) as usize;
+                if depth {
+                    out[c * 4..(c + 1) * 4].copy_from_slice(&depth_uint(depths[i]).to_ne_bytes());
+                } else {
+                    out[c * bpp..(c + 1) * bpp].copy_from_slice(&color[i][..bpp]);
+                }
             }
         }
+    }
+}
+
+/// A 24-bit depth `d` as `glReadPixels` returns it in an UNSIGNED_INT: the bit
+/// replication `(d << 8) | (d >> 16)` (Mesa's `Z24` to `uint` unpacking, measured equal
+/// in illume-mesa's `depth_vs_mesa` test), so 0 stays 0 and `2^24 - 1` becomes
+/// `2^32 - 1`, and `value >> 8` gives `d` back.
+///
+/// ```
+/// # use illume_gl::depth_uint;
+/// assert_eq!(depth_uint(0xFF_FFFF), u32::MAX);
+/// assert_eq!(depth_uint(0x80_0000), 0x8000_0080);
+/// ```
+#[must_use]
+pub fn depth_uint(d: u32) -> u32 {
+    let d = d & 0xFF_FFFF;
+    (d << 8) | (d >> 16)
+}
+
+/// The 24-bit value `glClear` writes for the clear depth `d` (in [0, 1], as
+/// `glClearDepth` clamps it), as Mesa does it. A clear by llvmpipe's `clear`:
+/// `round_half_even(d * 16777215)` in f64, 1.0 exactly `2^24 - 1` (`util_pack_z`:
+/// `lrint(z * 0xffffff)` on the double). One by the state tracker's `quad` (scissored,
+/// or with the stencil under a partial write mask): a fragment at `z_ndc = f32(2 d - 1)`,
+/// so [`illume_raster::depth24`]`(fma(z_ndc, 0.5, 0.5))`. Measured equal to Mesa's in
+/// illume-mesa's `depth_vs_mesa` test.
+fn clear_depth24(d: f64, quad: bool) -> u32 {
+    if quad {
+        let z_ndc = (d * 2.0 - 1.0) as f32;
+        return illume_raster::depth24(z_ndc.mul_add(0.5, 0.5));
+    }
+    if d >= 1.0 {
+        0xFF_FFFF
+    } else if d > 0.0 {
+        (d * 16_777_215.0).round_ties_even() as u32
+    } else {
+        0
     }
 }
