@@ -41,7 +41,14 @@ pub struct Fragment<V> {
 /// `l_i` when that sum is not positive and finite), so
 /// `sum_i weights[i][k] v_i` is exactly lane `k`'s [`Varying::combine`].
 #[derive(Clone, Copy, Debug)]
+// The lane arrays first, on a 64-byte boundary: each is then whole cache lines, so the
+// rasterizer's stores and the shader's loads of a lane row never straddle two lines.
+#[repr(C, align(64))]
 pub struct Span<'a, V> {
+    /// Window depth per lane, as [`Fragment::z`].
+    pub z: [f32; LANES],
+    /// Perspective-correct weights of the three vertices, per lane.
+    pub weights: [[f32; LANES]; 3],
     /// Window column of lane 0.
     pub x: u32,
     /// Window row in GL coordinates (0 = bottom) of lane 0.
@@ -51,10 +58,6 @@ pub struct Span<'a, V> {
     pub width: u32,
     /// The lanes to shade: bit `k` set for lane `k` ([`Self::is_live`]); higher bits are 0.
     pub live: u32,
-    /// Window depth per lane, as [`Fragment::z`].
-    pub z: [f32; LANES],
-    /// Perspective-correct weights of the three vertices, per lane.
-    pub weights: [[f32; LANES]; 3],
     /// The varyings of the three (clipped) vertices.
     pub varying: [&'a V; 3],
     /// The provoking vertex's varying, as [`Fragment::provoking`].
