@@ -58,18 +58,19 @@ const BAD: u32 = 0x1234;
 /// occluder's sliver triangles, nearly edge-on, that one side rasterized and the other
 /// did not, which the last bits of their window positions decide.
 const OPEN_SHADOWS: bool = false;
-/// `glMaterial` between begin and end. With it in, 17 of the 400 seeds differ (38 41 81
-/// 114 121 133 148 158 185 239 245 257 264 271 308 315 335; measured with window depth
-/// and the viewport Mesa's, against 46 with the planar shadows in before; seed 41 first at
-/// an immediate-mode step, by whole triangles: other depths in 48 pixels, so other
-/// triangles or another order). When shadows were held out too, 9 seeds differed (8 28
-/// 81 85 121 133 148 158 195); 81 and 85 first at an immediate-mode step with two-sided lighting, the
-/// others first at a client-array step of the `PIXELS_OPEN` kind (their programs change
-/// with the step). Seed 81: a triangle strip of 8 vertices with `glMaterial` at vertices
-/// 3, 4 and 6 (clockwise fronts), whose triangles after the second change take other
-/// colours. Suspected, not confirmed: Mesa's vbo ends the draw where a `glMaterial` adds a
-/// per-vertex attribute and continues the strip from copied vertices, whose material is
-/// not the one illume gives them.
+/// `glMaterial` between begin and end while two-sided lighting may be on: a Mesa
+/// (llvmpipe) bug illume does not reproduce. Under two-sided lighting Mesa lights back
+/// faces with a wrong back ambient, diffuse or specular once that back material is a
+/// per-vertex attribute (set between begin and end) unless the call set both faces
+/// (tests/mesa_quirks.rs: `glMaterial(GL_BACK)` alone read (0, 255, 255) for (0, 204, 0),
+/// `GL_FRONT` then `GL_BACK` black, and in seed 81's strip the back faces took the front
+/// ambient of a later vertex); emission and `GL_FRONT_AND_BACK` agree. With two-sided
+/// lighting off, material changes between begin and end are in, and all 400 seeds agree
+/// (since `Context` draws the line loops Mesa cuts at a `glMaterial` as Mesa does,
+/// context/wraps.rs: seeds 41 and 245 differed by those segments). With this part back in
+/// (`GL_VS_MESA_HELD_OUT=material`), 13 of the 400 seeds differ (38 81 114 121 133 158
+/// 185 239 257 264 271 308 315), each with two-sided lighting, against 17 before the
+/// line loops were Mesa's (41 148 245 335 left).
 const OPEN_MATERIAL_IN_BEGIN: bool = true;
 
 /// Whether a held-out part of the generator (`open`, named `name`) stays out:
@@ -266,6 +267,8 @@ struct Gen<'g, G: Gl> {
     /// cases: lighting on, and the modelview stack depth.
     lighting: bool,
     mv_depth: usize,
+    /// Whether two-sided lighting may be on (`GL_LIGHT_MODEL_TWO_SIDE` last set non-zero).
+    two_side: bool,
     /// The current colour and normal (and the colour-tracked material) are what the
     /// last `glColor`/`glNormal` set; false after an array draw with a colour or normal
     /// array, where GL leaves them indeterminate.
@@ -286,6 +289,7 @@ fn program<G: Gl>(gl: &mut G, seed: u64) -> Vec<Obs> {
         checkpoints: 0,
         lighting: false,
         mv_depth: 1,
+        two_side: false,
         current_known: true,
         lights: Vec::new(),
     };
@@ -465,6 +469,7 @@ impl<G: Gl> Gen<'_, G> {
         }
         if self.r.chance(0.4) {
             self.gl.light_modeli(LIGHT_MODEL_TWO_SIDE, 1);
+            self.two_side = true;
         }
         if self.r.chance(0.3) {
             self.gl
@@ -857,7 +862,7 @@ impl<G: Gl> Gen<'_, G> {
                 self.color(Some(four));
             }
             if material_changes
-                && !held_out(OPEN_MATERIAL_IN_BEGIN, "material")
+                && !(self.two_side && held_out(OPEN_MATERIAL_IN_BEGIN, "material"))
                 && self.r.chance(0.4)
             {
                 let face = self.r.pick(&[FRONT, BACK, FRONT_AND_BACK]);
@@ -1088,6 +1093,9 @@ impl<G: Gl> Gen<'_, G> {
                     .r
                     .pick(&[LIGHT_MODEL_TWO_SIDE, LIGHT_MODEL_LOCAL_VIEWER]);
                 let v = self.r.int(0, 1);
+                if pname == LIGHT_MODEL_TWO_SIDE {
+                    self.two_side = v != 0;
+                }
                 if self.r.chance(0.5) {
                     self.gl.light_modeli(pname, v);
                 } else {

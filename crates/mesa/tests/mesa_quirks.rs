@@ -99,3 +99,139 @@ fn a_pending_material_outlives_enabling_colour_material_on_mesa() {
         "Mesa changed"
     );
 }
+
+/// A `GL_LINE_LOOP` of `n` vertices round a circle, unlit and flat (a colour per
+/// vertex), with `glMaterial(face, pname)` calls before the vertices `at` names: the
+/// picture (32 x 32).
+fn line_loop(gl: &mut dyn Gl, n: usize, at: &[(usize, u32, u32)]) -> Vec<u8> {
+    gl.viewport(0, 0, 32, 32);
+    gl.shade_model(FLAT);
+    gl.begin(LINE_LOOP);
+    for i in 0..n {
+        for &(_, face, pname) in at.iter().filter(|a| a.0 == i) {
+            if pname == SHININESS {
+                gl.materialf(face, pname, 10.0);
+            } else {
+                gl.materialfv(face, pname, &[0.5, 0.5, 0.5, 1.0]);
+            }
+        }
+        let a = i as f32 / n as f32 * std::f32::consts::TAU;
+        gl.color3f(
+            (i % 2) as f32,
+            (i / 2 % 2) as f32,
+            0.5 + (i / 4 % 2) as f32 * 0.5,
+        );
+        gl.vertex2f(0.9 * a.cos(), 0.9 * a.sin());
+    }
+    gl.end();
+    let mut px = vec![0u8; 32 * 32 * 4];
+    gl.read_pixels(0, 0, 32, 32, RGBA, UNSIGNED_BYTE, &mut px);
+    assert_eq!(gl.get_error(), NO_ERROR);
+    px
+}
+
+/// `glMaterial` between begin and end cuts Mesa's draw where it adds an attribute to the
+/// vertex format, and a cut line loop loses and repeats segments (`Context` follows the
+/// rule, context/wraps.rs): 300 random loops of 3 to 10 vertices with 0 to 5 material
+/// calls (every face and parameter) draw the same pictures on both; the loop with a
+/// front ambient before vertex 3 and a front diffuse before vertex 5 is not GL's picture.
+#[test]
+fn line_loops_cut_by_glmaterial_are_mesas() {
+    let mut r = illume_testkit::Rng::new(12345);
+    for case in 0..300 {
+        let n = 3 + r.below(8);
+        let mut at: Vec<(usize, u32, u32)> = (0..r.below(6))
+            .map(|_| {
+                (
+                    r.below(n),
+                    [FRONT, BACK, FRONT_AND_BACK][r.below(3)],
+                    [
+                        AMBIENT,
+                        DIFFUSE,
+                        SPECULAR,
+                        EMISSION,
+                        AMBIENT_AND_DIFFUSE,
+                        SHININESS,
+                    ][r.below(6)],
+                )
+            })
+            .collect();
+        at.sort_by_key(|a| a.0);
+        let ours = line_loop(&mut Context::with_threads(32, 32, Some(1)), n, &at);
+        let theirs = line_loop(&mut MesaGl::new(32, 32).unwrap(), n, &at);
+        assert!(
+            ours == theirs,
+            "case {case}: {n} vertices, materials {at:?}"
+        );
+    }
+    let cut = [(3, FRONT, AMBIENT), (5, FRONT, DIFFUSE)];
+    assert_ne!(
+        line_loop(&mut mesa_32(), 7, &cut),
+        line_loop(&mut mesa_32(), 7, &[]),
+        "Mesa draws cut line loops as GL now"
+    );
+}
+
+fn mesa_32() -> MesaGl {
+    MesaGl::new(32, 32).expect("Mesa is required for this test")
+}
+
+/// One triangle over the window, back-facing (normal away from `GL_LIGHT0`, so the back
+/// is lit) under two-sided lighting, whose back `pname` is set between begin and end by
+/// the calls `calls`; the state before: front (0.3, 0.3, 0.3), back (0, 0, 0.6).
+fn back_material_in_begin(gl: &mut dyn Gl, pname: u32, calls: &[(u32, [f32; 4])]) -> [u8; 4] {
+    gl.enable(LIGHTING);
+    gl.enable(LIGHT0);
+    gl.lightfv(LIGHT0, AMBIENT, &[1.0, 1.0, 1.0, 1.0]);
+    gl.light_modelfv(LIGHT_MODEL_AMBIENT, &[0.0, 0.0, 0.0, 1.0]);
+    gl.light_modeli(LIGHT_MODEL_TWO_SIDE, 1);
+    for p in [AMBIENT, DIFFUSE, SPECULAR, EMISSION] {
+        gl.materialfv(FRONT_AND_BACK, p, &[0.0, 0.0, 0.0, 1.0]);
+    }
+    gl.materialfv(FRONT, pname, &[0.3, 0.3, 0.3, 1.0]);
+    gl.materialfv(BACK, pname, &[0.0, 0.0, 0.6, 1.0]);
+    gl.normal3f(0.0, 0.0, -1.0);
+    gl.begin(TRIANGLES);
+    for (face, c) in calls {
+        gl.materialfv(*face, pname, c);
+    }
+    gl.vertex2f(-1.0, -1.0);
+    gl.vertex2f(-1.0, 3.0);
+    gl.vertex2f(3.0, -1.0);
+    gl.end();
+    let mut px = [0u8; 4];
+    gl.read_pixels(4, 4, 1, 1, RGBA, UNSIGNED_BYTE, &mut px);
+    assert_eq!(gl.get_error(), NO_ERROR);
+    px
+}
+
+/// A back material set between begin and end (a per-vertex attribute) under two-sided
+/// lighting: GL lights back faces with it, and illume does; Mesa (llvmpipe) reads
+/// something else for the back ambient and diffuse (specular too, probed with the
+/// light's specular) unless the call set both faces: `glMaterial(GL_BACK)` alone gave
+/// (0, 255, 255) for green (0, 204, 0), like seed 32's unwritten attribute, and
+/// `GL_FRONT` then `GL_BACK` gave black; in a strip the back faces took the front
+/// ambient set at a later vertex. Emission, and `GL_FRONT_AND_BACK`, agree. This is why
+/// `gl_vs_mesa` holds material changes between begin and end out under two-sided
+/// lighting; only illume's answer is asserted (Mesa's value is not stable).
+#[test]
+fn back_materials_between_begin_and_end_are_not_gls_on_mesa() {
+    let green = [0.0, 0.8, 0.0, 1.0];
+    let red = [0.8, 0.0, 0.0, 1.0];
+    for pname in [AMBIENT, DIFFUSE] {
+        for calls in [
+            vec![(BACK, green)],
+            vec![(FRONT, red), (BACK, green)],
+            vec![(FRONT_AND_BACK, green)],
+        ] {
+            let ours =
+                back_material_in_begin(&mut Context::with_threads(8, 8, Some(1)), pname, &calls);
+            assert_eq!(ours, [0, 204, 0, 255], "{pname:#x} {calls:?}");
+            let theirs = back_material_in_begin(&mut mesa(), pname, &calls);
+            eprintln!("{pname:#x} {calls:?}: GL {ours:?}, Mesa {theirs:?}");
+            if calls[0].0 == FRONT_AND_BACK {
+                assert_eq!(theirs, ours, "{pname:#x}");
+            }
+        }
+    }
+}

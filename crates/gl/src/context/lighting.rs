@@ -192,6 +192,8 @@ impl Context {
             return;
         }
         let mut m = self.material;
+        // The material attributes this call sets, for Mesa's cuts (`wraps`).
+        let mut set = [[false; 5]; 2];
         for &f in faces {
             let c = || Vec4::new(p[0], p[1], p[2], p[3]);
             // Under GL_COLOR_MATERIAL the tracked colours follow the current colour
@@ -206,15 +208,22 @@ impl Context {
             };
             if !tracked(AMBIENT) && matches!(pname, AMBIENT | AMBIENT_AND_DIFFUSE) {
                 m[f].ambient = c();
+                set[f][0] = true;
             }
             if !tracked(DIFFUSE) && matches!(pname, DIFFUSE | AMBIENT_AND_DIFFUSE) {
                 m[f].diffuse = c();
+                set[f][1] = true;
             }
             match pname {
-                SPECULAR if !tracked(SPECULAR) => m[f].specular = c(),
-                EMISSION if !tracked(EMISSION) => m[f].emission = c(),
-                SHININESS => m[f].shininess = p[0],
+                SPECULAR if !tracked(SPECULAR) => (m[f].specular, set[f][2]) = (c(), true),
+                EMISSION if !tracked(EMISSION) => (m[f].emission, set[f][3]) = (c(), true),
+                SHININESS => (m[f].shininess, set[f][4]) = (p[0], true),
                 _ => {}
+            }
+        }
+        for (face, properties) in set.iter().enumerate() {
+            for (property, _) in properties.iter().enumerate().filter(|(_, s)| **s) {
+                self.material_attribute(face, property);
             }
         }
         self.set_material(m);

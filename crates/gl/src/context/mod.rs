@@ -13,6 +13,8 @@
 //! - `matrices`: the modelview and projection stacks;
 //! - `vertices`: immediate mode, client arrays, `glDrawArrays`/`glDrawElements`, and how
 //!   Mesa assembles primitives into triangles;
+//! - `wraps`: where Mesa cuts an immediate-mode primitive at a `glMaterial`, and the
+//!   segments of a line loop so cut;
 //! - `draw`: a primitive drawn through illume-shade or the context's own vertex stage;
 //! - `shapes`: borrowed meshes (`illume_draw_mesh`) and the GLUT solids' kept meshes;
 //! - `framebuffer`: the pending clear, `glClear`, `glReadPixels`;
@@ -128,6 +130,10 @@ pub struct Context {
     batch: Vec<Vtx>,
     /// The material pairs of this draw; `Vtx::material` indexes it.
     materials: Vec<[Material; 2]>,
+    /// The material attributes `glMaterial` added to Mesa's vertex format since
+    /// `glBegin`, and the vertex counts where each addition cut Mesa's draw (`wraps`).
+    format_materials: u16,
+    wraps: Vec<u32>,
     vertex_array: Array,
     normal_array: Array,
     color_array: Array,
@@ -256,6 +262,8 @@ impl Context {
             colour_per_vertex: false,
             batch: Vec::new(),
             materials: Vec::new(),
+            format_materials: 0,
+            wraps: Vec::new(),
             vertex_array: Array::default(),
             normal_array: Array::default(),
             color_array: Array::default(),
@@ -371,6 +379,7 @@ mod matrices;
 mod query;
 mod shapes;
 mod vertices;
+mod wraps;
 
 use capabilities::{Caps, Stencil, blend_factor, depth_func, stencil_func, stencil_op};
 use draw::DrawWork;

@@ -208,6 +208,8 @@ impl Context {
         self.batch.clear();
         self.materials.clear();
         self.materials.push(self.material);
+        self.format_materials = 0;
+        self.wraps.clear();
     }
 
     /// `glEnd()`: the vertices since `glBegin` drawn as `mode`.
@@ -220,7 +222,14 @@ impl Context {
         let materials = std::mem::take(&mut self.materials);
         let mut work = std::mem::take(&mut self.work);
         work.elements.clear();
-        work.elements.extend(0..verts.len() as u32);
+        // A line loop Mesa cut at a `glMaterial` is drawn as the segments Mesa draws.
+        let mode = if mode == LINE_LOOP && !self.wraps.is_empty() {
+            wraps::line_loop_segments(verts.len() as u32, &self.wraps, &mut work.elements);
+            LINES
+        } else {
+            work.elements.extend(0..verts.len() as u32);
+            mode
+        };
         self.draw(
             mode,
             &verts,
