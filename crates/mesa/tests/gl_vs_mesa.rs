@@ -69,8 +69,9 @@ const OPEN_SHADOWS: bool = false;
 /// (since `Context` draws the line loops Mesa cuts at a `glMaterial` as Mesa does,
 /// context/wraps.rs: seeds 41 and 245 differed by those segments). With this part back in
 /// (`GL_VS_MESA_HELD_OUT=material`), 13 of the 400 seeds differ (38 81 114 121 133 158
-/// 185 239 257 264 271 308 315), each with two-sided lighting, against 17 before the
-/// line loops were Mesa's (41 148 245 335 left).
+/// 185 239 257 264 271 308 315; the programs are the same up to the first such call, so
+/// each differs from there), against 17 before the line loops were Mesa's (41 148 245
+/// 335 left).
 const OPEN_MATERIAL_IN_BEGIN: bool = true;
 
 /// Whether a held-out part of the generator (`open`, named `name`) stays out:
