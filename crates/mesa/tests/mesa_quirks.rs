@@ -211,7 +211,13 @@ fn back_material_in_begin(gl: &mut dyn Gl, pname: u32, calls: &[(u32, [f32; 4])]
 /// light's specular) unless the call set both faces: `glMaterial(GL_BACK)` alone gave
 /// (0, 255, 255) for green (0, 204, 0), like seed 32's unwritten attribute, and
 /// `GL_FRONT` then `GL_BACK` gave black; in a strip the back faces took the front
-/// ambient set at a later vertex. Emission, and `GL_FRONT_AND_BACK`, agree. This is why
+/// ambient set at a later vertex. Emission, and `GL_FRONT_AND_BACK`, agree, but not for
+/// the vertices before that call in a strip (the ones Mesa copies into its next draw):
+/// with front ambient (0.6, 0, 0) and back (0, 0.6, 0) before `glBegin` and
+/// `glMaterial(GL_FRONT_AND_BACK, GL_AMBIENT)` at vertex 3, the back faces there come
+/// out as if their back ambient were 0 (black for GL's 76 green); restricting the random
+/// programs to `GL_FRONT_AND_BACK` under two-sided lighting still left 5 of 400 seeds
+/// differing (122 133 158 264 315). This is why
 /// `gl_vs_mesa` holds material changes between begin and end out under two-sided
 /// lighting; only illume's answer is asserted (Mesa's value is not stable).
 #[test]
