@@ -19,7 +19,7 @@
 
 use rayon::prelude::*;
 
-use crate::raster::{VertexTable, rasterize};
+use crate::raster::{VertexTable, rasterize_all};
 use crate::{CullFace, DrawState, Framebuffer, Rect, SetupTriangle, SpanShader, Varying, Vertex};
 
 /// Rows per band (tile height).
@@ -161,9 +161,8 @@ pub fn draw<V, S>(
                     band.clear_rgba8(c, stencil_dirty);
                 }
                 for chunk in chunks {
-                    for &i in chunk.band(b) {
-                        rasterize(&mut band, rect, &chunk.setups[i as usize], state, shader);
-                    }
+                    let tris = chunk.band(b).iter().map(|&i| &chunk.setups[i as usize]);
+                    rasterize_all(&mut band, rect, tris, state, shader);
                 }
             });
     };

@@ -27,7 +27,7 @@ mod tests;
 
 pub(crate) use clip::{ClipVert, clip_mask, interp, plane_dist};
 pub(crate) use coverage::edge_start;
-pub(crate) use draw::{rasterize, store, tests};
+pub(crate) use draw::{rasterize_all, store, tests};
 pub(crate) use lanes::RowPlanes;
 pub(crate) use setup::{FIXED_ONE, VertexTable, Viewport, Window, setup_each};
 pub use setup::{SUBPIXEL_BITS, SetupTriangle, Vertex};
