@@ -69,11 +69,23 @@ proptest! {
         let mut n = 0;
         let mut worst = 0.0f32;
         let state = DrawState { depth_test: false, ..DrawState::default() };
+        // Window z is llvmpipe's f32 plane from vertex 0 (f32 window positions, f32
+        // gradients over the f32 area), so its error against this f64 reference grows with
+        // how thin the triangle is: 1e-5 times the area's condition number
+        // `(|dx01 dy20| + |dy01 dx20|) / |dx01 dy20 - dy01 dx20|` (1 for a right triangle).
+        let p: Vec<(f64, f64)> = v
+            .iter()
+            .map(|v| (f64::from(v.clip.x / v.clip.w), f64::from(v.clip.y / v.clip.w)))
+            .collect();
+        let (dx01, dy01) = (p[0].0 - p[1].0, p[0].1 - p[1].1);
+        let (dx20, dy20) = (p[2].0 - p[0].0, p[2].1 - p[0].1);
+        let cond = ((dx01 * dy20).abs() + (dy01 * dx20).abs()) / (dx01 * dy20 - dy01 * dx20).abs();
+        let z_tolerance = 1e-5 * cond.max(1.0);
         draw(&mut fb, &state, &v, &[[0, 1, 2]], |f| {
             let (want, z) = reference(w, h, &v, f.x, f.y);
             // Pixels on the snapped but not the float triangle extrapolate a little.
             worst = worst.max((f.varying - want).abs().max_element());
-            assert!((f64::from(f.z) - z).abs() < 1e-5, "z {} vs {z}", f.z);
+            assert!((f64::from(f.z) - z).abs() < z_tolerance, "z {} vs {z} (tolerance {z_tolerance})", f.z);
             n += 1;
             f.varying.extend(1.0)
         });
