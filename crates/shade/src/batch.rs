@@ -2,15 +2,14 @@
 //! lit one by one and rasterized as one.
 
 use illume_material::Face;
-use illume_math::{Vec3, Vec4};
+use illume_math::Vec4;
 use illume_mesh::Mesh;
 use illume_raster::{Bins, DrawState, Framebuffer, Vertex};
 
 use crate::draw::{VERTEX_CHUNK, clip_space, draw, fill};
 use crate::shaders::{Constant, Eval, Smooth, lit_lanes};
 use crate::{
-    Coloring, Kernel, NormalSource, Scratch, ShadeModel, Surface, eye_point, normal_matrix,
-    transform_normal,
+    Coloring, Kernel, NormalSource, Scratch, ShadeModel, Surface, eye_vertex, normal_matrix,
 };
 
 /// Lit vertices of consecutive draws waiting to be rasterized as one: draws whose raster
@@ -180,14 +179,7 @@ pub(crate) fn lit_vertices(
     let general = lighting;
     let lighting = Eval::planned(kernel, lighting, fast);
     let nm = normal_matrix(surface.modelview);
-    fill(eyes, n, |i| {
-        let p = mesh.positions[i];
-        let nrm = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
-        (
-            eye_point(surface.modelview * p.extend(1.0)),
-            transform_normal(nm, nrm, surface.normalize),
-        )
-    });
+    fill(eyes, n, |i| eye_vertex(surface, nm, mesh, i));
     match (&lighting, kernel) {
         (Eval::Specialised(fast), Kernel::Lanes) if !general.model.separate_specular => {
             lit_lanes(fast, eyes, Face::Front, front)

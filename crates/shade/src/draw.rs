@@ -9,8 +9,8 @@ use rayon::prelude::*;
 
 use crate::shaders::{Constant, Eval, PhongLanes, Smooth, SmoothTwoSided, lit_lanes};
 use crate::{
-    Coloring, Kernel, NormalSource, ShadeModel, Surface, eye_point, face_of, normal_matrix,
-    renormalize, transform_normal,
+    Coloring, Kernel, NormalSource, ShadeModel, Surface, eye_vertex, face_of, normal_matrix,
+    renormalize,
 };
 
 /// Vertices per parallel task of the vertex stage.
@@ -133,14 +133,7 @@ pub fn draw(
     let general = lighting;
     let lighting = Eval::planned(kernel, lighting, fast);
     let nm = normal_matrix(surface.modelview);
-    let eye = |i: usize| -> (Vec3, Vec3) {
-        let p = mesh.positions[i];
-        let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
-        (
-            eye_point(surface.modelview * p.extend(1.0)),
-            transform_normal(nm, n, surface.normalize),
-        )
-    };
+    let eye = |i: usize| eye_vertex(surface, nm, mesh, i);
     match surface.shading {
         ShadeModel::Phong => {
             fill(phong, n, |i| Vertex {

@@ -181,6 +181,25 @@ pub fn eye_point(v: Vec4) -> Vec3 {
     }
 }
 
+/// Vertex `i` of `mesh` in eye space, as the vertex stage lights it: the position through
+/// the surface's modelview ([`eye_point`]) and the normal through `normal_matrix`
+/// ([`transform_normal`], renormalised under `GL_NORMALIZE`); a vertex without a normal
+/// gets the zero normal.
+#[inline]
+pub(crate) fn eye_vertex(
+    surface: &Surface<'_>,
+    normal_matrix: Mat3,
+    mesh: &Mesh,
+    i: usize,
+) -> (Vec3, Vec3) {
+    let p = mesh.positions[i];
+    let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
+    (
+        eye_point(surface.modelview * p.extend(1.0)),
+        transform_normal(normal_matrix, n, surface.normalize),
+    )
+}
+
 pub(crate) fn face_of(front_facing: bool) -> Face {
     if front_facing {
         Face::Front
