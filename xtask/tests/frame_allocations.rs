@@ -150,10 +150,10 @@ fn frames_after_the_first_allocate_nothing_but_rayons_injector_blocks() {
 /// per-vertex colours and normals, a material change between begin and end, `w != 1`,
 /// two-sided lighting, flat shading, `ILLUME_PHONG`), `glDrawArrays` and
 /// `glDrawElements` (with a colour array under `GL_COLOR_MATERIAL`), every GLUT solid
-/// (the borrowed-mesh path, and the client-array path under `GL_RESCALE_NORMAL`), the
-/// integer calls, a partial clear and the read. Returns how many draws it hands to the
-/// context's pool (an upper bound).
-fn every_path(gl: &mut Context, pixels: &mut Vec<[u8; 4]>) -> usize {
+/// and `mesh` with face normals (the borrowed-mesh path, and the client-array path under
+/// `GL_RESCALE_NORMAL`), every GLUT wire shape, the integer calls, a partial clear and
+/// the read. Returns how many draws it hands to the context's pool (an upper bound).
+fn every_path(gl: &mut Context, mesh: &illume::mesh::Mesh, pixels: &mut Vec<[u8; 4]>) -> usize {
     use illume::gl::*;
     gl.clear_color(0.1, 0.1, 0.2, 1.0);
     gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT | STENCIL_BUFFER_BIT);
@@ -287,10 +287,32 @@ fn every_path(gl: &mut Context, pixels: &mut Vec<[u8; 4]>) -> usize {
         gl.glut_solid_rhombic_dodecahedron();
         gl.translatef(2.0, 0.0, 0.0);
         gl.glut_solid_sierpinski_sponge(2, [0.0; 3], 1.0);
+        gl.translatef(-8.0, -3.0, 0.0);
+        gl.illume_draw_mesh_face_normals(mesh, None);
         gl.pop_matrix();
         gl.disable(RESCALE_NORMAL);
-        draws += 12;
+        draws += 13;
     }
+    // The GLUT wire shapes (their arrays kept by the context).
+    gl.push_matrix();
+    gl.translatef(-1.5, -0.5, 0.5);
+    gl.glut_wire_teapot(0.3);
+    gl.glut_wire_sphere(0.3, 10, 6);
+    gl.glut_wire_torus(0.1, 0.3, 6, 10);
+    gl.glut_wire_cube(0.4);
+    gl.translatef(1.0, 0.0, 0.0);
+    gl.glut_wire_cone(0.3, 0.6, 8, 3);
+    gl.glut_wire_cylinder(0.3, 0.6, 8, 3);
+    gl.scalef(0.3, 0.3, 0.3);
+    gl.translatef(3.0, 0.0, 0.0);
+    gl.glut_wire_tetrahedron();
+    gl.glut_wire_octahedron();
+    gl.glut_wire_dodecahedron();
+    gl.glut_wire_icosahedron();
+    gl.glut_wire_rhombic_dodecahedron();
+    gl.glut_wire_sierpinski_sponge(2, [0.0; 3], 1.0);
+    gl.pop_matrix();
+    draws += 12;
     // A partial clear, and the picture.
     gl.enable(SCISSOR_TEST);
     gl.scissor(0, 0, 8, 8);
@@ -305,12 +327,13 @@ fn every_draw_path_allocates_nothing_after_the_first_frame() {
     let _alone = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let mut gl = Context::new(96, 96);
     let mut pixels = Vec::new();
-    let jobs = every_path(&mut gl, &mut pixels);
+    let mesh = illume::mesh::sphere(0.5, 12, 6);
+    let jobs = every_path(&mut gl, &mesh, &mut pixels);
     let first = pixels.clone();
     assert_eq!(gl.get_error(), illume::gl::NO_ERROR);
     let n = allocations(|| {
         for _ in 0..FRAMES {
-            every_path(&mut gl, &mut pixels);
+            every_path(&mut gl, &mesh, &mut pixels);
         }
     });
     assert_eq!(gl.get_error(), illume::gl::NO_ERROR);

@@ -14,7 +14,7 @@ use std::process::{Command, Output};
 use std::sync::OnceLock;
 
 /// The programs compared with Mesa (`tests/c/NAME.c`).
-const PROGRAMS: [&str; 13] = [
+const PROGRAMS: [&str; 14] = [
     "teapot",
     "spotlight",
     "attenuation",
@@ -28,6 +28,7 @@ const PROGRAMS: [&str; 13] = [
     "arrays",
     "styles",
     "polyhedra",
+    "colorarray",
 ];
 
 /// The names beside libGL.so.1 (as `cargo xtask capi` writes them).

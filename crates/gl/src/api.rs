@@ -360,77 +360,62 @@ pub trait Gl {
     /// `glutSolidTeapot(size)`: freeglut 3's teapot (8 x 8 samples per patch, 3136
     /// triangles, clockwise seen from outside as GLUT's), drawn as vertex arrays.
     fn glut_solid_teapot(&mut self, size: f64) {
-        draw_mesh(self, &illume_mesh::teapot(size as f32, 8));
+        draw_mesh(self, &crate::solid::teapot(size));
     }
     /// `glutSolidSphere(radius, slices, stacks)`: freeglut 3's sphere (pole on z).
     fn glut_solid_sphere(&mut self, radius: f64, slices: i32, stacks: i32) {
-        let (Ok(slices), Ok(stacks)) = (u32::try_from(slices), u32::try_from(stacks)) else {
-            return; // freeglut draws nothing for negative counts
-        };
-        draw_mesh(self, &illume_mesh::sphere(radius as f32, slices, stacks));
+        draw_mesh(self, &crate::solid::sphere(radius, slices, stacks));
     }
     /// `glutSolidTorus(inner_radius, outer_radius, sides, rings)`: freeglut 3's torus.
     fn glut_solid_torus(&mut self, inner_radius: f64, outer_radius: f64, sides: i32, rings: i32) {
-        let (Ok(sides), Ok(rings)) = (u32::try_from(sides), u32::try_from(rings)) else {
-            return;
-        };
         draw_mesh(
             self,
-            &illume_mesh::torus(inner_radius as f32, outer_radius as f32, sides, rings),
+            &crate::solid::torus(inner_radius, outer_radius, sides, rings),
         );
     }
     /// `glutSolidCube(size)`: freeglut 3's cube (24 vertices, face normals).
     fn glut_solid_cube(&mut self, size: f64) {
-        draw_mesh(self, &illume_mesh::cube(size as f32));
+        draw_mesh(self, &crate::solid::cube(size));
     }
     /// `glutSolidCone(base, height, slices, stacks)`: freeglut 3's cone (apex on +z).
     fn glut_solid_cone(&mut self, base: f64, height: f64, slices: i32, stacks: i32) {
-        let (Ok(slices), Ok(stacks)) = (u32::try_from(slices), u32::try_from(stacks)) else {
-            return;
-        };
-        draw_mesh(
-            self,
-            &illume_mesh::cone(base as f32, height as f32, slices, stacks),
-        );
+        draw_mesh(self, &crate::solid::cone(base, height, slices, stacks));
     }
     /// `glutSolidCylinder(radius, height, slices, stacks)`: freeglut 3's closed cylinder
     /// from z = 0 to z = `height` ([`illume_mesh::cylinder`]: its caps and stacks as
     /// triangle strips); nothing for negative counts.
     fn glut_solid_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32) {
-        let (Ok(slices), Ok(stacks)) = (u32::try_from(slices), u32::try_from(stacks)) else {
-            return;
-        };
         draw_mesh(
             self,
-            &illume_mesh::cylinder(radius as f32, height as f32, slices, stacks),
+            &crate::solid::cylinder(radius, height, slices, stacks),
         );
     }
     /// `glutSolidTetrahedron()`: freeglut 3's tetrahedron with corners on the unit
     /// sphere and per-face normals ([`illume_mesh::tetrahedron`]); freeglut draws it
     /// with `glDrawArrays(GL_TRIANGLES)`, here the same triangles as elements.
     fn glut_solid_tetrahedron(&mut self) {
-        draw_mesh(self, &illume_mesh::tetrahedron());
+        draw_mesh(self, &crate::solid::tetrahedron());
     }
     /// `glutSolidOctahedron()`: corners `(+-1, 0, 0)`, `(0, +-1, 0)`, `(0, 0, +-1)`,
     /// per-face normals ([`illume_mesh::octahedron`]).
     fn glut_solid_octahedron(&mut self) {
-        draw_mesh(self, &illume_mesh::octahedron());
+        draw_mesh(self, &crate::solid::octahedron());
     }
     /// `glutSolidDodecahedron()`: freeglut 3's dodecahedron round the cube
     /// `(+-1, +-1, +-1)`, each pentagon as freeglut's 3 triangles, per-face normals
     /// ([`illume_mesh::dodecahedron`]).
     fn glut_solid_dodecahedron(&mut self) {
-        draw_mesh(self, &illume_mesh::dodecahedron());
+        draw_mesh(self, &crate::solid::dodecahedron());
     }
     /// `glutSolidIcosahedron()`: freeglut 3's icosahedron with corners on the unit
     /// sphere and freeglut's unnormalised face normals ([`illume_mesh::icosahedron`]).
     fn glut_solid_icosahedron(&mut self) {
-        draw_mesh(self, &illume_mesh::icosahedron());
+        draw_mesh(self, &crate::solid::icosahedron());
     }
     /// `glutSolidRhombicDodecahedron()`: freeglut 3's rhombic dodecahedron, each rhombus
     /// as 2 triangles, with freeglut's face normals ([`illume_mesh::rhombic_dodecahedron`]).
     fn glut_solid_rhombic_dodecahedron(&mut self) {
-        draw_mesh(self, &illume_mesh::rhombic_dodecahedron());
+        draw_mesh(self, &crate::solid::rhombic_dodecahedron());
     }
     /// `glutSolidSierpinskiSponge(num_levels, offset, scale)`: `4^num_levels`
     /// tetrahedra ([`illume_mesh::sierpinski_sponge`], `scale` rounded to `f32` as
@@ -438,8 +423,64 @@ pub trait Gl {
     fn glut_solid_sierpinski_sponge(&mut self, num_levels: i32, offset: [f64; 3], scale: f64) {
         draw_mesh(
             self,
-            &illume_mesh::sierpinski_sponge(num_levels, offset, scale as f32),
+            &crate::solid::sierpinski_sponge(num_levels, offset, scale),
         );
+    }
+
+    // ---- GLUT wire shapes -------------------------------------------------------------
+    //
+    // The provided methods make freeglut's calls through [`crate::wire`]; illume's
+    // [`crate::Context`] keeps each shape's arrays between draws (drawing it again
+    // allocates nothing) and gives the same pixels.
+
+    /// `glutWireTeapot(size)`: [`crate::wire::Wire::teapot`].
+    fn glut_wire_teapot(&mut self, size: f64) {
+        crate::wire::teapot(self, size);
+    }
+    /// `glutWireSphere(radius, slices, stacks)`: [`crate::wire::Wire::sphere`].
+    fn glut_wire_sphere(&mut self, radius: f64, slices: i32, stacks: i32) {
+        crate::wire::sphere(self, radius, slices, stacks);
+    }
+    /// `glutWireTorus(inner_radius, outer_radius, sides, rings)`: [`crate::wire::Wire::torus`].
+    fn glut_wire_torus(&mut self, inner_radius: f64, outer_radius: f64, sides: i32, rings: i32) {
+        crate::wire::torus(self, inner_radius, outer_radius, sides, rings);
+    }
+    /// `glutWireCube(size)`: [`crate::wire::Wire::cube`].
+    fn glut_wire_cube(&mut self, size: f64) {
+        crate::wire::cube(self, size);
+    }
+    /// `glutWireCone(base, height, slices, stacks)`: [`crate::wire::Wire::cone`].
+    fn glut_wire_cone(&mut self, base: f64, height: f64, slices: i32, stacks: i32) {
+        crate::wire::cone(self, base, height, slices, stacks);
+    }
+    /// `glutWireCylinder(radius, height, slices, stacks)`: [`crate::wire::Wire::cylinder`].
+    fn glut_wire_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32) {
+        crate::wire::cylinder(self, radius, height, slices, stacks);
+    }
+    /// `glutWireTetrahedron()`: [`crate::wire::Wire::tetrahedron`].
+    fn glut_wire_tetrahedron(&mut self) {
+        crate::wire::tetrahedron(self);
+    }
+    /// `glutWireOctahedron()`: [`crate::wire::Wire::octahedron`].
+    fn glut_wire_octahedron(&mut self) {
+        crate::wire::octahedron(self);
+    }
+    /// `glutWireDodecahedron()`: [`crate::wire::Wire::dodecahedron`].
+    fn glut_wire_dodecahedron(&mut self) {
+        crate::wire::dodecahedron(self);
+    }
+    /// `glutWireIcosahedron()`: [`crate::wire::Wire::icosahedron`].
+    fn glut_wire_icosahedron(&mut self) {
+        crate::wire::icosahedron(self);
+    }
+    /// `glutWireRhombicDodecahedron()`: [`crate::wire::Wire::rhombic_dodecahedron`].
+    fn glut_wire_rhombic_dodecahedron(&mut self) {
+        crate::wire::rhombic_dodecahedron(self);
+    }
+    /// `glutWireSierpinskiSponge(num_levels, offset, scale)`:
+    /// [`crate::wire::Wire::sierpinski_sponge`].
+    fn glut_wire_sierpinski_sponge(&mut self, num_levels: i32, offset: [f64; 3], scale: f64) {
+        crate::wire::sierpinski_sponge(self, num_levels, offset, scale);
     }
 }
 

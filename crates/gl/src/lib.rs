@@ -56,6 +56,7 @@ pub mod glu;
 pub mod matrix;
 pub mod quadric;
 mod recorder;
+pub mod solid;
 pub mod wire;
 
 pub use api::{Gl, draw_mesh};

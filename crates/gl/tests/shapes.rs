@@ -381,3 +381,87 @@ fn coverage_64(draw: impl FnOnce(&mut Context)) -> Vec<bool> {
     gl.read_pixels(0, 0, 64, 64, RGBA, UNSIGNED_BYTE, &mut px);
     px.chunks(4).map(|p| p[0] > 0).collect()
 }
+
+/// The `Gl` trait's `glut_wire_*` methods: on the context (which keeps each shape's
+/// arrays) the same pixels and client state as `wire`'s free functions, drawn twice to
+/// use the kept arrays, with a shape of the same kind but other arguments between; on
+/// the recorder the one GLUT call.
+#[test]
+fn wire_methods_draw_as_the_wire_functions() {
+    type Draw = fn(&mut Context);
+    let shapes: [(Draw, Draw); 12] = [
+        (|gl| gl.glut_wire_teapot(0.8), |gl| wire::teapot(gl, 0.8)),
+        (
+            |gl| gl.glut_wire_sphere(0.9, 10, 6),
+            |gl| wire::sphere(gl, 0.9, 10, 6),
+        ),
+        (
+            |gl| gl.glut_wire_torus(0.2, 0.7, 6, 12),
+            |gl| wire::torus(gl, 0.2, 0.7, 6, 12),
+        ),
+        (|gl| gl.glut_wire_cube(1.1), |gl| wire::cube(gl, 1.1)),
+        (
+            |gl| gl.glut_wire_cone(0.6, 1.2, 8, 3),
+            |gl| wire::cone(gl, 0.6, 1.2, 8, 3),
+        ),
+        (
+            |gl| gl.glut_wire_cylinder(0.6, 1.2, 8, 3),
+            |gl| wire::cylinder(gl, 0.6, 1.2, 8, 3),
+        ),
+        (|gl| gl.glut_wire_tetrahedron(), |gl| wire::tetrahedron(gl)),
+        (|gl| gl.glut_wire_octahedron(), |gl| wire::octahedron(gl)),
+        (
+            |gl| gl.glut_wire_dodecahedron(),
+            |gl| wire::dodecahedron(gl),
+        ),
+        (|gl| gl.glut_wire_icosahedron(), |gl| wire::icosahedron(gl)),
+        (
+            |gl| gl.glut_wire_rhombic_dodecahedron(),
+            |gl| wire::rhombic_dodecahedron(gl),
+        ),
+        (
+            |gl| gl.glut_wire_sierpinski_sponge(2, [0.1, 0.0, 0.0], 0.9),
+            |gl| wire::sierpinski_sponge(gl, 2, [0.1, 0.0, 0.0], 0.9),
+        ),
+    ];
+    let picture = |draw: Draw| {
+        let mut gl = Context::new(64, 64);
+        gl.matrix_mode(PROJECTION);
+        gl.ortho(-2.0, 2.0, -2.0, 2.0, -3.0, 3.0);
+        gl.matrix_mode(MODELVIEW);
+        gl.rotatef(30.0, 1.0, 1.0, 0.0);
+        gl.enable(LIGHTING);
+        gl.enable(LIGHT0);
+        let mut frames = Vec::new();
+        for _ in 0..2 {
+            gl.clear(COLOR_BUFFER_BIT);
+            draw(&mut gl);
+            gl.glut_wire_sphere(0.3, 5, 3);
+            let mut px = vec![0u8; 64 * 64 * 4];
+            gl.read_pixels(0, 0, 64, 64, RGBA, UNSIGNED_BYTE, &mut px);
+            frames.push(px);
+        }
+        assert_eq!(gl.get_error(), NO_ERROR);
+        assert!(!gl.is_enabled(VERTEX_ARRAY) && !gl.is_enabled(NORMAL_ARRAY));
+        frames
+    };
+    for (i, (method, function)) in shapes.iter().enumerate() {
+        let (by_method, by_function) = (picture(*method), picture(*function));
+        assert!(by_method == by_function, "shape {i}");
+        assert!(by_method[0] == by_method[1], "shape {i}: the kept arrays");
+        assert!(
+            by_method[0].chunks(4).filter(|p| p[0] > 0).count() > 40,
+            "shape {i}"
+        );
+    }
+    assert_eq!(
+        recorded(|gl| {
+            gl.glut_wire_torus(0.25, 1.0, 6, 10);
+            gl.glut_wire_sphere(1.0, -1, 4);
+            gl.glut_wire_sierpinski_sponge(1, [0.0; 3], 1.5);
+        }),
+        "glutWireTorus(0.25, 1.0, 6, 10);\n\
+         /* glutWireSphere with a negative count: nothing to draw */\n\
+         glutWireSierpinskiSponge(1, (GLdouble[3]){0.0, 0.0, 0.0}, 1.5);\n"
+    );
+}

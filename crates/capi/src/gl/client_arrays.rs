@@ -88,21 +88,33 @@ pub(super) fn component(a: &ClientArray, i: usize, k: usize, normalized: bool) -
 /// floats, just before a draw that reads elements `0..n`.
 pub(super) fn sync_arrays(c: &mut Current, n: usize) {
     for slot in 0..3 {
-        let Some(a) = c.arrays[slot] else { continue };
-        if a.pointer.is_null() || !c.enabled[slot] {
-            continue;
-        }
-        let size = a.size as usize;
-        let normalized = slot != 0;
-        let data: Vec<f32> = (0..n)
-            .flat_map(|i| (0..size).map(move |k| (i, k)))
-            .map(|(i, k)| component(&a, i, k, normalized))
-            .collect();
-        match slot {
-            0 => c.gl.vertex_pointer(a.size, FLOAT, 0, &data),
-            1 => c.gl.normal_pointer(FLOAT, 0, &data),
-            _ => c.gl.color_pointer(a.size, FLOAT, 0, &data),
-        }
+        sync_slot(c, slot, n);
+    }
+}
+
+/// Hands the context the first `n` elements of the colour array when it is enabled
+/// (before a GLUT shape, which sets its own vertex and normal arrays).
+pub(crate) fn sync_colors(c: &mut Current, n: usize) {
+    sync_slot(c, 2, n);
+}
+
+/// The first `n` elements of client array `slot` (vertex, normal, colour), when set and
+/// enabled, handed to the context as packed floats.
+fn sync_slot(c: &mut Current, slot: usize, n: usize) {
+    let Some(a) = c.arrays[slot] else { return };
+    if a.pointer.is_null() || !c.enabled[slot] {
+        return;
+    }
+    let size = a.size as usize;
+    let normalized = slot != 0;
+    let data: Vec<f32> = (0..n)
+        .flat_map(|i| (0..size).map(move |k| (i, k)))
+        .map(|(i, k)| component(&a, i, k, normalized))
+        .collect();
+    match slot {
+        0 => c.gl.vertex_pointer(a.size, FLOAT, 0, &data),
+        1 => c.gl.normal_pointer(FLOAT, 0, &data),
+        _ => c.gl.color_pointer(a.size, FLOAT, 0, &data),
     }
 }
 

@@ -30,6 +30,7 @@ use crate::state::{ClientArray, Current, with_current, with_gl};
 mod client_arrays;
 mod convert;
 
+pub(crate) use client_arrays::sync_colors;
 use client_arrays::{component, read_indices, set_pointer, sync_arrays};
 use convert::*;
 

@@ -251,154 +251,154 @@ exports! { IMPLEMENTED;
     /// `glutSolidTeapot(size)`: freeglut 3's teapot.
     fn glutSolidTeapot(size: f64) {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_teapot(size));
+            shape(c, || solid::teapot(size).positions.len(), |gl| gl.glut_solid_teapot(size));
             c.refresh_enabled();
         });
     }
     /// `glutSolidSphere(radius, slices, stacks)`.
     fn glutSolidSphere(radius: f64, slices: c_int, stacks: c_int) {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_sphere(radius, slices, stacks));
+            shape(c, || solid::sphere(radius, slices, stacks).positions.len(), |gl| gl.glut_solid_sphere(radius, slices, stacks));
             c.refresh_enabled();
         });
     }
     /// `glutSolidTorus(inner, outer, sides, rings)`.
     fn glutSolidTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_torus(inner, outer, sides, rings));
+            shape(c, || solid::torus(inner, outer, sides, rings).positions.len(), |gl| gl.glut_solid_torus(inner, outer, sides, rings));
             c.refresh_enabled();
         });
     }
     /// `glutSolidCube(size)`.
     fn glutSolidCube(size: f64) {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_cube(size));
+            shape(c, || solid::cube(size).positions.len(), |gl| gl.glut_solid_cube(size));
             c.refresh_enabled();
         });
     }
     /// `glutWireSphere(radius, slices, stacks)`: freeglut 3's line strips and loops.
     fn glutWireSphere(radius: f64, slices: c_int, stacks: c_int) {
         with_current(|c| {
-            wire::sphere(&mut c.gl, radius, slices, stacks);
+            shape(c, || Wire::sphere(radius, slices, stacks).vertex_count(), |gl| gl.glut_wire_sphere(radius, slices, stacks));
             c.refresh_enabled();
         });
     }
     /// `glutWireCone(base, height, slices, stacks)`.
     fn glutWireCone(base: f64, height: f64, slices: c_int, stacks: c_int) {
         with_current(|c| {
-            wire::cone(&mut c.gl, base, height, slices, stacks);
+            shape(c, || Wire::cone(base, height, slices, stacks).vertex_count(), |gl| gl.glut_wire_cone(base, height, slices, stacks));
             c.refresh_enabled();
         });
     }
     /// `glutWireTorus(inner, outer, sides, rings)`.
     fn glutWireTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
         with_current(|c| {
-            wire::torus(&mut c.gl, inner, outer, sides, rings);
+            shape(c, || Wire::torus(inner, outer, sides, rings).vertex_count(), |gl| gl.glut_wire_torus(inner, outer, sides, rings));
             c.refresh_enabled();
         });
     }
     /// `glutWireCube(size)`.
     fn glutWireCube(size: f64) {
         with_current(|c| {
-            wire::cube(&mut c.gl, size);
+            shape(c, || Wire::cube(size).vertex_count(), |gl| gl.glut_wire_cube(size));
             c.refresh_enabled();
         });
     }
     /// `glutWireTeapot(size)`: freeglut 3's 10 x 10 samples per patch.
     fn glutWireTeapot(size: f64) {
         with_current(|c| {
-            wire::teapot(&mut c.gl, size);
+            shape(c, || Wire::teapot(size).vertex_count(), |gl| gl.glut_wire_teapot(size));
             c.refresh_enabled();
         });
     }
     /// `glutSolidCone(base, height, slices, stacks)`.
     fn glutSolidCone(base: f64, height: f64, slices: c_int, stacks: c_int) {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_cone(base, height, slices, stacks));
+            shape(c, || solid::cone(base, height, slices, stacks).positions.len(), |gl| gl.glut_solid_cone(base, height, slices, stacks));
             c.refresh_enabled();
         });
     }
     /// `glutSolidCylinder(radius, height, slices, stacks)`: closed, from z = 0 to `height`.
     fn glutSolidCylinder(radius: f64, height: f64, slices: c_int, stacks: c_int) {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_cylinder(radius, height, slices, stacks));
+            shape(c, || solid::cylinder(radius, height, slices, stacks).positions.len(), |gl| gl.glut_solid_cylinder(radius, height, slices, stacks));
             c.refresh_enabled();
         });
     }
     /// `glutWireCylinder(radius, height, slices, stacks)`.
     fn glutWireCylinder(radius: f64, height: f64, slices: c_int, stacks: c_int) {
         with_current(|c| {
-            wire::cylinder(&mut c.gl, radius, height, slices, stacks);
+            shape(c, || Wire::cylinder(radius, height, slices, stacks).vertex_count(), |gl| gl.glut_wire_cylinder(radius, height, slices, stacks));
             c.refresh_enabled();
         });
     }
     /// `glutSolidTetrahedron()`: corners on the unit sphere, per-face normals.
     fn glutSolidTetrahedron() {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_tetrahedron());
+            shape(c, || solid::tetrahedron().positions.len(), |gl| gl.glut_solid_tetrahedron());
             c.refresh_enabled();
         });
     }
     /// `glutWireTetrahedron()`.
     fn glutWireTetrahedron() {
         with_current(|c| {
-            wire::tetrahedron(&mut c.gl);
+            shape(c, || Wire::tetrahedron().vertex_count(), |gl| gl.glut_wire_tetrahedron());
             c.refresh_enabled();
         });
     }
     /// `glutSolidOctahedron()`.
     fn glutSolidOctahedron() {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_octahedron());
+            shape(c, || solid::octahedron().positions.len(), |gl| gl.glut_solid_octahedron());
             c.refresh_enabled();
         });
     }
     /// `glutWireOctahedron()`.
     fn glutWireOctahedron() {
         with_current(|c| {
-            wire::octahedron(&mut c.gl);
+            shape(c, || Wire::octahedron().vertex_count(), |gl| gl.glut_wire_octahedron());
             c.refresh_enabled();
         });
     }
     /// `glutSolidDodecahedron()`: round the cube `(+-1, +-1, +-1)`.
     fn glutSolidDodecahedron() {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_dodecahedron());
+            shape(c, || solid::dodecahedron().positions.len(), |gl| gl.glut_solid_dodecahedron());
             c.refresh_enabled();
         });
     }
     /// `glutWireDodecahedron()`.
     fn glutWireDodecahedron() {
         with_current(|c| {
-            wire::dodecahedron(&mut c.gl);
+            shape(c, || Wire::dodecahedron().vertex_count(), |gl| gl.glut_wire_dodecahedron());
             c.refresh_enabled();
         });
     }
     /// `glutSolidIcosahedron()`.
     fn glutSolidIcosahedron() {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_icosahedron());
+            shape(c, || solid::icosahedron().positions.len(), |gl| gl.glut_solid_icosahedron());
             c.refresh_enabled();
         });
     }
     /// `glutWireIcosahedron()`.
     fn glutWireIcosahedron() {
         with_current(|c| {
-            wire::icosahedron(&mut c.gl);
+            shape(c, || Wire::icosahedron().vertex_count(), |gl| gl.glut_wire_icosahedron());
             c.refresh_enabled();
         });
     }
     /// `glutSolidRhombicDodecahedron()`.
     fn glutSolidRhombicDodecahedron() {
         with_current(|c| {
-            solid(c, |gl| gl.glut_solid_rhombic_dodecahedron());
+            shape(c, || solid::rhombic_dodecahedron().positions.len(), |gl| gl.glut_solid_rhombic_dodecahedron());
             c.refresh_enabled();
         });
     }
     /// `glutWireRhombicDodecahedron()`.
     fn glutWireRhombicDodecahedron() {
         with_current(|c| {
-            wire::rhombic_dodecahedron(&mut c.gl);
+            shape(c, || Wire::rhombic_dodecahedron().vertex_count(), |gl| gl.glut_wire_rhombic_dodecahedron());
             c.refresh_enabled();
         });
     }
@@ -407,7 +407,7 @@ exports! { IMPLEMENTED;
     fn glutSolidSierpinskiSponge(num_levels: c_int, offset: *const f64, scale: f64) {
         if let Some(offset) = three_doubles(offset) {
             with_current(|c| {
-                solid(c, |gl| gl.glut_solid_sierpinski_sponge(num_levels, offset, scale));
+                shape(c, || solid::sierpinski_sponge(num_levels, offset, scale).positions.len(), |gl| gl.glut_solid_sierpinski_sponge(num_levels, offset, scale));
                 c.refresh_enabled();
             });
         }
@@ -416,7 +416,7 @@ exports! { IMPLEMENTED;
     fn glutWireSierpinskiSponge(num_levels: c_int, offset: *const f64, scale: f64) {
         if let Some(offset) = three_doubles(offset) {
             with_current(|c| {
-                wire::sierpinski_sponge(&mut c.gl, num_levels, offset, scale);
+                shape(c, || Wire::sierpinski_sponge(num_levels, offset, scale).vertex_count(), |gl| gl.glut_wire_sierpinski_sponge(num_levels, offset, scale));
                 c.refresh_enabled();
             });
         }

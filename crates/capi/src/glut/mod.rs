@@ -24,7 +24,8 @@ use std::cell::RefCell;
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint};
 use std::time::{Duration, Instant};
 
-use illume_gl::{Context, Gl, wire};
+use illume_gl::wire::Wire;
+use illume_gl::{Context, Gl, solid};
 
 use crate::state::{self, with_current, with_gl};
 use crate::window::{Event, Native};
@@ -394,20 +395,21 @@ fn main_loop() {
 }
 
 /// The string at `p`, or `""` for null.
-/// A `glutSolid*` call on the context. freeglut leaves `GL_COLOR_ARRAY` alone, so that a
-/// colour array the program left enabled colours the shape, reading as many of its
-/// elements as the shape has vertices (past the array's end when it is shorter): the
-/// context only holds the elements the program's last draw read, so here the shape is
-/// drawn in the current colour instead, and the colour array stays enabled.
-fn solid(c: &mut state::Current, draw: impl FnOnce(&mut Context)) {
-    let colors = c.enabled[2];
-    if colors {
-        c.gl.disable_client_state(illume_gl::COLOR_ARRAY);
+/// A `glutSolid*` or `glutWire*` call on the context, for a shape whose arrays hold
+/// `vertices()` vertices. freeglut leaves `GL_COLOR_ARRAY` alone, so a colour array the
+/// program left enabled colours the shape, read for as many elements as the shape has
+/// vertices (GL's contract for the program's pointer, as for any draw of that many
+/// elements): those elements are handed to the context first, as before a draw. The
+/// shape is only built to count its vertices when the colour array is enabled.
+fn shape(
+    c: &mut state::Current,
+    vertices: impl FnOnce() -> usize,
+    draw: impl FnOnce(&mut Context),
+) {
+    if c.enabled[2] {
+        crate::gl::sync_colors(c, vertices());
     }
     draw(&mut c.gl);
-    if colors {
-        c.gl.enable_client_state(illume_gl::COLOR_ARRAY);
-    }
 }
 
 fn string(p: *const c_char) -> String {

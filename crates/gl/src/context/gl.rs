@@ -554,43 +554,34 @@ impl Gl for Context {
         self.draw_borrowed_mesh(mesh, true, true, color);
     }
 
-    // The GLUT solids: the provided methods' meshes, kept between draws.
+    // The GLUT shapes: the provided methods' meshes and wires, kept between draws
+    // (freeglut draws nothing for negative counts: `Shape`'s constructors give `None`).
 
     fn glut_solid_teapot(&mut self, size: f64) {
-        self.glut_solid(Shape::Teapot((size as f32).to_bits()));
+        self.glut_solid(Shape::teapot(size));
     }
     fn glut_solid_sphere(&mut self, radius: f64, slices: i32, stacks: i32) {
-        let (Ok(slices), Ok(stacks)) = (u32::try_from(slices), u32::try_from(stacks)) else {
-            return; // freeglut draws nothing for negative counts
-        };
-        self.glut_solid(Shape::Sphere((radius as f32).to_bits(), slices, stacks));
+        if let Some(shape) = Shape::sphere(radius, slices, stacks) {
+            self.glut_solid(shape);
+        }
     }
     fn glut_solid_torus(&mut self, inner_radius: f64, outer_radius: f64, sides: i32, rings: i32) {
-        let (Ok(sides), Ok(rings)) = (u32::try_from(sides), u32::try_from(rings)) else {
-            return;
-        };
-        let (inner, outer) = (
-            (inner_radius as f32).to_bits(),
-            (outer_radius as f32).to_bits(),
-        );
-        self.glut_solid(Shape::Torus(inner, outer, sides, rings));
+        if let Some(shape) = Shape::torus(inner_radius, outer_radius, sides, rings) {
+            self.glut_solid(shape);
+        }
     }
     fn glut_solid_cube(&mut self, size: f64) {
-        self.glut_solid(Shape::Cube((size as f32).to_bits()));
+        self.glut_solid(Shape::cube(size));
     }
     fn glut_solid_cone(&mut self, base: f64, height: f64, slices: i32, stacks: i32) {
-        let (Ok(slices), Ok(stacks)) = (u32::try_from(slices), u32::try_from(stacks)) else {
-            return;
-        };
-        let (base, height) = ((base as f32).to_bits(), (height as f32).to_bits());
-        self.glut_solid(Shape::Cone(base, height, slices, stacks));
+        if let Some(shape) = Shape::cone(base, height, slices, stacks) {
+            self.glut_solid(shape);
+        }
     }
     fn glut_solid_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32) {
-        let (Ok(slices), Ok(stacks)) = (u32::try_from(slices), u32::try_from(stacks)) else {
-            return;
-        };
-        let (radius, height) = ((radius as f32).to_bits(), (height as f32).to_bits());
-        self.glut_solid(Shape::Cylinder(radius, height, slices, stacks));
+        if let Some(shape) = Shape::cylinder(radius, height, slices, stacks) {
+            self.glut_solid(shape);
+        }
     }
     fn glut_solid_tetrahedron(&mut self) {
         self.glut_solid(Shape::Tetrahedron);
@@ -608,11 +599,51 @@ impl Gl for Context {
         self.glut_solid(Shape::RhombicDodecahedron);
     }
     fn glut_solid_sierpinski_sponge(&mut self, num_levels: i32, offset: [f64; 3], scale: f64) {
-        let shape = Shape::SierpinskiSponge(
-            num_levels,
-            offset.map(f64::to_bits),
-            (scale as f32).to_bits(),
-        );
-        self.glut_solid(shape);
+        self.glut_solid(Shape::sierpinski_sponge(num_levels, offset, scale));
+    }
+
+    fn glut_wire_teapot(&mut self, size: f64) {
+        self.glut_wire(Shape::teapot(size));
+    }
+    fn glut_wire_sphere(&mut self, radius: f64, slices: i32, stacks: i32) {
+        if let Some(shape) = Shape::sphere(radius, slices, stacks) {
+            self.glut_wire(shape);
+        }
+    }
+    fn glut_wire_torus(&mut self, inner_radius: f64, outer_radius: f64, sides: i32, rings: i32) {
+        if let Some(shape) = Shape::torus(inner_radius, outer_radius, sides, rings) {
+            self.glut_wire(shape);
+        }
+    }
+    fn glut_wire_cube(&mut self, size: f64) {
+        self.glut_wire(Shape::cube(size));
+    }
+    fn glut_wire_cone(&mut self, base: f64, height: f64, slices: i32, stacks: i32) {
+        if let Some(shape) = Shape::cone(base, height, slices, stacks) {
+            self.glut_wire(shape);
+        }
+    }
+    fn glut_wire_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32) {
+        if let Some(shape) = Shape::cylinder(radius, height, slices, stacks) {
+            self.glut_wire(shape);
+        }
+    }
+    fn glut_wire_tetrahedron(&mut self) {
+        self.glut_wire(Shape::Tetrahedron);
+    }
+    fn glut_wire_octahedron(&mut self) {
+        self.glut_wire(Shape::Octahedron);
+    }
+    fn glut_wire_dodecahedron(&mut self) {
+        self.glut_wire(Shape::Dodecahedron);
+    }
+    fn glut_wire_icosahedron(&mut self) {
+        self.glut_wire(Shape::Icosahedron);
+    }
+    fn glut_wire_rhombic_dodecahedron(&mut self) {
+        self.glut_wire(Shape::RhombicDodecahedron);
+    }
+    fn glut_wire_sierpinski_sponge(&mut self, num_levels: i32, offset: [f64; 3], scale: f64) {
+        self.glut_wire(Shape::sierpinski_sponge(num_levels, offset, scale));
     }
 }

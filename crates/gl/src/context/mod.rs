@@ -16,7 +16,8 @@
 //! - `wraps`: where Mesa cuts an immediate-mode primitive at a `glMaterial`, and the
 //!   segments of a line loop so cut;
 //! - `draw`: a primitive drawn through illume-shade or the context's own vertex stage;
-//! - `shapes`: borrowed meshes (`illume_draw_mesh`) and the GLUT solids' kept meshes;
+//! - `shapes`: borrowed meshes (`illume_draw_mesh`), the GLUT solids' kept meshes and
+//!   the wire shapes' kept arrays;
 //! - `framebuffer`: the pending clear, `glClear`, `glReadPixels`;
 //! - `query`: `glGet*`.
 
@@ -148,8 +149,8 @@ pub struct Context {
     merged: illume_shade::Batch,
     /// The draw calls' own memory.
     work: Work,
-    /// The meshes of the GLUT solids drawn lately, so that drawing them again neither
-    /// builds nor allocates them.
+    /// The meshes of the GLUT solids and the arrays of the wire shapes drawn lately, so
+    /// that drawing them again neither builds nor allocates them.
     shapes: shapes::Shapes,
 }
 

@@ -9,6 +9,8 @@ use illume_shade::{Coloring, NormalSource, ShadeModel, Surface};
 use super::{Context, Shading, clamp4, install};
 use crate::Gl;
 use crate::consts::{INVALID_OPERATION, TRIANGLES, UNSIGNED_INT};
+use crate::solid;
+use crate::wire::Wire;
 
 /// A GLUT solid and the arguments its mesh is built from (floats by their bits).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -28,61 +30,163 @@ pub(super) enum Shape {
 }
 
 impl Shape {
-    /// The shape's mesh, as the `Gl` trait's provided `glut_solid_*` method builds it.
+    /// `glutSolidTeapot(size)` / `glutWireTeapot(size)`.
+    pub(super) fn teapot(size: f64) -> Shape {
+        Shape::Teapot(bits(size))
+    }
+    /// `glut*Sphere(radius, slices, stacks)`; `None` for a negative count.
+    pub(super) fn sphere(radius: f64, slices: i32, stacks: i32) -> Option<Shape> {
+        let (slices, stacks) = counts(slices, stacks)?;
+        Some(Shape::Sphere(bits(radius), slices, stacks))
+    }
+    /// `glut*Torus(inner, outer, sides, rings)`; `None` for a negative count.
+    pub(super) fn torus(inner: f64, outer: f64, sides: i32, rings: i32) -> Option<Shape> {
+        let (sides, rings) = counts(sides, rings)?;
+        Some(Shape::Torus(bits(inner), bits(outer), sides, rings))
+    }
+    /// `glut*Cube(size)`.
+    pub(super) fn cube(size: f64) -> Shape {
+        Shape::Cube(bits(size))
+    }
+    /// `glut*Cone(base, height, slices, stacks)`; `None` for a negative count.
+    pub(super) fn cone(base: f64, height: f64, slices: i32, stacks: i32) -> Option<Shape> {
+        let (slices, stacks) = counts(slices, stacks)?;
+        Some(Shape::Cone(bits(base), bits(height), slices, stacks))
+    }
+    /// `glut*Cylinder(radius, height, slices, stacks)`; `None` for a negative count.
+    pub(super) fn cylinder(radius: f64, height: f64, slices: i32, stacks: i32) -> Option<Shape> {
+        let (slices, stacks) = counts(slices, stacks)?;
+        Some(Shape::Cylinder(bits(radius), bits(height), slices, stacks))
+    }
+    /// `glut*SierpinskiSponge(num_levels, offset, scale)`.
+    pub(super) fn sierpinski_sponge(num_levels: i32, offset: [f64; 3], scale: f64) -> Shape {
+        Shape::SierpinskiSponge(num_levels, offset.map(f64::to_bits), bits(scale))
+    }
+}
+
+/// The bits of `v` rounded to `f32`, as freeglut and the provided methods round it.
+fn bits(v: f64) -> u32 {
+    (v as f32).to_bits()
+}
+
+/// Two counts as `u32`, or `None` when either is negative.
+fn counts(a: i32, b: i32) -> Option<(u32, u32)> {
+    Some((u32::try_from(a).ok()?, u32::try_from(b).ok()?))
+}
+
+impl Shape {
+    /// The shape's mesh, as the `Gl` trait's provided `glut_solid_*` method builds it
+    /// ([`crate::solid`]).
     fn mesh(self) -> Mesh {
-        let f = f32::from_bits;
+        let f = |bits: u32| f64::from(f32::from_bits(bits));
+        // The counts came from non-negative `i32`s.
+        let i = |n: u32| n as i32;
         match self {
-            Shape::Teapot(size) => illume_mesh::teapot(f(size), 8),
-            Shape::Sphere(r, slices, stacks) => illume_mesh::sphere(f(r), slices, stacks),
+            Shape::Teapot(size) => solid::teapot(f(size)),
+            Shape::Sphere(r, slices, stacks) => solid::sphere(f(r), i(slices), i(stacks)),
             Shape::Torus(inner, outer, sides, rings) => {
-                illume_mesh::torus(f(inner), f(outer), sides, rings)
+                solid::torus(f(inner), f(outer), i(sides), i(rings))
             }
-            Shape::Cube(size) => illume_mesh::cube(f(size)),
+            Shape::Cube(size) => solid::cube(f(size)),
             Shape::Cone(base, height, slices, stacks) => {
-                illume_mesh::cone(f(base), f(height), slices, stacks)
+                solid::cone(f(base), f(height), i(slices), i(stacks))
             }
             Shape::Cylinder(r, height, slices, stacks) => {
-                illume_mesh::cylinder(f(r), f(height), slices, stacks)
+                solid::cylinder(f(r), f(height), i(slices), i(stacks))
             }
-            Shape::Tetrahedron => illume_mesh::tetrahedron(),
-            Shape::Octahedron => illume_mesh::octahedron(),
-            Shape::Dodecahedron => illume_mesh::dodecahedron(),
-            Shape::Icosahedron => illume_mesh::icosahedron(),
-            Shape::RhombicDodecahedron => illume_mesh::rhombic_dodecahedron(),
+            Shape::Tetrahedron => solid::tetrahedron(),
+            Shape::Octahedron => solid::octahedron(),
+            Shape::Dodecahedron => solid::dodecahedron(),
+            Shape::Icosahedron => solid::icosahedron(),
+            Shape::RhombicDodecahedron => solid::rhombic_dodecahedron(),
             Shape::SierpinskiSponge(levels, offset, scale) => {
-                illume_mesh::sierpinski_sponge(levels, offset.map(f64::from_bits), f(scale))
+                solid::sierpinski_sponge(levels, offset.map(f64::from_bits), f(scale))
+            }
+        }
+    }
+
+    /// The shape's wire, as the `Gl` trait's provided `glut_wire_*` method builds it
+    /// (the teapot with freeglut's wire subdivision, not the solid's).
+    fn wire(self) -> Wire {
+        let f = |bits: u32| f64::from(f32::from_bits(bits));
+        // The counts came from non-negative `i32`s.
+        let i = |n: u32| n as i32;
+        match self {
+            Shape::Teapot(size) => Wire::teapot(f(size)),
+            Shape::Sphere(r, slices, stacks) => Wire::sphere(f(r), i(slices), i(stacks)),
+            Shape::Torus(inner, outer, sides, rings) => {
+                Wire::torus(f(inner), f(outer), i(sides), i(rings))
+            }
+            Shape::Cube(size) => Wire::cube(f(size)),
+            Shape::Cone(base, height, slices, stacks) => {
+                Wire::cone(f(base), f(height), i(slices), i(stacks))
+            }
+            Shape::Cylinder(r, height, slices, stacks) => {
+                Wire::cylinder(f(r), f(height), i(slices), i(stacks))
+            }
+            Shape::Tetrahedron => Wire::tetrahedron(),
+            Shape::Octahedron => Wire::octahedron(),
+            Shape::Dodecahedron => Wire::dodecahedron(),
+            Shape::Icosahedron => Wire::icosahedron(),
+            Shape::RhombicDodecahedron => Wire::rhombic_dodecahedron(),
+            Shape::SierpinskiSponge(levels, offset, scale) => {
+                Wire::sierpinski_sponge(levels, offset.map(f64::from_bits), f(scale))
             }
         }
     }
 }
 
-/// The meshes of the last [`Shapes::KEPT`] distinct GLUT solids drawn, so that a frame
-/// drawing the same solids again builds and allocates none of them.
-#[derive(Debug, Default)]
-pub(super) struct Shapes {
-    meshes: Vec<(Shape, Mesh)>,
+/// What the context keeps of the last [`Kept::KEPT`] distinct GLUT shapes drawn (their
+/// solid meshes, or their wires), so that a frame drawing the same shapes again builds
+/// and allocates none of them.
+#[derive(Debug)]
+pub(super) struct Kept<T> {
+    items: Vec<(Shape, T)>,
     /// The slot the next new shape replaces once all are taken.
     next: usize,
 }
 
-impl Shapes {
-    /// How many meshes are kept.
+impl<T> Default for Kept<T> {
+    fn default() -> Self {
+        Kept {
+            items: Vec::new(),
+            next: 0,
+        }
+    }
+}
+
+impl<T: Default> Kept<T> {
+    /// How many shapes are kept.
     const KEPT: usize = 32;
 
-    /// The slot of `shape`'s mesh, built now unless kept.
-    fn slot(&mut self, shape: Shape) -> usize {
-        if let Some(i) = self.meshes.iter().position(|(s, _)| *s == shape) {
-            return i;
-        }
-        if self.meshes.len() < Self::KEPT {
-            self.meshes.push((shape, shape.mesh()));
-            return self.meshes.len() - 1;
-        }
-        let i = self.next;
-        self.next = (i + 1) % Self::KEPT;
-        self.meshes[i] = (shape, shape.mesh());
-        i
+    /// `shape`'s item, built by `build` unless kept, taken out of its slot (the slot
+    /// number returned, for [`Kept::put`]).
+    fn take(&mut self, shape: Shape, build: impl FnOnce(Shape) -> T) -> (usize, T) {
+        let i = if let Some(i) = self.items.iter().position(|(s, _)| *s == shape) {
+            i
+        } else if self.items.len() < Self::KEPT {
+            self.items.push((shape, build(shape)));
+            self.items.len() - 1
+        } else {
+            let i = self.next;
+            self.next = (i + 1) % Self::KEPT;
+            self.items[i] = (shape, build(shape));
+            i
+        };
+        (i, std::mem::take(&mut self.items[i].1))
     }
+
+    /// Puts back the item [`Kept::take`] took from slot `i`.
+    fn put(&mut self, i: usize, item: T) {
+        self.items[i].1 = item;
+    }
+}
+
+/// The kept meshes of the GLUT solids and arrays of the wire shapes.
+#[derive(Debug, Default)]
+pub(super) struct Shapes {
+    solids: Kept<Mesh>,
+    wires: Kept<Wire>,
 }
 
 impl Context {
@@ -121,7 +225,10 @@ impl Context {
             && (color.is_some() || !self.color_array.enabled);
         if !covered {
             if face {
-                crate::api::draw_mesh_arrays(self, &mesh.with_face_normals(), true, color);
+                let mut copy = std::mem::take(&mut self.work.face_mesh);
+                mesh.face_normals_into(&mut copy);
+                self.draw_mesh_arrays(&copy, true, color);
+                self.work.face_mesh = copy;
             } else {
                 self.draw_mesh_arrays(mesh, normals, color);
             }
@@ -159,10 +266,17 @@ impl Context {
     /// `glutSolid*`: `shape`'s mesh, kept between draws, drawn as
     /// [`crate::api::draw_mesh`] draws it.
     pub(super) fn glut_solid(&mut self, shape: Shape) {
-        let i = self.shapes.slot(shape);
-        let mesh = std::mem::take(&mut self.shapes.meshes[i].1);
+        let (i, mesh) = self.shapes.solids.take(shape, Shape::mesh);
         self.draw_borrowed_mesh(&mesh, true, false, None);
-        self.shapes.meshes[i].1 = mesh;
+        self.shapes.solids.put(i, mesh);
+    }
+
+    /// `glutWire*`: `shape`'s wire, kept between draws, drawn as the provided
+    /// `glut_wire_*` methods draw it.
+    pub(super) fn glut_wire(&mut self, shape: Shape) {
+        let (i, wire) = self.shapes.wires.take(shape, Shape::wire);
+        wire.draw(self);
+        self.shapes.wires.put(i, wire);
     }
 
     /// The client-array calls of [`crate::api::draw_mesh_arrays`] (the same state changes,

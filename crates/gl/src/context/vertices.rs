@@ -41,6 +41,8 @@ pub(super) struct Work {
     pub(super) elements: Vec<u32>,
     /// The indices of a mesh drawn through the client arrays.
     pub(super) mesh_indices: Vec<u32>,
+    /// The face-normal copy of a mesh drawn through the client arrays.
+    pub(super) face_mesh: illume_mesh::Mesh,
     /// What [`Context::gather`] picks from the client arrays.
     pub(super) gathered: Gathered,
     /// The triangles, segments and vertex-stage outputs of one draw.

@@ -645,76 +645,79 @@ impl Gl for Recorder {
             self.mult(matrix::ortho(l, r, b, t, -1.0, 1.0));
         }
     }
+    // The GLUT shapes, as the one call each (`Recorder::glut_shape`).
     fn glut_solid_teapot(&mut self, size: f64) {
-        self.line(&format!("glutSolidTeapot({});", Self::double_literal(size)));
+        self.glut_shape("glutSolidTeapot", &[size], &[]);
     }
     fn glut_solid_sphere(&mut self, radius: f64, slices: i32, stacks: i32) {
-        if slices < 0 || stacks < 0 {
-            return self.line("/* glutSolidSphere with a negative count: nothing to draw */");
-        }
-        let s = format!(
-            "glutSolidSphere({}, {slices}, {stacks});",
-            Self::double_literal(radius)
-        );
-        self.line(&s);
+        self.glut_shape("glutSolidSphere", &[radius], &[slices, stacks]);
     }
     fn glut_solid_torus(&mut self, inner_radius: f64, outer_radius: f64, sides: i32, rings: i32) {
-        if sides < 0 || rings < 0 {
-            return self.line("/* glutSolidTorus with a negative count: nothing to draw */");
-        }
-        let s = format!(
-            "glutSolidTorus({}, {}, {sides}, {rings});",
-            Self::double_literal(inner_radius),
-            Self::double_literal(outer_radius)
-        );
-        self.line(&s);
+        let radii = [inner_radius, outer_radius];
+        self.glut_shape("glutSolidTorus", &radii, &[sides, rings]);
     }
     fn glut_solid_cube(&mut self, size: f64) {
-        self.line(&format!("glutSolidCube({});", Self::double_literal(size)));
+        self.glut_shape("glutSolidCube", &[size], &[]);
     }
     fn glut_solid_cone(&mut self, base: f64, height: f64, slices: i32, stacks: i32) {
-        if slices < 0 || stacks < 0 {
-            return self.line("/* glutSolidCone with a negative count: nothing to draw */");
-        }
-        let s = format!(
-            "glutSolidCone({}, {}, {slices}, {stacks});",
-            Self::double_literal(base),
-            Self::double_literal(height)
-        );
-        self.line(&s);
+        self.glut_shape("glutSolidCone", &[base, height], &[slices, stacks]);
     }
     fn glut_solid_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32) {
-        if slices < 0 || stacks < 0 {
-            return self.line("/* glutSolidCylinder with a negative count: nothing to draw */");
-        }
-        let s = format!(
-            "glutSolidCylinder({}, {}, {slices}, {stacks});",
-            Self::double_literal(radius),
-            Self::double_literal(height)
-        );
-        self.line(&s);
+        self.glut_shape("glutSolidCylinder", &[radius, height], &[slices, stacks]);
     }
     fn glut_solid_tetrahedron(&mut self) {
-        self.line("glutSolidTetrahedron();");
+        self.glut_shape("glutSolidTetrahedron", &[], &[]);
     }
     fn glut_solid_octahedron(&mut self) {
-        self.line("glutSolidOctahedron();");
+        self.glut_shape("glutSolidOctahedron", &[], &[]);
     }
     fn glut_solid_dodecahedron(&mut self) {
-        self.line("glutSolidDodecahedron();");
+        self.glut_shape("glutSolidDodecahedron", &[], &[]);
     }
     fn glut_solid_icosahedron(&mut self) {
-        self.line("glutSolidIcosahedron();");
+        self.glut_shape("glutSolidIcosahedron", &[], &[]);
     }
     fn glut_solid_rhombic_dodecahedron(&mut self) {
-        self.line("glutSolidRhombicDodecahedron();");
+        self.glut_shape("glutSolidRhombicDodecahedron", &[], &[]);
     }
     fn glut_solid_sierpinski_sponge(&mut self, num_levels: i32, offset: [f64; 3], scale: f64) {
-        let [x, y, z] = offset.map(Self::double_literal);
-        let s = format!(
-            "glutSolidSierpinskiSponge({num_levels}, (GLdouble[3]){{{x}, {y}, {z}}}, {});",
-            Self::double_literal(scale)
-        );
-        self.line(&s);
+        self.glut_sponge("glutSolidSierpinskiSponge", num_levels, offset, scale);
+    }
+    fn glut_wire_teapot(&mut self, size: f64) {
+        self.glut_shape("glutWireTeapot", &[size], &[]);
+    }
+    fn glut_wire_sphere(&mut self, radius: f64, slices: i32, stacks: i32) {
+        self.glut_shape("glutWireSphere", &[radius], &[slices, stacks]);
+    }
+    fn glut_wire_torus(&mut self, inner_radius: f64, outer_radius: f64, sides: i32, rings: i32) {
+        let radii = [inner_radius, outer_radius];
+        self.glut_shape("glutWireTorus", &radii, &[sides, rings]);
+    }
+    fn glut_wire_cube(&mut self, size: f64) {
+        self.glut_shape("glutWireCube", &[size], &[]);
+    }
+    fn glut_wire_cone(&mut self, base: f64, height: f64, slices: i32, stacks: i32) {
+        self.glut_shape("glutWireCone", &[base, height], &[slices, stacks]);
+    }
+    fn glut_wire_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32) {
+        self.glut_shape("glutWireCylinder", &[radius, height], &[slices, stacks]);
+    }
+    fn glut_wire_tetrahedron(&mut self) {
+        self.glut_shape("glutWireTetrahedron", &[], &[]);
+    }
+    fn glut_wire_octahedron(&mut self) {
+        self.glut_shape("glutWireOctahedron", &[], &[]);
+    }
+    fn glut_wire_dodecahedron(&mut self) {
+        self.glut_shape("glutWireDodecahedron", &[], &[]);
+    }
+    fn glut_wire_icosahedron(&mut self) {
+        self.glut_shape("glutWireIcosahedron", &[], &[]);
+    }
+    fn glut_wire_rhombic_dodecahedron(&mut self) {
+        self.glut_shape("glutWireRhombicDodecahedron", &[], &[]);
+    }
+    fn glut_wire_sierpinski_sponge(&mut self, num_levels: i32, offset: [f64; 3], scale: f64) {
+        self.glut_sponge("glutWireSierpinskiSponge", num_levels, offset, scale);
     }
 }

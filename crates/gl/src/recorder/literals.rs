@@ -1,5 +1,5 @@
-//! Values as C literals that read back to the same bits, and client data as
-//! `static const` arrays.
+//! Values as C literals that read back to the same bits, client data as `static const`
+//! arrays, and the GLUT shape calls.
 
 use super::*;
 
@@ -99,5 +99,40 @@ impl Recorder {
         self.statics.push_str("};\n");
         self.written.insert((c_type, bits), name.clone());
         name
+    }
+}
+
+impl Recorder {
+    /// The line of a GLUT shape call `name(doubles..., counts...)`; a negative count
+    /// (freeglut draws nothing) becomes a comment saying so.
+    pub(super) fn glut_shape(&mut self, name: &str, doubles: &[f64], counts: &[i32]) {
+        if counts.iter().any(|&n| n < 0) {
+            return self.line(&format!(
+                "/* {name} with a negative count: nothing to draw */"
+            ));
+        }
+        let args: Vec<String> = doubles
+            .iter()
+            .map(|&v| Self::double_literal(v))
+            .chain(counts.iter().map(i32::to_string))
+            .collect();
+        self.line(&format!("{name}({});", args.join(", ")));
+    }
+
+    /// The line of `glut{Solid,Wire}SierpinskiSponge(num_levels, offset, scale)`, the
+    /// offset as a compound literal.
+    pub(super) fn glut_sponge(
+        &mut self,
+        name: &str,
+        num_levels: i32,
+        offset: [f64; 3],
+        scale: f64,
+    ) {
+        let [x, y, z] = offset.map(Self::double_literal);
+        let s = format!(
+            "{name}({num_levels}, (GLdouble[3]){{{x}, {y}, {z}}}, {});",
+            Self::double_literal(scale)
+        );
+        self.line(&s);
     }
 }
