@@ -30,6 +30,12 @@
 //! A kernel evaluates a point as `begin`, `light_term` for each light, `finish` (crate
 //! private: the kernels are the public API).
 //!
+//! Under `GL_COLOR_MATERIAL` the material colours the mode names are a per-point input
+//! (a tint, crate private): the body multiplies the light's own colour by the point's
+//! colour where it would read the plan's product `x_cm x_cli` (announced with
+//! [`Arithmetic::tracked`], checked against [`crate::ColorMaterial::tracks`]); a kernel
+//! without tracking is instantiated without it.
+//!
 //! Each term the body evaluates is announced with [`Arithmetic::term`] (a no-op except
 //! for a test's recorder); the tests check that the body evaluates exactly the terms
 //! [`Term::applies`] lists, for every kind and model, and the GLSL of the Mesa phong
@@ -41,8 +47,10 @@
 //! saturate at the largest finite float; the clamps map NaN to 0.
 
 mod num;
+pub(crate) mod tint;
 
 pub use num::{Num, V3};
+pub(crate) use tint::{Tint, Tinted, Untinted};
 pub(crate) use num::{add, clamp_finite, dot, keep, max0, min_max, scale, sub};
 
 /// One term of the lighting equation (GL 2.1 section 2.14.1).
@@ -311,6 +319,13 @@ pub trait Arithmetic<N: Num> {
     fn term(&self, term: Term) {
         let _ = term;
     }
+    /// Called with each term whose material colour the body reads from the point's
+    /// tracked colour (`GL_COLOR_MATERIAL`, [`crate::ColorMaterial::tracks`]) rather
+    /// than from the plan; does nothing by default.
+    #[inline(always)]
+    fn tracked(&self, term: Term) {
+        let _ = term;
+    }
 }
 
 /// The reference arithmetic: `powf`, [`illume_math::normalize_or_zero`] (and its f64
@@ -380,6 +395,12 @@ pub(crate) trait Source<N: Num> {
     fn diffuse(&self) -> V3<N>;
     /// `s_cm * s_cli`.
     fn specular(&self) -> V3<N>;
+    /// `a_cli`, the light's own ambient (the constant of a tracked ambient colour).
+    fn light_ambient(&self) -> V3<N>;
+    /// `d_cli`, the light's own diffuse (the constant of a tracked diffuse colour).
+    fn light_diffuse(&self) -> V3<N>;
+    /// `s_cli`, the light's own specular (the constant of a tracked specular colour).
+    fn light_specular(&self) -> V3<N>;
     /// The eye-space position `P` (positional lights).
     fn position(&self) -> V3<N>;
     /// `VP` of a directional light.
@@ -523,16 +544,18 @@ pub(crate) fn finish<N: Num, A: Arithmetic<N>>(ops: &A, sums: &Sums<N>) -> (V3<N
 /// `kind` and `model` are what the kernel knows; the specialised kernels pass constants
 /// (each instance then keeps only its own branches). `None` when `ops` gives up.
 #[inline(always)]
-pub(crate) fn light_term<N: Num, S: Source<N>, A: Arithmetic<N>>(
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn light_term<N: Num, S: Source<N>, A: Arithmetic<N>, T: Tint<N>>(
     kind: LightKind,
     model: ModelKind,
     light: &S,
     ops: &A,
+    tint: &T,
     at: &At<N>,
     sums: &mut Sums<N>,
 ) -> Option<()> {
     if let Some(reach) = light_reach(kind, light, ops, &at.p)? {
-        light_shade(kind, model, light, ops, at, &reach, sums);
+        light_shade(kind, model, light, ops, tint, at, &reach, sums);
     }
     Some(())
 }
@@ -589,13 +612,16 @@ pub(crate) fn light_reach<N: Num, S: Source<N>, A: Arithmetic<N>>(
 }
 
 /// The second half of [`light_term`]: ambient, diffuse and specular with the normal
-/// `at.n`, scaled by `att * spot` and added to `sums` in the lanes `reach.live`.
+/// `at.n`, scaled by `att * spot` and added to `sums` in the lanes `reach.live`. The
+/// material colours `tint` tracks are its colour times the light's ([`tint::product`]).
 #[inline(always)]
-pub(crate) fn light_shade<N: Num, S: Source<N>, A: Arithmetic<N>>(
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn light_shade<N: Num, S: Source<N>, A: Arithmetic<N>, T: Tint<N>>(
     kind: LightKind,
     model: ModelKind,
     light: &S,
     ops: &A,
+    tint: &T,
     at: &At<N>,
     reach: &Reach<N>,
     sums: &mut Sums<N>,
@@ -607,7 +633,9 @@ pub(crate) fn light_shade<N: Num, S: Source<N>, A: Arithmetic<N>>(
     let n_dot_vp = dot(&at.n, &vp);
     // f_i: the lit side, strictly (NaN is not > 0).
     let lit = n_dot_vp.gt(N::ZERO);
-    let mut sum = light.ambient();
+    let mut sum = tint::product(ops, tint, Term::Ambient, light.ambient(), || {
+        light.light_ambient()
+    });
     if kind.specular {
         ops.term(Term::Specular);
         if model.reflection {
@@ -621,7 +649,10 @@ pub(crate) fn light_shade<N: Num, S: Source<N>, A: Arithmetic<N>>(
     }
     // Diffuse and specular only on the lit side (a scalar kernel skips them).
     if N::any(lit) {
-        let diffuse = keep(lit, &scale(&light.diffuse(), min_max(n_dot_vp)));
+        let d = tint::product(ops, tint, Term::Diffuse, light.diffuse(), || {
+            light.light_diffuse()
+        });
+        let diffuse = keep(lit, &scale(&d, min_max(n_dot_vp)));
         sum = add(&sum, &diffuse);
         if kind.specular {
             let base = if model.reflection {
@@ -638,7 +669,10 @@ pub(crate) fn light_shade<N: Num, S: Source<N>, A: Arithmetic<N>>(
             } else {
                 min_max(ops.pow(base, at.shininess))
             };
-            let spec = keep(lit, &scale(&light.specular(), f));
+            let sp = tint::product(ops, tint, Term::Specular, light.specular(), || {
+                light.light_specular()
+            });
+            let spec = keep(lit, &scale(&sp, f));
             if model.separate_specular {
                 sums.secondary = add(&sums.secondary, &keep(live, &scale(&spec, s)));
             } else {

@@ -26,12 +26,13 @@ mod lanes;
 pub use lanes::pow_lanes;
 
 use illume_light::EyeLight;
-use illume_math::Vec3;
+use illume_math::{Vec3, Vec4};
 
 use crate::equation::{
-    self, At, Exact, LightKind, ModelKind, Source, Sums, V3, lit_alpha, scene_color,
+    self, At, Exact, LightKind, ModelKind, Source, Sums, Tint, Tinted, Untinted, V3, lit_alpha,
+    scene_color, tint,
 };
-use crate::{Face, Lighting, LitColor, SpecularModel};
+use crate::{ColorMaterial, Face, Lighting, LitColor, SpecularModel, Tracking};
 
 /// `match $index { 0 => { const $I: usize = 0; $call } ... _ => $fallback }`: `$call`
 /// instantiated once per listed index (the monomorphised kernels).
@@ -85,6 +86,18 @@ impl Source<f32> for LightPlan {
         self.specular.to_array()
     }
     #[inline(always)]
+    fn light_ambient(&self) -> V3<f32> {
+        self.light.ambient().truncate().to_array()
+    }
+    #[inline(always)]
+    fn light_diffuse(&self) -> V3<f32> {
+        self.light.diffuse().truncate().to_array()
+    }
+    #[inline(always)]
+    fn light_specular(&self) -> V3<f32> {
+        self.light.specular().truncate().to_array()
+    }
+    #[inline(always)]
     fn position(&self) -> V3<f32> {
         self.light.position().truncate().to_array()
     }
@@ -128,6 +141,12 @@ impl Source<f32> for LightPlan {
 struct FacePlan {
     /// `e_cm + a_cm a_cs`.
     base: Vec3,
+    /// The mode of the colour this face's material tracks (`GL_COLOR_MATERIAL`), if any.
+    tracked: Option<ColorMaterial>,
+    /// `e_cm`, `a_cm a_cs` and `a_cs`: the base with a tracked colour ([`tint::scene`]).
+    emission: Vec3,
+    scene_ambient: Vec3,
+    a_cs: Vec3,
     /// The lit alpha, `clamp(d_cm.a)`.
     alpha: f32,
     shininess: f32,
@@ -155,6 +174,8 @@ pub struct Specialised {
     back: FacePlan,
     two_side: bool,
     model: ModelKind,
+    /// The colour tracked under `GL_COLOR_MATERIAL` the plan was made for.
+    tracking: Option<Tracking>,
 }
 
 impl Specialised {
@@ -166,8 +187,18 @@ impl Specialised {
             back: FacePlan::default(),
             two_side: false,
             model: ModelKind::default(),
+            tracking: None,
         };
         s.replan(lighting);
+        s
+    }
+
+    /// [`Specialised::new`] for points with a tracked colour: the plan of
+    /// [`Specialised::replan_tracked`].
+    #[must_use]
+    pub fn new_tracked(lighting: &Lighting, tracking: Option<Tracking>) -> Self {
+        let mut s = Specialised::new(lighting);
+        s.replan_tracked(lighting, tracking);
         s
     }
 
@@ -175,18 +206,36 @@ impl Specialised {
     /// Specialised::new(lighting)`, without allocating once the plan has held as many
     /// lights.
     pub fn replan(&mut self, lighting: &Lighting) {
+        self.replan_tracked(lighting, None);
+    }
+
+    /// [`Specialised::replan`] for points whose colour `GL_COLOR_MATERIAL` tracks as
+    /// `tracking` ([`Specialised::eval_tracked`], [`Specialised::eval_lanes_tracked`]): a
+    /// tracked face's plan keeps the light's own colour `x_cli` for each tracked
+    /// component and the kernel multiplies it by the point's colour. Its other plans,
+    /// and [`Specialised::eval`] on any plan, are those of `replan`; with `None` it is
+    /// `replan`.
+    pub fn replan_tracked(&mut self, lighting: &Lighting, tracking: Option<Tracking>) {
         let model = &lighting.model;
         let infinite_h =
             !model.local_viewer && lighting.specular_model == SpecularModel::HalfVector;
         let plan = |face: Face, out: &mut FacePlan| {
             let (m, flip) = lighting.material(face);
+            let tracked = tracking.filter(|t| t.tracks(face)).map(|t| t.mode);
+            let specular_tracked = tracked.is_some_and(|t| t == ColorMaterial::Specular);
             let a_cm = m.ambient.truncate();
             let d_cm = m.diffuse.truncate();
             let s_cm = m.specular.truncate();
             out.lights.clear();
             out.lights.extend(lighting.lights().iter().map(|l| {
                 let specular = s_cm * l.specular().truncate();
-                let kind = LightKind::planned(l, specular != Vec3::ZERO, infinite_h);
+                // A tracked specular colour may be non-zero where `s_cm` is zero.
+                let lit = if specular_tracked {
+                    l.specular().truncate() != Vec3::ZERO
+                } else {
+                    specular != Vec3::ZERO
+                };
+                let kind = LightKind::planned(l, lit, infinite_h);
                 let vp = l.direction_to_light_or_zero(Vec3::ZERO);
                 LightPlan {
                     light: *l,
@@ -202,6 +251,10 @@ impl Specialised {
                 }
             }));
             out.base = scene_color(m.emission.truncate(), a_cm, model.ambient.truncate());
+            out.tracked = tracked;
+            out.emission = m.emission.truncate();
+            out.scene_ambient = a_cm * model.ambient.truncate();
+            out.a_cs = model.ambient.truncate();
             out.alpha = lit_alpha(m.diffuse.w);
             out.shininess = m.shininess;
             out.flip = flip;
@@ -212,6 +265,7 @@ impl Specialised {
             plan(Face::Back, &mut self.back);
         }
         self.model = ModelKind::of(lighting);
+        self.tracking = tracking;
     }
 
     /// The plan of `face`: the back one only under two-sided lighting.
@@ -232,34 +286,82 @@ impl Specialised {
         // `index()` is in 0..8: every value past 6 is 7.
         monomorphise!(
             self.model.index(),
-            eval_plan::<7>(plan, position, n),
+            eval_plan::<7, _>(plan, &Untinted, position, n),
             [0 1 2 3 4 5 6],
-            |M| eval_plan::<M>(plan, position, n)
+            |M| eval_plan::<M, _>(plan, &Untinted, position, n)
         )
+    }
+
+    /// Lights one point of colour `color` under the plan's tracking
+    /// ([`Specialised::replan_tracked`]): bit for bit [`Lighting::eval_tracked`]`(position,
+    /// normal, face, tracking, color)`. Without tracking (or for an untracked face) it is
+    /// [`Specialised::eval`].
+    #[inline]
+    #[must_use]
+    pub fn eval_tracked(&self, position: Vec3, normal: Vec3, color: Vec4, face: Face) -> LitColor {
+        let plan = self.plan(face);
+        let Some(mode) = plan.tracked else {
+            return self.eval(position, normal, face);
+        };
+        let n = if plan.flip { -normal } else { normal };
+        let tint = Tinted {
+            mode,
+            color: color.to_array(),
+        };
+        monomorphise!(
+            self.model.index(),
+            eval_plan::<7, _>(plan, &tint, position, n),
+            [0 1 2 3 4 5 6],
+            |M| eval_plan::<M, _>(plan, &tint, position, n)
+        )
+    }
+
+    /// The tracking the plan was made for ([`Specialised::replan_tracked`]).
+    #[must_use]
+    pub fn tracking(&self) -> Option<Tracking> {
+        self.tracking
     }
 }
 
 /// The equation for one face plan, the model `ModelKind::ALL[MODEL]` fixed at compile
 /// time, each light's kind too (`LightKind::ALL[l.index]`, which is `l.kind`).
 #[inline(always)]
-fn eval_plan<const MODEL: usize>(plan: &FacePlan, p: Vec3, n: Vec3) -> LitColor {
+fn eval_plan<const MODEL: usize, T: Tint<f32>>(
+    plan: &FacePlan,
+    tint: &T,
+    p: Vec3,
+    n: Vec3,
+) -> LitColor {
     // `Exact` always answers; the zero default is never taken.
-    let (primary, secondary) = plan_sums::<MODEL>(plan, p, n)
+    let (primary, secondary) = plan_sums::<MODEL, T>(plan, tint, p, n)
         .map_or(([0.0; 3], [0.0; 3]), |sums| equation::finish(&Exact, &sums));
     LitColor {
-        primary: Vec3::from_array(primary).extend(plan.alpha),
+        primary: Vec3::from_array(primary).extend(tint::alpha(&Exact, tint, plan.alpha)),
         secondary: Vec3::from_array(secondary).extend(0.0),
     }
 }
 
 /// The sums of [`eval_plan`] before their clamps.
 #[inline(always)]
-fn plan_sums<const MODEL: usize>(plan: &FacePlan, p: Vec3, n: Vec3) -> Option<Sums<f32>> {
+fn plan_sums<const MODEL: usize, T: Tint<f32>>(
+    plan: &FacePlan,
+    tint: &T,
+    p: Vec3,
+    n: Vec3,
+) -> Option<Sums<f32>> {
     let model = ModelKind::ALL[MODEL];
+    let base = tint::scene(
+        &Exact,
+        tint,
+        plan.base.to_array(),
+        plan.emission.to_array(),
+        plan.scene_ambient.to_array(),
+        plan.a_cs.to_array(),
+    );
     let (at, mut sums) = equation::begin(
         model,
         &Exact,
-        plan.base.to_array(),
+        base,
         p.to_array(),
         n.to_array(),
         plan.shininess,
@@ -268,9 +370,9 @@ fn plan_sums<const MODEL: usize>(plan: &FacePlan, p: Vec3, n: Vec3) -> Option<Su
         // `index` is in 0..14: every value past 12 is 13.
         monomorphise!(
             l.index,
-            kind_term::<13>(model, l, &at, &mut sums),
+            kind_term::<13, T>(model, l, tint, &at, &mut sums),
             [0 1 2 3 4 5 6 7 8 9 10 11 12],
-            |K| kind_term::<K>(model, l, &at, &mut sums)
+            |K| kind_term::<K, T>(model, l, tint, &at, &mut sums)
         )?;
     }
     Some(sums)
@@ -278,13 +380,14 @@ fn plan_sums<const MODEL: usize>(plan: &FacePlan, p: Vec3, n: Vec3) -> Option<Su
 
 /// One light of kind `LightKind::ALL[KIND]`, fixed at compile time.
 #[inline(always)]
-fn kind_term<const KIND: usize>(
+fn kind_term<const KIND: usize, T: Tint<f32>>(
     model: ModelKind,
     l: &LightPlan,
+    tint: &T,
     at: &At<f32>,
     sums: &mut Sums<f32>,
 ) -> Option<()> {
-    equation::light_term(LightKind::ALL[KIND], model, l, &Exact, at, sums)
+    equation::light_term(LightKind::ALL[KIND], model, l, &Exact, tint, at, sums)
 }
 
 const _: () = assert!(LightKind::ALL.len() == 14 && ModelKind::ALL.len() == 8);

@@ -6,7 +6,7 @@ use illume_light::{EyeLight, EyeLight64};
 use illume_math::{DVec3, Vec3};
 
 use crate::equation::{
-    self, Arithmetic, Exact, LightKind, ModelKind, Source, V3, lit_alpha, scene_color,
+    self, Arithmetic, Exact, LightKind, ModelKind, Source, Untinted, V3, lit_alpha, scene_color,
 };
 use crate::{Face, Lighting, LitColor, LitColor64};
 
@@ -32,6 +32,18 @@ macro_rules! unplanned_source {
             #[inline(always)]
             fn specular(&self) -> V3<$S> {
                 (self.s_cm * self.light.specular().truncate()).to_array()
+            }
+            #[inline(always)]
+            fn light_ambient(&self) -> V3<$S> {
+                self.light.ambient().truncate().to_array()
+            }
+            #[inline(always)]
+            fn light_diffuse(&self) -> V3<$S> {
+                self.light.diffuse().truncate().to_array()
+            }
+            #[inline(always)]
+            fn light_specular(&self) -> V3<$S> {
+                self.light.specular().truncate().to_array()
             }
             #[inline(always)]
             fn position(&self) -> V3<$S> {
@@ -84,6 +96,20 @@ pub(crate) fn eval<A: Arithmetic<f32>>(
     ops: &A,
 ) -> Option<LitColor> {
     let (m, flip) = lighting.material(face);
+    eval_material(lighting, m, flip, position, normal, ops)
+}
+
+/// [`eval`] with the material `m` and normal sign `flip` given (the material of a face
+/// with a tracked colour applied, [`Lighting::eval_tracked`]).
+#[inline(always)]
+pub(crate) fn eval_material<A: Arithmetic<f32>>(
+    lighting: &Lighting,
+    m: &crate::Material,
+    flip: bool,
+    position: Vec3,
+    normal: Vec3,
+    ops: &A,
+) -> Option<LitColor> {
     let n = if flip { -normal } else { normal };
     let model = ModelKind::of(lighting);
     let (a_cm, d_cm, s_cm) = (
@@ -111,7 +137,8 @@ pub(crate) fn eval<A: Arithmetic<f32>>(
             d_cm,
             s_cm,
         };
-        equation::light_term(LightKind::of(light), model, &source, ops, &at, &mut sums)?;
+        let kind = LightKind::of(light);
+        equation::light_term(kind, model, &source, ops, &Untinted, &at, &mut sums)?;
     }
     let (primary, secondary) = equation::finish(ops, &sums);
     Some(LitColor {
@@ -175,7 +202,7 @@ fn sums_f64(
             s_cm,
         };
         let kind = LightKind::of_f64(light);
-        equation::light_term(kind, model, &source, &Exact, &at, &mut sums)?;
+        equation::light_term(kind, model, &source, &Exact, &Untinted, &at, &mut sums)?;
     }
     Some(sums)
 }

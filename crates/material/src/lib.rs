@@ -163,6 +163,80 @@ pub enum ColorMaterial {
     AmbientAndDiffuse,
 }
 
+impl ColorMaterial {
+    /// Every mode.
+    pub const ALL: [ColorMaterial; 5] = [
+        ColorMaterial::Ambient,
+        ColorMaterial::Diffuse,
+        ColorMaterial::Specular,
+        ColorMaterial::Emission,
+        ColorMaterial::AmbientAndDiffuse,
+    ];
+
+    /// Whether the material colour `term` reads is the tracked colour `c` in this mode:
+    /// [`equation::Term::Emission`] reads `e_cm` (`c + a_cm a_cs`),
+    /// [`equation::Term::SceneAmbient`] and [`equation::Term::Ambient`] `a_cm` (`e_cm
+    /// + c a_cs`, `c a_cli`), [`equation::Term::Diffuse`] `d_cm` (`c d_cli`),
+    /// [`equation::Term::Specular`] `s_cm` (`c s_cli`) and [`equation::Term::Clamp`]
+    /// the lit alpha `d_cm.a` (`clamp(c.a)`); no other term reads a material colour.
+    ///
+    /// ```
+    /// use illume_material::ColorMaterial;
+    /// use illume_material::equation::Term;
+    /// assert!(ColorMaterial::AmbientAndDiffuse.tracks(Term::Clamp));
+    /// assert!(!ColorMaterial::Specular.tracks(Term::Diffuse));
+    /// ```
+    #[must_use]
+    pub fn tracks(self, term: equation::Term) -> bool {
+        use ColorMaterial as C;
+        use equation::Term as T;
+        match term {
+            T::Emission => self == C::Emission,
+            T::SceneAmbient | T::Ambient => matches!(self, C::Ambient | C::AmbientAndDiffuse),
+            T::Diffuse | T::Clamp => matches!(self, C::Diffuse | C::AmbientAndDiffuse),
+            T::Specular => self == C::Specular,
+            _ => false,
+        }
+    }
+}
+
+/// What `GL_COLOR_MATERIAL` makes a per-vertex input: the mode (`glColorMaterial`'s
+/// `mode`) and the faces whose material follows the colour (its `face`).
+///
+/// The material of a tracked face at a point with colour `c` is
+/// `material.with_color(mode, c)` ([`Material::with_color`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tracking {
+    /// Which material colours follow the colour.
+    pub mode: ColorMaterial,
+    /// The front material follows it (`GL_FRONT` or `GL_FRONT_AND_BACK`).
+    pub front: bool,
+    /// The back material follows it (`GL_BACK` or `GL_FRONT_AND_BACK`).
+    pub back: bool,
+}
+
+impl Tracking {
+    /// The material of `face` at a point of colour `color`: `material.with_color(mode,
+    /// color)` when that face is tracked, else `material`.
+    #[must_use]
+    pub fn apply(self, material: Material, face: Face, color: Vec4) -> Material {
+        if self.tracks(face) {
+            material.with_color(self.mode, color)
+        } else {
+            material
+        }
+    }
+
+    /// Whether the material of `face` (front or back) follows the colour.
+    #[must_use]
+    pub fn tracks(self, face: Face) -> bool {
+        match face {
+            Face::Front => self.front,
+            Face::Back => self.back,
+        }
+    }
+}
+
 impl Default for Material {
     /// GL's default material.
     fn default() -> Self {
@@ -421,6 +495,40 @@ impl Lighting {
     /// model ambient are widened exactly.
     pub fn eval_f64(&self, position: DVec3, normal: DVec3, face: Face) -> LitColor64 {
         general::eval_f64(self, position, normal, face)
+    }
+
+    /// Lights one point whose colour `color` is tracked under `GL_COLOR_MATERIAL`:
+    /// [`Self::eval`] with the material of `face` (see [`Self::material`]) replaced by
+    /// `tracking.apply(material, face, color)` ([`Tracking::apply`]). Under one-sided
+    /// lighting both faces use the front material, so `tracking.front` decides.
+    ///
+    /// ```
+    /// use illume_light::Light;
+    /// use illume_material::{ColorMaterial, Face, LightModel, Lighting, Material, Tracking};
+    /// use illume_math::{Mat4, Vec3, Vec4};
+    ///
+    /// let mut lighting = Lighting::new(LightModel::default(), Material::default(), Material::default());
+    /// lighting.add_light(&Light::gl_default(0), Mat4::IDENTITY);
+    /// let tracking = Tracking { mode: ColorMaterial::Diffuse, front: true, back: true };
+    /// let red = Vec4::new(1.0, 0.0, 0.0, 0.5);
+    /// let (p, n) = (Vec3::new(0.0, 0.0, -3.0), Vec3::Z);
+    /// let c = lighting.eval_tracked(p, n, Face::Front, tracking, red);
+    /// lighting.front.diffuse = red;
+    /// assert_eq!(c, lighting.eval(p, n, Face::Front));
+    /// ```
+    pub fn eval_tracked(
+        &self,
+        position: Vec3,
+        normal: Vec3,
+        face: Face,
+        tracking: Tracking,
+        color: Vec4,
+    ) -> LitColor {
+        let (m, flip) = self.material(face);
+        let tracked_face = if flip { Face::Back } else { Face::Front };
+        let m = tracking.apply(*m, tracked_face, color);
+        general::eval_material(self, &m, flip, position, normal, &equation::Exact)
+            .unwrap_or_default()
     }
 }
 

@@ -6,8 +6,8 @@ use illume_math::Vec4;
 use illume_mesh::Mesh;
 use illume_raster::{Bins, DrawState, Framebuffer, Vertex};
 
-use crate::draw::{VERTEX_CHUNK, clip_space, draw, fill};
-use crate::shaders::{Constant, Eval, Smooth, lit_lanes};
+use crate::draw::{VERTEX_CHUNK, clip_space, draw, drawn_colors, fill, vertex_colours};
+use crate::shaders::{Constant, Eval, Smooth};
 use crate::{
     Coloring, Kernel, NormalSource, Scratch, ShadeModel, Surface, eye_vertex, normal_matrix,
 };
@@ -34,7 +34,7 @@ pub struct Batch {
 /// Whether [`Batch::draw`] merges a draw of `surface` with `coloring` (lit, one-sided,
 /// flat or smooth, fewer than [`Batch::MAX_TRIANGLES`] triangles) into a batch.
 pub(crate) fn mergeable(surface: &Surface<'_>, coloring: &Coloring<'_>) -> bool {
-    matches!(coloring, Coloring::Lit(l) if !l.model.two_side)
+    coloring.lit(0).is_some_and(|(l, _)| !l.model.two_side)
         && surface.shading != ShadeModel::Phong
         && surface.mesh.triangles.len() < Batch::MAX_TRIANGLES
 }
@@ -163,7 +163,7 @@ pub(crate) fn lit_vertices(
     scratch: &mut Scratch,
     out: &mut Vec<Vertex<Vec4>>,
 ) {
-    let Coloring::Lit(lighting) = *coloring else {
+    let Some((lighting, tracked)) = coloring.lit(surface.mesh.positions.len()) else {
         return;
     };
     let Scratch {
@@ -172,24 +172,18 @@ pub(crate) fn lit_vertices(
         eyes,
         front,
         fast,
+        face_colors,
         ..
     } = scratch;
     let mesh = clip_space(surface, face, clip);
     let n = mesh.positions.len();
+    let tracked = drawn_colors(surface, tracked, face_colors).filter(|t| t.colors.len() >= n);
     let general = lighting;
-    let lighting = Eval::planned(kernel, lighting, fast);
+    let lighting = Eval::planned(kernel, lighting, tracked.map(|t| t.tracking), fast);
     let nm = normal_matrix(surface.modelview);
     fill(eyes, n, |i| eye_vertex(surface, nm, mesh, i));
-    match (&lighting, kernel) {
-        (Eval::Specialised(fast), Kernel::Lanes) if !general.model.separate_specular => {
-            lit_lanes(fast, eyes, Face::Front, front)
-        }
-        _ => fill(front, n, |i| {
-            let (p, nrm) = eyes[i];
-            let c = lighting.eval(p, nrm, Face::Front);
-            c.primary + c.secondary
-        }),
-    }
+    let colors = tracked.map(|t| t.colors);
+    vertex_colours(&lighting, kernel, general, eyes, colors, Face::Front, front);
     out.extend(
         clip.iter()
             .zip(front.iter())

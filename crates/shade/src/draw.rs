@@ -9,8 +9,8 @@ use rayon::prelude::*;
 
 use crate::shaders::{Constant, Eval, PhongLanes, Smooth, SmoothTwoSided, lit_lanes};
 use crate::{
-    Coloring, Kernel, NormalSource, ShadeModel, Surface, eye_vertex, face_of, normal_matrix,
-    renormalize,
+    Coloring, Kernel, NormalSource, ShadeModel, Surface, Tracked, eye_vertex, face_of,
+    normal_matrix, renormalize,
 };
 
 /// Vertices per parallel task of the vertex stage.
@@ -36,11 +36,15 @@ pub struct Scratch {
     pub(crate) smooth: Vec<Vertex<Vec4>>,
     pub(crate) two_sided: Vec<Vertex<(Vec4, Vec4)>>,
     pub(crate) phong: Vec<Vertex<(Vec3, Vec3)>>,
+    /// The tracked colours of the face-normal copy's vertices.
+    pub(crate) face_colors: Vec<Vec4>,
+    pub(crate) phong_tracked: Vec<Vertex<((Vec3, Vec3), Vec4)>>,
     pub(crate) fast: Option<Specialised>,
     pub(crate) bins_unlit: Bins<()>,
     pub(crate) bins_smooth: Bins<Vec4>,
     pub(crate) bins_two_sided: Bins<(Vec4, Vec4)>,
     pub(crate) bins_phong: Bins<(Vec3, Vec3)>,
+    pub(crate) bins_phong_tracked: Bins<((Vec3, Vec3), Vec4)>,
 }
 
 /// The mesh a draw uses (`surface.mesh`, or its face-normal copy built in `face`) and its
@@ -62,6 +66,34 @@ pub(crate) fn clip_space<'a>(
         mvp * mesh.positions[i].extend(1.0)
     });
     mesh
+}
+
+/// The tracked colours of the vertices of the drawn mesh: `colors` itself for the mesh's
+/// own normals; for face normals, those of the vertices the copy's corners come from
+/// (into `face_colors`, in the order of [`Mesh::face_normals_into`]: three corners per
+/// triangle whose vertices exist).
+pub(crate) fn drawn_colors<'a>(
+    surface: &Surface<'_>,
+    tracked: Option<Tracked<'a>>,
+    face_colors: &'a mut Vec<Vec4>,
+) -> Option<Tracked<'a>> {
+    let t = tracked?;
+    match surface.normals {
+        NormalSource::Mesh => Some(t),
+        NormalSource::Face => {
+            let mesh = surface.mesh;
+            face_colors.clear();
+            for (i, tri) in mesh.triangles.iter().enumerate() {
+                if mesh.triangle_positions(i).is_some() {
+                    face_colors.extend(tri.iter().map(|&v| t.colors[v as usize]));
+                }
+            }
+            Some(Tracked {
+                colors: face_colors,
+                ..t
+            })
+        }
+    }
 }
 
 /// `out` cleared and refilled with `f(0..n)` on rayon's threads, in its own memory.
@@ -106,36 +138,57 @@ pub fn draw(
         smooth,
         two_sided,
         phong,
+        face_colors,
+        phong_tracked,
         fast,
         bins_unlit,
         bins_smooth,
         bins_two_sided,
         bins_phong,
+        bins_phong_tracked,
     } = scratch;
     let mesh = clip_space(surface, face, clip);
     let n = mesh.positions.len();
     let clip = &clip[..];
     let tris = &mesh.triangles;
-    let lighting = match *coloring {
-        Coloring::Unlit(color) => {
-            unlit.clear();
-            unlit.extend(clip.iter().map(|&c| Vertex {
-                clip: c,
-                varying: (),
-            }));
-            let shader = Constant(|_: &(), _| color);
-            illume_raster::draw(fb, state, unlit, tris, &shader, bins_unlit);
-            return;
-        }
-        Coloring::Lit(l) => l,
+    let Some((lighting, tracked)) = coloring.lit(surface.mesh.positions.len()) else {
+        let color = match *coloring {
+            Coloring::Unlit(color) => color,
+            _ => Vec4::ZERO,
+        };
+        unlit.clear();
+        unlit.extend(clip.iter().map(|&c| Vertex {
+            clip: c,
+            varying: (),
+        }));
+        let shader = Constant(|_: &(), _| color);
+        illume_raster::draw(fb, state, unlit, tris, &shader, bins_unlit);
+        return;
     };
+    let tracked = drawn_colors(surface, tracked, face_colors).filter(|t| t.colors.len() >= n);
     let two_side = lighting.model.two_side;
     let general = lighting;
-    let lighting = Eval::planned(kernel, lighting, fast);
+    let lighting = Eval::planned(kernel, lighting, tracked.map(|t| t.tracking), fast);
+    let colors = tracked.map(|t| t.colors);
     let nm = normal_matrix(surface.modelview);
     let eye = |i: usize| eye_vertex(surface, nm, mesh, i);
     match surface.shading {
         ShadeModel::Phong => {
+            if let Some(colors) = colors {
+                // The colour interpolated with the position and normal, the scalar kernel
+                // per pixel.
+                fill(phong_tracked, n, |i| Vertex {
+                    clip: clip[i],
+                    varying: (eye(i), colors[i]),
+                });
+                let shader = |f: &Fragment<((Vec3, Vec3), Vec4)>| {
+                    let ((p, n), c) = f.varying;
+                    let face = face_of(f.front_facing);
+                    lighting.eval_tracked(p, renormalize(n), c, face).color()
+                };
+                illume_raster::draw(fb, state, phong_tracked, tris, &shader, bins_phong_tracked);
+                return;
+            }
             fill(phong, n, |i| Vertex {
                 clip: clip[i],
                 varying: eye(i),
@@ -162,19 +215,8 @@ pub fn draw(
             let flat = surface.shading == ShadeModel::Flat;
             fill(eyes, n, eye);
             let eyes = &eyes[..];
-            // The vertex colours `clamp(primary) + clamp(secondary)` for one face: LANES at a
-            // time with the lane kernel when there is no separate specular (the secondary
-            // colour is then 0, so the sum is the lane kernel's clamped colour), else point
-            // by point.
-            let colours = |face: Face, out: &mut Vec<Vec4>| match (&lighting, kernel) {
-                (Eval::Specialised(fast), Kernel::Lanes) if !general.model.separate_specular => {
-                    lit_lanes(fast, eyes, face, out)
-                }
-                _ => fill(out, eyes.len(), |i| {
-                    let (p, nrm) = eyes[i];
-                    let c = lighting.eval(p, nrm, face);
-                    c.primary + c.secondary
-                }),
+            let colours = |face: Face, out: &mut Vec<Vec4>| {
+                vertex_colours(&lighting, kernel, general, eyes, colors, face, out)
             };
             colours(Face::Front, front);
             if two_side {
@@ -213,5 +255,36 @@ pub fn draw(
                 }
             }
         }
+    }
+}
+
+/// The vertex colours `clamp(primary) + clamp(secondary)` of the points `eyes` for one
+/// face, into `out`: [`LANES`](illume_material::LANES) at a time with the lane kernel
+/// when there is no separate specular (the secondary colour is then 0, so the sum is the
+/// lane kernel's clamped colour), else point by point; with `colors`, each point's
+/// tracked colour.
+pub(crate) fn vertex_colours(
+    lighting: &Eval<'_>,
+    kernel: Kernel,
+    general: &illume_material::Lighting,
+    eyes: &[(Vec3, Vec3)],
+    colors: Option<&[Vec4]>,
+    face: Face,
+    out: &mut Vec<Vec4>,
+) {
+    match (lighting, kernel, colors) {
+        (Eval::Specialised(fast), Kernel::Lanes, _) if !general.model.separate_specular => {
+            lit_lanes(fast, eyes, colors, face, out)
+        }
+        (_, _, Some(colors)) => fill(out, eyes.len(), |i| {
+            let (p, nrm) = eyes[i];
+            let c = lighting.eval_tracked(p, nrm, colors[i], face);
+            c.primary + c.secondary
+        }),
+        (_, _, None) => fill(out, eyes.len(), |i| {
+            let (p, nrm) = eyes[i];
+            let c = lighting.eval(p, nrm, face);
+            c.primary + c.secondary
+        }),
     }
 }

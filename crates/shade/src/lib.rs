@@ -61,7 +61,7 @@ mod batch;
 mod draw;
 mod shaders;
 
-use illume_material::{Face, Lighting};
+use illume_material::{Face, Lighting, Tracking};
 use illume_math::{Mat3, Mat4, Vec3, Vec4};
 use illume_mesh::Mesh;
 
@@ -114,6 +114,48 @@ pub enum Coloring<'a> {
     Lit(&'a Lighting),
     /// `GL_LIGHTING` off: this colour everywhere (the current `glColor`).
     Unlit(Vec4),
+    /// `GL_LIGHTING` and `GL_COLOR_MATERIAL` on with a colour per vertex: vertex `i` of
+    /// the mesh is lit with `lighting`'s material of its face replaced by
+    /// `tracking.apply(material, face, colors[i])` ([`Tracking::apply`],
+    /// [`Lighting::eval_tracked`]). Gouraud and flat vertices take the kernels' tracked
+    /// paths (the lane kernel: [`illume_material::Specialised::eval_lanes_tracked`]);
+    /// Phong interpolates the colour with the position and normal and lights each pixel
+    /// with the scalar kernel (specialised for [`Kernel::Lanes`]). With fewer colours
+    /// than mesh vertices the draw is [`Coloring::Lit`]`(lighting)`.
+    Tracked {
+        /// The lights, model and the materials the colour is applied to.
+        lighting: &'a Lighting,
+        /// Which material colours follow the vertex colour, and on which faces.
+        tracking: Tracking,
+        /// The colour of each mesh vertex (`glColor` or the colour array).
+        colors: &'a [Vec4],
+    },
+}
+
+impl<'a> Coloring<'a> {
+    /// The lighting of a lit colouring, and the tracked colours when there are enough
+    /// for `vertices` vertices; `None` unlit.
+    pub(crate) fn lit(&self, vertices: usize) -> Option<(&'a Lighting, Option<Tracked<'a>>)> {
+        match *self {
+            Coloring::Unlit(_) => None,
+            Coloring::Lit(l) => Some((l, None)),
+            Coloring::Tracked {
+                lighting,
+                tracking,
+                colors,
+            } => Some((
+                lighting,
+                (colors.len() >= vertices).then_some(Tracked { tracking, colors }),
+            )),
+        }
+    }
+}
+
+/// The tracked colours of a [`Coloring::Tracked`] draw.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Tracked<'a> {
+    pub(crate) tracking: Tracking,
+    pub(crate) colors: &'a [Vec4],
 }
 
 /// The normal matrix: the inverse transpose of the modelview's upper-left 3x3,

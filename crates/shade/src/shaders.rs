@@ -1,7 +1,7 @@
 //! The span shaders of the three shade models, and the lane kernel over vertices: what
 //! the rasterizer calls per lane group, in [`illume_math::lanes`] types.
 
-use illume_material::{Face, Lighting, Specialised};
+use illume_material::{Face, Lighting, Specialised, Tracking};
 use illume_math::lanes::{F32s, LANES, Lane, U32s, V3s, load3, renormalize3};
 use illume_math::{Vec3, Vec4};
 use illume_raster::{Fragment, Span, SpanShader, Varying};
@@ -123,16 +123,20 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
 ///
 /// A last, partial group repeats its first point in the unused lanes (a real point, so
 /// the group is not sent to the scalar fallback by padding).
+///
+/// With `colors` (one per point), the points' tracked colours
+/// ([`Specialised::eval_lanes_tracked`]) under the plan's tracking.
 pub(crate) fn lit_lanes(
     fast: &Specialised,
     eyes: &[(Vec3, Vec3)],
+    colors: Option<&[Vec4]>,
     face: Face,
     out: &mut Vec<Vec4>,
 ) {
     out.clear();
     out.resize(eyes.len(), Vec4::ZERO);
-    let chunk = |(out, eyes): (&mut [Vec4], &[(Vec3, Vec3)])| {
-        for (out, group) in out.chunks_mut(LANES).zip(eyes.chunks(LANES)) {
+    let chunk = |start: usize, out: &mut [Vec4], eyes: &[(Vec3, Vec3)]| {
+        for (g, (out, group)) in out.chunks_mut(LANES).zip(eyes.chunks(LANES)).enumerate() {
             let mut p = [[0.0f32; LANES]; 3];
             let mut n = [[0.0f32; LANES]; 3];
             for k in 0..LANES {
@@ -142,7 +146,21 @@ pub(crate) fn lit_lanes(
                     n[i][k] = nk[i];
                 }
             }
-            let c = fast.eval_lanes(&p, &n, face);
+            let c = match colors {
+                None => fast.eval_lanes(&p, &n, face),
+                Some(colors) => {
+                    let first = start + g * LANES;
+                    let group = &colors[first..first + out.len()];
+                    let mut c = [[0.0f32; LANES]; 4];
+                    for k in 0..LANES {
+                        let ck = group.get(k).unwrap_or(&group[0]);
+                        for i in 0..4 {
+                            c[i][k] = ck[i];
+                        }
+                    }
+                    fast.eval_lanes_tracked(&p, &n, &c, face)
+                }
+            };
             for (k, o) in out.iter_mut().enumerate() {
                 *o = Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]);
             }
@@ -150,47 +168,66 @@ pub(crate) fn lit_lanes(
     };
     // One chunk (one task) on this thread, without rayon.
     if eyes.len() <= VERTEX_CHUNK {
-        chunk((out, eyes));
+        chunk(0, out, eyes);
     } else {
         out.par_chunks_mut(VERTEX_CHUNK)
             .zip(eyes.par_chunks(VERTEX_CHUNK))
-            .for_each(chunk);
+            .enumerate()
+            .for_each(|(i, (out, eyes))| chunk(i * VERTEX_CHUNK, out, eyes));
     }
 }
 
 /// The lit colour of one point with the general or the specialised kernel (the lane
 /// kernel's scalar points use the specialised one); both give the same bits.
+/// The general one keeps the tracking of a [`crate::Coloring::Tracked`] draw.
 pub(crate) enum Eval<'a> {
-    General(&'a Lighting),
+    General(&'a Lighting, Option<Tracking>),
     Specialised(&'a Specialised),
 }
 
 impl<'a> Eval<'a> {
     /// The evaluator `kernel` asks for: `lighting` itself for [`Kernel::General`], else the
-    /// plan kept in `fast`, replanned for `lighting` (made on first use).
+    /// plan kept in `fast`, replanned for `lighting` and `tracking` (made on first use).
     pub(crate) fn planned(
         kernel: Kernel,
         lighting: &'a Lighting,
+        tracking: Option<Tracking>,
         fast: &'a mut Option<Specialised>,
     ) -> Eval<'a> {
         if kernel == Kernel::General {
-            return Eval::General(lighting);
+            return Eval::General(lighting, tracking);
         }
         match fast {
-            Some(f) => f.replan(lighting),
-            None => *fast = Some(Specialised::new(lighting)),
+            Some(f) => f.replan_tracked(lighting, tracking),
+            None => *fast = Some(Specialised::new_tracked(lighting, tracking)),
         }
         match fast {
             Some(f) => Eval::Specialised(f),
-            None => Eval::General(lighting),
+            None => Eval::General(lighting, tracking),
         }
     }
 
     #[inline(always)]
     pub(crate) fn eval(&self, p: Vec3, n: Vec3, face: Face) -> illume_material::LitColor {
         match self {
-            Eval::General(l) => l.eval(p, n, face),
+            Eval::General(l, _) => l.eval(p, n, face),
             Eval::Specialised(s) => s.eval(p, n, face),
+        }
+    }
+
+    /// [`Eval::eval`] of a point of colour `color` under the draw's tracking.
+    #[inline(always)]
+    pub(crate) fn eval_tracked(
+        &self,
+        p: Vec3,
+        n: Vec3,
+        color: Vec4,
+        face: Face,
+    ) -> illume_material::LitColor {
+        match self {
+            Eval::General(l, Some(t)) => l.eval_tracked(p, n, face, *t, color),
+            Eval::General(l, None) => l.eval(p, n, face),
+            Eval::Specialised(s) => s.eval_tracked(p, n, color, face),
         }
     }
 }

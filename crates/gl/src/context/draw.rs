@@ -10,6 +10,8 @@ use super::*;
 #[derive(Default)]
 pub(super) struct DrawWork {
     pub(super) mesh: Mesh,
+    /// The vertex colours of a colour-material draw on the shade path.
+    pub(super) colors: Vec<Vec4>,
     pub(super) segments: Vec<[u32; 2]>,
     pub(super) stage: StageWork,
 }
@@ -66,7 +68,12 @@ impl Context {
         } else {
             QuadSplit::Pipeline
         };
-        let DrawWork { mesh, stage, .. } = work;
+        let DrawWork {
+            mesh,
+            colors,
+            stage,
+            ..
+        } = work;
         triangles(mode, indices, split, &mut mesh.triangles);
         // Quads: llvmpipe's own split for `glBegin`/`glDrawArrays` draws that need no
         // clipping, unless flat with a colour varying from vertex to vertex. Quad strips:
@@ -100,9 +107,17 @@ impl Context {
         let two_side = lit && self.model.two_side;
         let one_material =
             materials.len() <= 1 || verts.iter().all(|v| v.material == verts[0].material);
+        // Materials that differ only by the colour COLOR_MATERIAL tracks: the shade path
+        // with the colours as a per-vertex input (per pixel, ILLUME_PHONG, the general path
+        // keeps the provoking vertex's material).
+        let tracked = !one_material
+            && lit
+            && self.caps.color_material
+            && self.shade_model_of_draw() != ShadeModel::Phong
+            && self.tracks_colors_only(verts, materials);
         let one_color = verts.iter().all(|v| v.color == verts[0].color);
         let w_one = verts.iter().all(|v| v.position.w == 1.0);
-        let fast = one_material
+        let fast = (one_material || tracked)
             && w_one
             && (lit || one_color)
             && (!self.caps.rescale_normal || self.caps.normalize)
@@ -118,12 +133,17 @@ impl Context {
                 .and_then(|v| materials.get(v.material as usize))
                 .copied()
                 .unwrap_or(self.material);
+            colors.clear();
+            if tracked {
+                colors.extend(verts.iter().map(|v| v.color));
+            }
             self.shade_mesh(
                 mesh,
                 illume_shade::NormalSource::Mesh,
                 state,
                 material,
                 verts[0].color,
+                tracked.then_some(&colors[..]),
             );
             return;
         }
@@ -155,6 +175,26 @@ impl Context {
                 work_stage,
             );
         });
+    }
+
+    /// Whether every vertex's material is the first vertex's with the vertex's colour
+    /// tracked under COLOR_MATERIAL ([`Context::tracked`]): the materials differ by the
+    /// tracked colour only (not by a `glMaterial` between begin and end).
+    fn tracks_colors_only(&self, verts: &[Vtx], materials: &[[Material; 2]]) -> bool {
+        let Some(&base) = verts.first().and_then(|v| materials.get(v.material as usize)) else {
+            return false;
+        };
+        let mut last = None;
+        verts.iter().all(|v| {
+            // Consecutive vertices of one material and colour are checked once.
+            if last == Some((v.material, v.color)) {
+                return true;
+            }
+            last = Some((v.material, v.color));
+            materials
+                .get(v.material as usize)
+                .is_some_and(|m| *m == self.tracked(base, v.color))
+        })
     }
 
     /// Points and lines of width 1 (llvmpipe's rules, illume-raster): lit per vertex
@@ -402,3 +442,6 @@ impl VertexStage {
         }
     }
 }
+
+#[cfg(test)]
+mod tests;

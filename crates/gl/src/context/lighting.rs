@@ -37,18 +37,28 @@ impl Context {
         })
     }
 
-    /// `materials` with the colour tracked under COLOR_MATERIAL applied (when enabled).
-    pub(super) fn tracked(&self, mut m: [Material; 2], color: Vec4) -> [Material; 2] {
-        if self.caps.color_material {
-            let mode = Self::color_material_kind(self.color_material_mode)
-                .unwrap_or(ColorMaterial::AmbientAndDiffuse);
-            for (i, face) in [FRONT, BACK].into_iter().enumerate() {
-                if self.color_material_face == face || self.color_material_face == FRONT_AND_BACK {
-                    m[i] = m[i].with_color(mode, color);
-                }
-            }
+    /// What `glColorMaterial` tracks: its mode and faces.
+    pub(super) fn tracking(&self) -> illume_material::Tracking {
+        let face = self.color_material_face;
+        illume_material::Tracking {
+            mode: Self::color_material_kind(self.color_material_mode)
+                .unwrap_or(ColorMaterial::AmbientAndDiffuse),
+            front: face == FRONT || face == FRONT_AND_BACK,
+            back: face == BACK || face == FRONT_AND_BACK,
         }
-        m
+    }
+
+    /// `materials` with the colour tracked under COLOR_MATERIAL applied (when enabled):
+    /// [`illume_material::Tracking::apply`] to each face.
+    pub(super) fn tracked(&self, m: [Material; 2], color: Vec4) -> [Material; 2] {
+        if !self.caps.color_material {
+            return m;
+        }
+        let t = self.tracking();
+        [
+            t.apply(m[0], Face::Front, color),
+            t.apply(m[1], Face::Back, color),
+        ]
     }
 
     /// Applies the current colour to the material under COLOR_MATERIAL, as GL does on

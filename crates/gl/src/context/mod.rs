@@ -89,6 +89,9 @@ pub struct Context {
     fb: Framebuffer,
     pool: Option<rayon::ThreadPool>,
     kernel: Kernel,
+    /// Triangle draws sent to illume-shade's path ([`Context::shade_mesh`]): what the
+    /// tests of the routing in [`Context::draw`] read.
+    shade_draws: u64,
     error: u32,
     matrix_mode: MatrixMode,
     modelview: Vec<Mat4>,
@@ -226,6 +229,7 @@ impl Context {
             fb,
             pool,
             kernel: Kernel::default(),
+            shade_draws: 0,
             error: NO_ERROR,
             matrix_mode: MatrixMode::Modelview,
             modelview: vec![Mat4::IDENTITY],

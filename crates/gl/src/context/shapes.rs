@@ -151,7 +151,14 @@ impl Context {
         } else {
             NormalSource::Mesh
         };
-        self.shade_mesh(mesh, source, state, materials, color.unwrap_or(self.color));
+        self.shade_mesh(
+            mesh,
+            source,
+            state,
+            materials,
+            color.unwrap_or(self.color),
+            None,
+        );
     }
 }
 
@@ -228,6 +235,8 @@ impl Context {
     /// Draws `mesh` (w = 1 positions, per-vertex normals) through illume-shade's tiled
     /// path under the current matrices, lights and `state`: lit with the front and back
     /// `material` when lighting is on, else in the clamped colour `unlit` everywhere.
+    /// With `colors` (one per mesh vertex, lit), each vertex's colour is tracked under
+    /// COLOR_MATERIAL ([`Coloring::Tracked`] with [`Context::tracking`]).
     pub(super) fn shade_mesh(
         &mut self,
         mesh: &Mesh,
@@ -235,7 +244,9 @@ impl Context {
         state: illume_raster::DrawState,
         material: [Material; 2],
         unlit: illume_math::Vec4,
+        colors: Option<&[illume_math::Vec4]>,
     ) {
+        self.shade_draws += 1;
         let projection = self.projection_top();
         let surface = Surface {
             mesh,
@@ -248,8 +259,16 @@ impl Context {
         self.update_lighting();
         self.lit.front = material[0];
         self.lit.back = material[1];
+        let tracking = self.tracking();
         let coloring = if self.caps.lighting {
-            Coloring::Lit(&self.lit)
+            match colors {
+                Some(colors) => Coloring::Tracked {
+                    lighting: &self.lit,
+                    tracking,
+                    colors,
+                },
+                None => Coloring::Lit(&self.lit),
+            }
         } else {
             Coloring::Unlit(clamp4(unlit))
         };

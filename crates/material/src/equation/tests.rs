@@ -9,13 +9,17 @@ use illume_math::{Mat4, Vec3, Vec4};
 
 use super::*;
 
-/// [`Exact`], recording every term announced.
+/// [`Exact`], recording every term announced (and, apart, every term announced as
+/// reading the tracked colour).
 #[derive(Default)]
-struct Recorder(RefCell<BTreeSet<Term>>);
+struct Recorder(RefCell<BTreeSet<Term>>, RefCell<BTreeSet<Term>>);
 
 impl Recorder {
     fn take(&self) -> BTreeSet<Term> {
         std::mem::take(&mut *self.0.borrow_mut())
+    }
+    fn take_tracked(&self) -> BTreeSet<Term> {
+        std::mem::take(&mut *self.1.borrow_mut())
     }
 }
 
@@ -35,6 +39,9 @@ impl Arithmetic<f32> for Recorder {
     fn term(&self, term: Term) {
         self.0.borrow_mut().insert(term);
     }
+    fn tracked(&self, term: Term) {
+        self.1.borrow_mut().insert(term);
+    }
 }
 
 /// An eye-space light read directly (white colours, the material folded in as 1).
@@ -49,6 +56,15 @@ impl Source<f32> for Plain {
     }
     fn specular(&self) -> V3<f32> {
         self.0.specular().truncate().to_array()
+    }
+    fn light_ambient(&self) -> V3<f32> {
+        self.ambient()
+    }
+    fn light_diffuse(&self) -> V3<f32> {
+        self.diffuse()
+    }
+    fn light_specular(&self) -> V3<f32> {
+        self.specular()
     }
     fn position(&self) -> V3<f32> {
         self.0.position().truncate().to_array()
@@ -101,28 +117,42 @@ fn set(terms: impl Iterator<Item = Term>) -> BTreeSet<Term> {
     terms.collect()
 }
 
+/// The point's terms as a kernel evaluates them: the base with the tint
+/// ([`tint::scene`]), [`begin`], [`finish`] and the lit alpha ([`tint::alpha`]).
+fn point_terms<T: Tint<f32>>(ops: &Recorder, model: ModelKind, tint: &T) {
+    let (p, n) = ([0.0, 0.0, -2.0], [0.0, 0.0, 1.0]);
+    let base = tint::scene(ops, tint, [0.1; 3], [0.0; 3], [0.1; 3], [0.2; 3]);
+    let Some((_, sums)) = begin(model, ops, base, p, n, 8.0) else {
+        panic!("Exact gave up")
+    };
+    finish(ops, &sums);
+    tint::alpha(ops, tint, 1.0);
+}
+
+/// One light's terms at a point it reaches and lights; the sum it added.
+fn light_terms<T: Tint<f32>>(ops: &Recorder, kind: LightKind, model: ModelKind, tint: &T) -> V3<f32> {
+    let (p, n) = ([0.0, 0.0, -2.0], [0.0, 0.0, 1.0]);
+    let light = Plain(light_of(kind));
+    let Some((at, mut sums)) = begin(model, &Exact, [0.0; 3], p, n, 8.0) else {
+        panic!("Exact gave up")
+    };
+    assert!(light_term(kind, model, &light, ops, tint, &at, &mut sums).is_some());
+    sums.primary
+}
+
 #[test]
 fn the_body_evaluates_exactly_the_terms_of_the_table() {
-    let (p, n) = ([0.0, 0.0, -2.0], [0.0, 0.0, 1.0]);
     for model in ModelKind::ALL {
         let ops = Recorder::default();
-        let begun = begin(model, &ops, [0.0; 3], p, n, 8.0);
-        let Some((_, sums)) = begun else {
-            panic!("Exact gave up")
-        };
-        finish(&ops, &sums);
+        point_terms(&ops, model, &Untinted);
         assert_eq!(
             ops.take(),
             set(Term::all_applying(None, model)),
             "{model:?}"
         );
+        assert!(ops.take_tracked().is_empty());
         for kind in LightKind::ALL {
-            let light = Plain(light_of(kind));
-            let Some((at, mut sums)) = begin(model, &Exact, [0.0; 3], p, n, 8.0) else {
-                panic!("Exact gave up")
-            };
-            assert!(light_term(kind, model, &light, &ops, &at, &mut sums).is_some());
-            let added = sums.primary;
+            let added = light_terms(&ops, kind, model, &Untinted);
             // The light reached the point: its terms were all evaluated.
             assert!(
                 added.iter().all(|&c| c > 0.0),
@@ -130,7 +160,43 @@ fn the_body_evaluates_exactly_the_terms_of_the_table() {
             );
             let want = set(Term::all_applying(Some(kind), model));
             assert_eq!(ops.take(), want, "{kind:?} {model:?}");
+            assert!(ops.take_tracked().is_empty(), "{kind:?} {model:?}");
         }
+    }
+}
+
+/// The tracked colour (`GL_COLOR_MATERIAL`): in each mode, the body evaluates the same
+/// terms as without it, and reads the point's colour in exactly those of them whose
+/// material colour the mode tracks ([`crate::ColorMaterial::tracks`]).
+#[test]
+fn a_tracked_colour_is_read_in_exactly_the_terms_its_mode_tracks() {
+    let tracked = |terms: BTreeSet<Term>, mode: crate::ColorMaterial| -> BTreeSet<Term> {
+        terms.into_iter().filter(|&t| mode.tracks(t)).collect()
+    };
+    for mode in crate::ColorMaterial::ALL {
+        let tint = Tinted {
+            mode,
+            color: [0.5, 0.75, 1.0, 0.5],
+        };
+        for model in ModelKind::ALL {
+            let ops = Recorder::default();
+            point_terms(&ops, model, &tint);
+            let want = set(Term::all_applying(None, model));
+            assert_eq!(ops.take(), want, "{mode:?} {model:?}");
+            assert_eq!(ops.take_tracked(), tracked(want, mode), "{mode:?} {model:?}");
+            for kind in LightKind::ALL {
+                let added = light_terms(&ops, kind, model, &tint);
+                assert!(added.iter().all(|&c| c > 0.0), "{mode:?} {kind:?}");
+                let want = set(Term::all_applying(Some(kind), model));
+                assert_eq!(ops.take(), want, "{mode:?} {kind:?} {model:?}");
+                let got = ops.take_tracked();
+                assert_eq!(got, tracked(want, mode), "{mode:?} {kind:?} {model:?}");
+            }
+        }
+    }
+    // Every term a mode tracks is read somewhere.
+    for mode in crate::ColorMaterial::ALL {
+        assert!(Term::ALL.iter().any(|&t| mode.tracks(t)), "{mode:?}");
     }
 }
 

@@ -30,12 +30,12 @@
 //! local-viewer position is evaluated lane by lane with the scalar kernel
 //! instead.
 
-use illume_math::Vec3;
 use illume_math::lanes::{F32s, LANES, Lane, U32s, V3s, dot3, load3, normalize3_or_zero, splat3};
 
 use super::{FacePlan, LightPlan, Specialised};
 use crate::Face;
-use crate::equation::{self, Arithmetic, Num, Source, V3};
+use crate::equation::{self, Arithmetic, Num, Source, Tint, Untinted, V3, tint};
+use illume_math::{Vec3, Vec4};
 
 /// One lane vector.
 type F = F32s;
@@ -216,6 +216,18 @@ impl Source<F> for LightPlan {
         splat3(self.specular)
     }
     #[inline(always)]
+    fn light_ambient(&self) -> V3s {
+        splat3(self.light.ambient().truncate())
+    }
+    #[inline(always)]
+    fn light_diffuse(&self) -> V3s {
+        splat3(self.light.diffuse().truncate())
+    }
+    #[inline(always)]
+    fn light_specular(&self) -> V3s {
+        splat3(self.light.specular().truncate())
+    }
+    #[inline(always)]
     fn position(&self) -> V3s {
         splat3(self.light.position().truncate())
     }
@@ -306,11 +318,88 @@ impl Specialised {
         let p = position;
         let finite = (p[0].is_finite() & p[1].is_finite() & p[2].is_finite()).all();
         let mut n = None;
-        if finite && let Some(c) = self.plan_lanes(self.plan(face), p, &normal, &mut n) {
+        let plan = self.plan(face);
+        if finite && let Some(c) = self.plan_lanes(plan, &Untinted, p, &normal, &mut n) {
             return c;
         }
         let n = n.unwrap_or_else(normal);
         self.eval_scalar(&p, &n, face)
+    }
+
+    /// [`Specialised::eval_lanes`] for points of colours `color` (`color[i][k]` is channel
+    /// `i` of point `k`) under the plan's tracking ([`Specialised::replan_tracked`]): the
+    /// lane kernel with the tracked material colours read per lane. The same as
+    /// [`Specialised::eval_tracked`]`(..).color()` per lane except for `pow`: within a
+    /// quarter of an 8-bit level (tested). Without tracking (or for an untracked face) it
+    /// is `eval_lanes`.
+    ///
+    /// ```
+    /// use illume_light::Light;
+    /// use illume_material::{ColorMaterial, Face, LANES, LightModel, Lighting, Material, Specialised, Tracking};
+    /// use illume_math::{Mat4, Vec3, Vec4};
+    ///
+    /// let mut lighting = Lighting::new(LightModel::default(), Material::default(), Material::default());
+    /// lighting.add_light(&Light::gl_default(0), Mat4::IDENTITY);
+    /// let tracking = Tracking { mode: ColorMaterial::AmbientAndDiffuse, front: true, back: true };
+    /// let fast = Specialised::new_tracked(&lighting, Some(tracking));
+    /// let p = [[0.1; LANES], [0.2; LANES], [-3.0; LANES]];
+    /// let n = [[0.0; LANES], [0.6; LANES], [0.8; LANES]];
+    /// let c = [[1.0; LANES], [0.5; LANES], [0.0; LANES], [0.25; LANES]];
+    /// let got = fast.eval_lanes_tracked(&p, &n, &c, Face::Front);
+    /// let (pk, nk) = (Vec3::new(0.1, 0.2, -3.0), Vec3::new(0.0, 0.6, 0.8));
+    /// let one = lighting.eval_tracked(pk, nk, Face::Front, tracking, Vec4::new(1.0, 0.5, 0.0, 0.25));
+    /// assert!((got[1][3] - one.color().y).abs() < 1e-3 && got[3][0] == 0.25);
+    /// ```
+    #[must_use]
+    pub fn eval_lanes_tracked(
+        &self,
+        position: &[Lane; 3],
+        normal: &[Lane; 3],
+        color: &[Lane; 4],
+        face: Face,
+    ) -> [Lane; 4] {
+        let plan = self.plan(face);
+        let Some(mode) = plan.tracked else {
+            return self.eval_lanes(position, normal, face);
+        };
+        let (p, n) = (load3(position), load3(normal));
+        let finite = |v: &V3s| (v[0].is_finite() & v[1].is_finite() & v[2].is_finite()).all();
+        if finite(&p) && finite(&n) {
+            let tint = equation::Tinted {
+                mode,
+                color: color.map(F::from_array),
+            };
+            if let Some(c) = self.plan_lanes(plan, &tint, p, &|| n, &mut None) {
+                return c;
+            }
+        }
+        self.eval_scalar_tracked(&p, &n, color, face)
+    }
+
+    /// [`Specialised::eval_tracked`]`(..).color()` lane by lane: the tracked kernel's
+    /// fallback.
+    #[cold]
+    #[inline(never)]
+    fn eval_scalar_tracked(
+        &self,
+        position: &V3s,
+        normal: &V3s,
+        color: &[Lane; 4],
+        face: Face,
+    ) -> [Lane; 4] {
+        let position = position.map(F::to_array);
+        let normal = normal.map(F::to_array);
+        let mut out = [[0.0; LANES]; 4];
+        for k in 0..LANES {
+            let p = Vec3::new(position[0][k], position[1][k], position[2][k]);
+            let n = Vec3::new(normal[0][k], normal[1][k], normal[2][k]);
+            let c = Vec4::new(color[0][k], color[1][k], color[2][k], color[3][k]);
+            let c = self.eval_tracked(p, n, c, face).color();
+            for (i, v) in c.to_array().into_iter().enumerate() {
+                out[i][k] = v;
+            }
+        }
+        out
     }
 
     /// [`Specialised::eval`]`(..).color()` lane by lane: the kernel's fallback.
@@ -335,9 +424,10 @@ impl Specialised {
     /// scalar). The normal is `normal()`, asked for (into `n`, unflipped) by the first
     /// light that reaches a lane; `None` too when it is not finite.
     #[inline(always)]
-    fn plan_lanes(
+    fn plan_lanes<T: Tint<F>>(
         &self,
         plan: &FacePlan,
+        tint: &T,
         p: V3s,
         normal: &impl Fn() -> V3s,
         n: &mut Option<V3s>,
@@ -345,8 +435,15 @@ impl Specialised {
         let model = self.model;
         let ops = LaneArithmetic;
         let zero = [ZERO; 3];
-        let (mut at, mut sums) =
-            equation::begin(model, &ops, splat3(plan.base), p, zero, plan.shininess)?;
+        let base = tint::scene(
+            &ops,
+            tint,
+            splat3(plan.base),
+            splat3(plan.emission),
+            splat3(plan.scene_ambient),
+            splat3(plan.a_cs),
+        );
+        let (mut at, mut sums) = equation::begin(model, &ops, base, p, zero, plan.shininess)?;
         for l in &plan.lights {
             let Some(reach) = equation::light_reach(l.kind, l, &ops, &at.p)? else {
                 continue;
@@ -359,10 +456,10 @@ impl Specialised {
                 }
                 at.n = if plan.flip { [-v[0], -v[1], -v[2]] } else { v };
             }
-            equation::light_shade(l.kind, model, l, &ops, &at, &reach, &mut sums);
+            equation::light_shade(l.kind, model, l, &ops, tint, &at, &reach, &mut sums);
         }
         let (primary, secondary) = equation::finish(&ops, &sums);
-        let alpha = equation::lit_alpha(splat(plan.alpha));
+        let alpha = tint::alpha(&ops, tint, equation::lit_alpha(splat(plan.alpha)));
         let color = |i: usize| (primary[i] + secondary[i]).clamp01().to_array();
         Some([color(0), color(1), color(2), alpha.to_array()])
     }
