@@ -12,6 +12,10 @@ pub(super) struct DrawWork {
     pub(super) mesh: Mesh,
     /// The vertex colours of a colour-material draw on the shade path.
     pub(super) colors: Vec<Vec4>,
+    /// Set by the caller of [`Context::draw`] when its materials differ only by the
+    /// colour COLOR_MATERIAL tracks by construction (gathered from a colour array:
+    /// [`Context::gather`]); otherwise `draw` checks the materials. Cleared by `draw`.
+    pub(super) tracked_colors: bool,
     pub(super) segments: Vec<[u32; 2]>,
     pub(super) stage: StageWork,
 }
@@ -72,8 +76,10 @@ impl Context {
             mesh,
             colors,
             stage,
+            tracked_colors,
             ..
         } = work;
+        let known_tracked = std::mem::take(tracked_colors);
         triangles(mode, indices, split, &mut mesh.triangles);
         // Quads: llvmpipe's own split for `glBegin`/`glDrawArrays` draws that need no
         // clipping, unless flat with a colour varying from vertex to vertex. Quad strips:
@@ -114,7 +120,7 @@ impl Context {
             && lit
             && self.caps.color_material
             && self.shade_model_of_draw() != ShadeModel::Phong
-            && self.tracks_colors_only(verts, materials);
+            && (known_tracked || self.tracks_colors_only(verts, materials));
         let one_color = verts.iter().all(|v| v.color == verts[0].color);
         let w_one = verts.iter().all(|v| v.position.w == 1.0);
         let fast = (one_material || tracked)

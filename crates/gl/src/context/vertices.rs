@@ -53,6 +53,9 @@ pub(super) struct Gathered {
     pub(super) verts: Vec<Vtx>,
     pub(super) indices: Vec<u32>,
     pub(super) materials: Vec<[Material; 2]>,
+    /// The materials are the current one with each vertex's colour tracked under
+    /// COLOR_MATERIAL (a colour array, lit): they differ by the tracked colour only.
+    pub(super) tracked_colors: bool,
 }
 
 impl Context {
@@ -80,7 +83,11 @@ impl Context {
             verts,
             indices: gathered,
             materials,
+            tracked_colors,
         } = out;
+        // `self.material` is already the current colour's tracked material, and every
+        // material pushed below is `tracked(self.material, color)`.
+        *tracked_colors = per_vertex_material;
         verts.clear();
         materials.clear();
         materials.push(self.material);
@@ -329,6 +336,7 @@ impl Context {
                 }
                 self.gather(&kept, &mut work.gathered);
                 let g = &work.gathered;
+                work.draw.tracked_colors = g.tracked_colors;
                 self.draw(
                     mode,
                     &g.verts,
@@ -342,6 +350,7 @@ impl Context {
         }
         self.gather(indices, &mut work.gathered);
         let g = &work.gathered;
+        work.draw.tracked_colors = g.tracked_colors;
         self.draw(
             mode,
             &g.verts,
