@@ -391,3 +391,6 @@ fn kind_term<const KIND: usize, T: Tint<f32>>(
 }
 
 const _: () = assert!(LightKind::ALL.len() == 14 && ModelKind::ALL.len() == 8);
+
+#[cfg(test)]
+mod tracked_tests;
