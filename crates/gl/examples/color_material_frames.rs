@@ -13,6 +13,7 @@
 //! last frame's pixels (the same before and after a change that keeps the pixels).
 #![allow(missing_docs)]
 
+use std::io::Write;
 use std::time::Instant;
 
 use illume_gl::*;
@@ -78,10 +79,13 @@ fn main() {
     let checksum = pixels.iter().flatten().fold(0u64, |h, &b| {
         (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
     });
-    println!(
+    let mut out = std::io::stdout().lock();
+    writeln!(
+        out,
         "{} triangles, {frames} frames: min {:.2} ms, median {:.2} ms per frame; checksum {checksum:016x}",
         mesh.triangles.len(),
         times.first().copied().unwrap_or(0.0),
         times.get(times.len() / 2).copied().unwrap_or(0.0),
-    );
+    )
+    .expect("stdout");
 }

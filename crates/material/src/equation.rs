@@ -50,8 +50,8 @@ mod num;
 pub(crate) mod tint;
 
 pub use num::{Num, V3};
-pub(crate) use tint::{Tint, Tinted, Untinted};
 pub(crate) use num::{add, clamp_finite, dot, keep, max0, min_max, scale, sub};
+pub(crate) use tint::{Tint, Tinted, Untinted};
 
 /// One term of the lighting equation (GL 2.1 section 2.14.1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]

@@ -151,13 +151,9 @@ pub(crate) fn lit_lanes(
                 Some(colors) => {
                     let first = start + g * LANES;
                     let group = &colors[first..first + out.len()];
-                    let mut c = [[0.0f32; LANES]; 4];
-                    for k in 0..LANES {
-                        let ck = group.get(k).unwrap_or(&group[0]);
-                        for i in 0..4 {
-                            c[i][k] = ck[i];
-                        }
-                    }
+                    let c: [Lane; 4] = core::array::from_fn(|i| {
+                        core::array::from_fn(|k| group.get(k).unwrap_or(&group[0])[i])
+                    });
                     fast.eval_lanes_tracked(&p, &n, &c, face)
                 }
             };

@@ -34,7 +34,14 @@ fn render(
         ),
     };
     let mut scratch = Scratch::default();
-    illume_shade::draw(&mut fb, &DrawState::default(), &surface, coloring, kernel, &mut scratch);
+    illume_shade::draw(
+        &mut fb,
+        &DrawState::default(),
+        &surface,
+        coloring,
+        kernel,
+        &mut scratch,
+    );
     (0..40)
         .flat_map(|y| (0..40).map(move |x| (x, y)))
         .map(|(x, y)| fb.color_at(x, y).unwrap())
@@ -100,9 +107,10 @@ fn one_colour_everywhere_is_the_lit_draw_of_the_coloured_material() {
                     let got = render(&mesh, shading, normals, &tracked, kernel);
                     if (shading, kernel) == (ShadeModel::Phong, Kernel::Lanes) {
                         // Tracked Phong pixels are the scalar kernel's, untracked the lanes'.
-                        let near = got.iter().zip(&want).all(|(a, b)| {
-                            (0..4).all(|i| a[i].abs_diff(b[i]) <= 1)
-                        });
+                        let near = got
+                            .iter()
+                            .zip(&want)
+                            .all(|(a, b)| (0..4).all(|i| a[i].abs_diff(b[i]) <= 1));
                         assert!(near, "{mode:?} {normals:?}");
                     } else {
                         assert_eq!(got, want, "{mode:?} {shading:?} {normals:?} {kernel:?}");
@@ -119,7 +127,14 @@ fn a_colour_per_vertex_gives_the_same_pixels_on_every_kernel() {
     let colors: Vec<Vec4> = mesh
         .positions
         .iter()
-        .map(|p| Vec4::new(0.5 + 0.5 * p.x, 0.5 + 0.5 * p.y, 0.5 + 0.5 * p.z, 0.4 + 0.5 * p.x.abs()))
+        .map(|p| {
+            Vec4::new(
+                0.5 + 0.5 * p.x,
+                0.5 + 0.5 * p.y,
+                0.5 + 0.5 * p.z,
+                0.4 + 0.5 * p.x.abs(),
+            )
+        })
         .collect();
     // The unwelded copy with each corner's colour: what face normals draw.
     let unwelded = mesh.with_face_normals();
@@ -155,7 +170,13 @@ fn a_colour_per_vertex_gives_the_same_pixels_on_every_kernel() {
                 let want = render(&mesh, shading, normals, &tracked, Kernel::General);
                 assert!(want.iter().any(|p| p[0] > 100), "{mode:?} {shading:?}: lit");
                 if normals == NormalSource::Face {
-                    let copy = render(&unwelded, shading, NormalSource::Mesh, &corners, Kernel::General);
+                    let copy = render(
+                        &unwelded,
+                        shading,
+                        NormalSource::Mesh,
+                        &corners,
+                        Kernel::General,
+                    );
                     assert_eq!(copy, want, "{mode:?} {shading:?}: the corners' colours");
                 }
                 let fast = render(&mesh, shading, normals, &tracked, Kernel::Specialised);
@@ -163,7 +184,10 @@ fn a_colour_per_vertex_gives_the_same_pixels_on_every_kernel() {
                 let lanes = render(&mesh, shading, normals, &tracked, Kernel::Lanes);
                 for (a, b) in lanes.iter().zip(&want) {
                     for i in 0..4 {
-                        assert!(a[i].abs_diff(b[i]) <= 1, "{mode:?} {shading:?}: {a:?} {b:?}");
+                        assert!(
+                            a[i].abs_diff(b[i]) <= 1,
+                            "{mode:?} {shading:?}: {a:?} {b:?}"
+                        );
                     }
                 }
             }

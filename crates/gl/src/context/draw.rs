@@ -187,7 +187,10 @@ impl Context {
     /// tracked under COLOR_MATERIAL ([`Context::tracked`]): the materials differ by the
     /// tracked colour only (not by a `glMaterial` between begin and end).
     fn tracks_colors_only(&self, verts: &[Vtx], materials: &[[Material; 2]]) -> bool {
-        let Some(&base) = verts.first().and_then(|v| materials.get(v.material as usize)) else {
+        let Some(&base) = verts
+            .first()
+            .and_then(|v| materials.get(v.material as usize))
+        else {
             return false;
         };
         let mut last = None;

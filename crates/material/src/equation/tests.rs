@@ -130,7 +130,12 @@ fn point_terms<T: Tint<f32>>(ops: &Recorder, model: ModelKind, tint: &T) {
 }
 
 /// One light's terms at a point it reaches and lights; the sum it added.
-fn light_terms<T: Tint<f32>>(ops: &Recorder, kind: LightKind, model: ModelKind, tint: &T) -> V3<f32> {
+fn light_terms<T: Tint<f32>>(
+    ops: &Recorder,
+    kind: LightKind,
+    model: ModelKind,
+    tint: &T,
+) -> V3<f32> {
     let (p, n) = ([0.0, 0.0, -2.0], [0.0, 0.0, 1.0]);
     let light = Plain(light_of(kind));
     let Some((at, mut sums)) = begin(model, &Exact, [0.0; 3], p, n, 8.0) else {
@@ -183,7 +188,11 @@ fn a_tracked_colour_is_read_in_exactly_the_terms_its_mode_tracks() {
             point_terms(&ops, model, &tint);
             let want = set(Term::all_applying(None, model));
             assert_eq!(ops.take(), want, "{mode:?} {model:?}");
-            assert_eq!(ops.take_tracked(), tracked(want, mode), "{mode:?} {model:?}");
+            assert_eq!(
+                ops.take_tracked(),
+                tracked(want, mode),
+                "{mode:?} {model:?}"
+            );
             for kind in LightKind::ALL {
                 let added = light_terms(&ops, kind, model, &tint);
                 assert!(added.iter().all(|&c| c > 0.0), "{mode:?} {kind:?}");

@@ -12,7 +12,12 @@ use crate::{
 };
 
 fn color(rng: &mut Rng) -> Vec4 {
-    Vec4::new(rng.unit_f32(), rng.unit_f32(), rng.unit_f32(), rng.unit_f32())
+    Vec4::new(
+        rng.unit_f32(),
+        rng.unit_f32(),
+        rng.unit_f32(),
+        rng.unit_f32(),
+    )
 }
 
 /// A random lighting: one to three lights of every kind, random materials and model.
@@ -20,8 +25,8 @@ fn lighting(rng: &mut Rng, case: usize) -> Lighting {
     let model = LightModel {
         ambient: color(rng),
         local_viewer: case % 2 == 1,
-        two_side: case % 3 == 0,
-        separate_specular: case % 5 == 0,
+        two_side: case.is_multiple_of(3),
+        separate_specular: case.is_multiple_of(5),
     };
     let mat = |rng: &mut Rng| Material {
         ambient: color(rng),
@@ -37,7 +42,7 @@ fn lighting(rng: &mut Rng, case: usize) -> Lighting {
     };
     let (front, back) = (mat(rng), mat(rng));
     let mut lighting = Lighting::new(model, front, back);
-    if case % 7 == 0 {
+    if case.is_multiple_of(7) {
         lighting.specular_model = SpecularModel::Reflection;
     }
     for _ in 0..1 + case % 3 {
@@ -114,10 +119,13 @@ fn tracked_kernels_agree_with_the_general_one() {
                 let ck = Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]);
                 let want = lighting.eval_tracked(pk, nk, face, tracking, ck);
                 let scalar = fast.eval_tracked(pk, nk, ck, face);
-                let bits = |l: crate::LitColor| {
-                    (l.primary + l.secondary).to_array().map(f32::to_bits)
-                };
-                assert_eq!(bits(scalar), bits(want), "case {case} {face:?} {tracking:?}");
+                let bits =
+                    |l: crate::LitColor| (l.primary + l.secondary).to_array().map(f32::to_bits);
+                assert_eq!(
+                    bits(scalar),
+                    bits(want),
+                    "case {case} {face:?} {tracking:?}"
+                );
                 let want = want.color();
                 for i in 0..4 {
                     worst = worst.max((got[i][k] - want[i]).abs());

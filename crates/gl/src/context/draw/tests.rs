@@ -16,7 +16,14 @@ fn pixels(gl: &mut Context) -> Vec<[u8; 4]> {
 fn colors(mesh: &Mesh) -> Vec<Vec4> {
     mesh.positions
         .iter()
-        .map(|p| Vec4::new(0.5 + 0.5 * p.x, 0.5 + 0.5 * p.y, 0.5 - 0.5 * p.z, 0.3 + 0.6 * p.x.abs()))
+        .map(|p| {
+            Vec4::new(
+                0.5 + 0.5 * p.x,
+                0.5 + 0.5 * p.y,
+                0.5 - 0.5 * p.z,
+                0.3 + 0.6 * p.x.abs(),
+            )
+        })
         .collect()
 }
 
@@ -133,11 +140,26 @@ fn colour_material_draws_with_per_vertex_colours_take_the_shade_path_with_the_ge
             pixels(&mut gl)
         };
         let reference = draw(Kernel::General, true, true);
-        let lit = reference.iter().filter(|p| p[0].max(p[1]).max(p[2]) > 60).count();
-        assert!(lit > 100, "{case:?}: lit {lit} {:?}", reference.iter().max());
+        let lit = reference
+            .iter()
+            .filter(|p| p[0].max(p[1]).max(p[2]) > 60)
+            .count();
+        assert!(
+            lit > 100,
+            "{case:?}: lit {lit} {:?}",
+            reference.iter().max()
+        );
         for immediate in [false, true] {
-            assert_eq!(draw(Kernel::General, false, immediate), reference, "{case:?}");
-            assert_eq!(draw(Kernel::Specialised, false, immediate), reference, "{case:?}");
+            assert_eq!(
+                draw(Kernel::General, false, immediate),
+                reference,
+                "{case:?}"
+            );
+            assert_eq!(
+                draw(Kernel::Specialised, false, immediate),
+                reference,
+                "{case:?}"
+            );
             let lanes = draw(Kernel::Lanes, false, immediate);
             for (a, b) in lanes.iter().zip(&reference) {
                 for c in 0..4 {
