@@ -202,6 +202,7 @@ pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
     // Which interface the Mesa contexts go through (OSMesa, or EGL where it is gone).
     let backend = illume_mesa::MesaContext::new(1, 1, illume_mesa::ColorFormat::Rgba8)
         .map_or("no Mesa", |m| m.backend().name());
+    println!("Machine: {}.", machine());
     println!(
         "{} threads, median of {frames} frames after a warm-up; Mesa through {backend} (llvmpipe), glFinish per frame.\n\
          Speed-up: llvmpipe's median over illume's, each timed {frames} frames in a row; alternating frames:\n\
@@ -396,4 +397,29 @@ fn scaling_tables(dir: &Path, frames: u32) -> anyhow::Result<()> {
         println!("| {name} | {one:.1} | {two:.1} | {:.2}x |", one / two);
     }
     Ok(())
+}
+
+/// The CPU (the first `model name` of `/proc/cpuinfo`, where there is one) and the
+/// vector width the lane types were compiled for: `wide`'s 16 lanes are one AVX-512
+/// register, two AVX2 registers or four SSE2 ones, which changes every speed-up (the
+/// README's tables name the machine they were measured on).
+fn machine() -> String {
+    let model = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|info| {
+            info.lines()
+                .find_map(|l| l.strip_prefix("model name"))
+                .map(|l| l.trim_start_matches([' ', '\t', ':']).trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".to_string());
+    let lanes = if cfg!(target_feature = "avx512f") {
+        "lanes compiled for AVX-512 (one register per 16 lanes)"
+    } else if cfg!(target_feature = "avx2") {
+        "lanes compiled for AVX2 (two registers per 16 lanes)"
+    } else if cfg!(target_arch = "x86_64") {
+        "lanes compiled for SSE2 (four registers per 16 lanes)"
+    } else {
+        "lanes compiled for this target's own vectors"
+    };
+    format!("{model}, {lanes}")
 }
