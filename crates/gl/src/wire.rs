@@ -87,11 +87,6 @@ impl Wire {
         }));
     }
 
-    /// The vertices of the shape, 3 floats each (the solid's, freeglut's bit for bit).
-    pub fn positions(&self) -> &[f32] {
-        &self.positions
-    }
-
     /// How many vertices the draw's arrays hold: the elements a colour array the program
     /// left enabled is read for (`positions().len() / 3`).
     pub fn vertex_count(&self) -> usize {
