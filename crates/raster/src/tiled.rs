@@ -19,6 +19,7 @@
 
 use rayon::prelude::*;
 
+use crate::framebuffer::Target;
 use crate::raster::{VertexTable, rasterize_all};
 use crate::{CullFace, DrawState, Framebuffer, Rect, SetupTriangle, SpanShader, Varying, Vertex};
 
@@ -116,6 +117,57 @@ pub fn draw<V, S>(
     V: Varying + Send + Sync,
     S: SpanShader<V>,
 {
+    draw_then_read(fb, state, vertices, triangles, shader, bins, None);
+}
+
+/// [`draw`], then [`Framebuffer::read_top_down`]`(out)`: the same bytes in `fb` and in
+/// `out`, but each band is read out by the thread that drew it, right after its last
+/// triangle, while its rows are still in that core's cache (the last draw of a frame, when
+/// a program reads the frame back next).
+///
+/// ```
+/// use illume_math::Vec4;
+/// use illume_raster::{Bins, DrawState, Framebuffer, Vertex, draw, draw_and_read_top_down};
+///
+/// let v = |x: f32, y: f32| Vertex { clip: Vec4::new(x, y, 0.0, 1.0), varying: Vec4::new(x, y, 1.0, 1.0) };
+/// let verts = [v(-1.0, -1.0), v(1.0, -0.8), v(0.2, 1.0)];
+/// let shade = |f: &illume_raster::Fragment<Vec4>| f.varying;
+/// let (mut a, mut b) = (Framebuffer::new(70, 50), Framebuffer::new(70, 50));
+/// let (mut bins, mut image) = (Bins::default(), Vec::new());
+/// draw(&mut a, &DrawState::default(), &verts, &[[0, 1, 2]], &shade, &mut bins);
+/// draw_and_read_top_down(&mut b, &DrawState::default(), &verts, &[[0, 1, 2]], &shade, &mut bins, &mut image);
+/// let mut expected = Vec::new();
+/// a.read_top_down(&mut expected);
+/// assert_eq!((a, image), (b, expected));
+/// ```
+pub fn draw_and_read_top_down<V, S>(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    vertices: &[Vertex<V>],
+    triangles: &[[u32; 3]],
+    shader: &S,
+    bins: &mut Bins<V>,
+    out: &mut Vec<[u8; 4]>,
+) where
+    V: Varying + Send + Sync,
+    S: SpanShader<V>,
+{
+    draw_then_read(fb, state, vertices, triangles, shader, bins, Some(out));
+}
+
+/// [`draw`], and with `out` [`draw_and_read_top_down`].
+fn draw_then_read<V, S>(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    vertices: &[Vertex<V>],
+    triangles: &[[u32; 3]],
+    shader: &S,
+    bins: &mut Bins<V>,
+    out: Option<&mut Vec<[u8; 4]>>,
+) where
+    V: Varying + Send + Sync,
+    S: SpanShader<V>,
+{
     let (w, h) = (fb.width(), fb.height());
     let rect = match state.scissor {
         Some(s) => s.intersect(&fb.rect()),
@@ -124,6 +176,9 @@ pub fn draw<V, S>(
     if rect.is_empty() || vertices.is_empty() || triangles.is_empty() {
         if let Some(c) = state.clear_first {
             fb.clear_rgba8(c);
+        }
+        if let Some(out) = out {
+            fb.read_top_down(out);
         }
         return;
     }
@@ -153,16 +208,37 @@ pub fn draw<V, S>(
     // clear; a draw without a stencil test never writes them.
     let writes_stencil = state.stencil.is_some();
     let stencil_dirty = !fb.stencil_zero();
+    let band_work = |b: usize, band: &mut Target<'_>, chunks: &[Binned<V>], clear| {
+        if let Some(c) = clear {
+            band.clear_rgba8(c, stencil_dirty);
+        }
+        for chunk in chunks {
+            let tris = chunk.band(b).iter().map(|&i| &chunk.setups[i as usize]);
+            rasterize_all(band, rect, tris, state, shader);
+        }
+    };
     let draw = |fb: &mut Framebuffer, chunks: &[Binned<V>], clear: Option<[u8; 4]>| {
         fb.par_bands_writing(TILE_ROWS, writes_stencil)
             .with_max_len(1)
-            .for_each(|(b, mut band)| {
-                if let Some(c) = clear {
-                    band.clear_rgba8(c, stencil_dirty);
-                }
-                for chunk in chunks {
-                    let tris = chunk.band(b).iter().map(|&i| &chunk.setups[i as usize]);
-                    rasterize_all(&mut band, rect, tris, state, shader);
+            .for_each(|(b, mut band)| band_work(b, &mut band, chunks, clear));
+    };
+    // The last batch with `out`: band `b` (GL rows `32 b..`, bottom up) is the `b`-th
+    // chunk of the top-down image counted from its end, its rows in reverse order.
+    let draw_reading = |fb: &mut Framebuffer,
+                        chunks: &[Binned<V>],
+                        clear: Option<[u8; 4]>,
+                        out: &mut [[u8; 4]]| {
+        let row = w as usize;
+        fb.par_bands_writing(TILE_ROWS, writes_stencil)
+            .zip(out.par_rchunks_mut(row * TILE_ROWS as usize))
+            .with_max_len(1)
+            .for_each(|((b, mut band), image)| {
+                band_work(b, &mut band, chunks, clear);
+                for (dst, src) in image
+                    .chunks_exact_mut(row)
+                    .zip(band.color.chunks_exact(row).rev())
+                {
+                    dst.copy_from_slice(src);
                 }
             });
     };
@@ -188,7 +264,13 @@ pub fn draw<V, S>(
         n = m;
         clear = None;
     }
-    draw(fb, &current[..n], clear);
+    match out {
+        Some(out) => {
+            out.resize(fb.color().len(), [0; 4]);
+            draw_reading(fb, &current[..n], clear, out);
+        }
+        None => draw(fb, &current[..n], clear),
+    }
     if state.clear_first.is_some() && !writes_stencil {
         fb.mark_stencil_zero();
     }

@@ -1,13 +1,13 @@
 //! Merged draws: consecutive lit, one-sided, flat or smooth draws of equal raster state
 //! lit one by one and rasterized as one.
 
-use illume_material::Face;
-use illume_math::Vec4;
+use illume_material::{Face, Specialised};
+use illume_math::{Vec3, Vec4};
 use illume_mesh::Mesh;
 use illume_raster::{Bins, DrawState, Framebuffer, Vertex};
 
 use crate::draw::{VERTEX_CHUNK, clip_space, draw, drawn_colors, fill, vertex_colours};
-use crate::shaders::{Constant, Eval, Smooth};
+use crate::shaders::{Constant, Eval, PhongLanes, Smooth};
 use crate::{
     Coloring, Kernel, NormalSource, Scratch, ShadeModel, Surface, eye_vertex, normal_matrix,
 };
@@ -21,6 +21,11 @@ use crate::{
 /// sees the same triangles in the same order under the same state (a frame's pending
 /// clear stays on the first of them). What merging saves is the per-draw fixed cost of
 /// the rasterizer: its vertex table, binning and one parallel pass over the bands.
+///
+/// A Phong draw with the lane kernel is not merged, but it waits too, until the next
+/// draw or flush: so that the last draw of a frame, whatever its shade model, can be
+/// drawn and read back in one pass ([`Batch::flush_and_read_top_down`]). At most one
+/// of the two waits at a time.
 #[derive(Debug, Default)]
 pub struct Batch {
     /// The raster state of the batch (its first draw's, clear included).
@@ -29,6 +34,86 @@ pub struct Batch {
     vertices: Vec<Vertex<Vec4>>,
     triangles: Vec<[u32; 3]>,
     bins: Bins<Vec4>,
+    phong: Waiting,
+}
+
+/// A Phong draw with the lane kernel waiting in a [`Batch`]: its raster state, its
+/// rasterizer vertices (clip position, eye position and normal), its triangles and
+/// its lighting plan, in memory kept from draw to draw.
+#[derive(Debug, Default)]
+struct Waiting {
+    /// `Some` while a draw waits.
+    state: Option<DrawState>,
+    vertices: Vec<Vertex<(Vec3, Vec3)>>,
+    triangles: Vec<[u32; 3]>,
+    plan: Option<Specialised>,
+    bins: Bins<(Vec3, Vec3)>,
+}
+
+impl Waiting {
+    /// Takes the draw of `surface` if it is a lit Phong draw with the lane kernel and no
+    /// tracked colours (the draw [`draw`] gives [`PhongLanes`]): its vertex stage now,
+    /// exactly as [`draw`] does it, its rasterization later. Whether it took it.
+    fn take(
+        &mut self,
+        state: &DrawState,
+        surface: &Surface<'_>,
+        coloring: &Coloring<'_>,
+        kernel: Kernel,
+        scratch: &mut Scratch,
+    ) -> bool {
+        if surface.shading != ShadeModel::Phong || kernel != Kernel::Lanes {
+            return false;
+        }
+        let Some((lighting, tracked)) = coloring.lit(surface.mesh.positions.len()) else {
+            return false;
+        };
+        let Scratch {
+            face,
+            clip,
+            face_colors,
+            ..
+        } = scratch;
+        let mesh = clip_space(surface, face, clip);
+        let n = mesh.positions.len();
+        let tracked = drawn_colors(surface, tracked, face_colors).filter(|t| t.colors.len() >= n);
+        if tracked.is_some() {
+            return false;
+        }
+        if !matches!(
+            Eval::planned(kernel, lighting, None, &mut self.plan),
+            Eval::Specialised(_)
+        ) {
+            return false;
+        }
+        let nm = normal_matrix(surface.modelview);
+        let clip = &clip[..];
+        fill(&mut self.vertices, n, |i| Vertex {
+            clip: clip[i],
+            varying: eye_vertex(surface, nm, mesh, i),
+        });
+        self.triangles.clear();
+        self.triangles.extend_from_slice(&mesh.triangles);
+        self.state = Some(*state);
+        true
+    }
+
+    /// Rasterizes the waiting draw, reading the frame back into `out` in the same pass
+    /// when given; whether a draw was waiting.
+    fn flush(&mut self, fb: &mut Framebuffer, out: Option<&mut Vec<[u8; 4]>>) -> bool {
+        let (Some(state), Some(plan)) = (self.state.take(), &self.plan) else {
+            return false;
+        };
+        let (vertices, triangles, bins) = (&self.vertices, &self.triangles, &mut self.bins);
+        let shader = PhongLanes(plan);
+        match out {
+            Some(out) => illume_raster::draw_and_read_top_down(
+                fb, &state, vertices, triangles, &shader, bins, out,
+            ),
+            None => illume_raster::draw(fb, &state, vertices, triangles, &shader, bins),
+        }
+        true
+    }
 }
 
 /// Whether [`Batch::draw`] merges a draw of `surface` with `coloring` (lit, one-sided,
@@ -84,13 +169,16 @@ impl Batch {
     /// Whether no draw is waiting.
     #[must_use]
     pub fn is_empty(&self) -> bool {
-        self.state.is_none()
+        self.state.is_none() && self.phong.state.is_none()
     }
 }
 
 impl Batch {
     /// Rasterizes the draws waiting in the batch (in the current rayon pool) and empties it.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
+        // At most one of the two waits: a Phong draw flushes merged draws before it
+        // waits, and a merged draw flushes a waiting Phong draw before it joins.
+        self.phong.flush(fb, None);
         let Some(state) = self.state.take() else {
             return;
         };
@@ -111,6 +199,39 @@ impl Batch {
         triangles.clear();
     }
 
+    /// [`Batch::flush`], then [`Framebuffer::read_top_down`]`(out)`, in one pass over the
+    /// bands ([`illume_raster::draw_and_read_top_down`]): each band is read out by the
+    /// thread that drew it, while its rows are in that core's cache. The same bytes in
+    /// `fb` and `out`; an empty batch just reads.
+    pub fn flush_and_read_top_down(&mut self, fb: &mut Framebuffer, out: &mut Vec<[u8; 4]>) {
+        if self.phong.flush(fb, Some(&mut *out)) {
+            return;
+        }
+        let Some(state) = self.state.take() else {
+            fb.read_top_down(out);
+            return;
+        };
+        let Batch {
+            flat,
+            vertices,
+            triangles,
+            bins,
+            ..
+        } = self;
+        if *flat {
+            let shader = Constant(|v: &Vec4, _| *v);
+            illume_raster::draw_and_read_top_down(
+                fb, &state, vertices, triangles, &shader, bins, out,
+            );
+        } else {
+            illume_raster::draw_and_read_top_down(
+                fb, &state, vertices, triangles, &Smooth, bins, out,
+            );
+        }
+        vertices.clear();
+        triangles.clear();
+    }
+
     /// [`draw`], merged with the draws waiting in the batch when it can be (lit,
     /// one-sided, flat or smooth, not larger than [`Batch::MAX_TRIANGLES`], and the same
     /// raster state with no clear of its own): the same bytes once [`Batch::flush`]ed. A
@@ -126,9 +247,13 @@ impl Batch {
     ) {
         if !mergeable(surface, coloring) {
             self.flush(fb);
-            draw(fb, state, surface, coloring, kernel, scratch);
+            if !self.phong.take(state, surface, coloring, kernel, scratch) {
+                draw(fb, state, surface, coloring, kernel, scratch);
+            }
             return;
         }
+        // A waiting Phong draw is drawn before the draws merged after it.
+        self.phong.flush(fb, None);
         let flat = surface.shading == ShadeModel::Flat;
         if !self.fits(state, surface) {
             self.flush(fb);

@@ -186,3 +186,70 @@ fn clear_depth24(d: f64, quad: bool) -> u32 {
         0
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::api::draw_mesh;
+
+    /// Two lit spheres (merged into one batch after the frame's clear), smooth, flat or
+    /// Phong (`shading` 0, 1, 2: the last Phong draw waits alone), optionally scissored
+    /// and stencilled.
+    fn frame(gl: &mut Context, shading: usize, scissor: bool, stencil: bool) {
+        gl.enable(LIGHTING);
+        gl.enable(LIGHT0);
+        gl.enable(DEPTH_TEST);
+        gl.clear_color(0.1, 0.2, 0.3, 1.0);
+        gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT | STENCIL_BUFFER_BIT);
+        gl.shade_model([SMOOTH, FLAT, ILLUME_PHONG][shading]);
+        if scissor {
+            gl.enable(SCISSOR_TEST);
+            gl.scissor(3, 5, 40, 31);
+        }
+        if stencil {
+            gl.enable(STENCIL_TEST);
+            gl.stencil_func(ALWAYS, 3, 0xFF);
+            gl.stencil_op(KEEP, KEEP, REPLACE);
+        }
+        let sphere = illume_mesh::sphere(0.7, 24, 12);
+        gl.matrix_mode(MODELVIEW);
+        gl.load_identity();
+        gl.translatef(-0.3, 0.1, 0.0);
+        draw_mesh(gl, &sphere);
+        gl.translatef(0.6, -0.2, -0.1);
+        draw_mesh(gl, &sphere);
+    }
+
+    /// `read_top_down` drawing the waiting draws and reading each band out in one pass
+    /// gives the bytes of drawing them first and reading afterwards, and leaves the same
+    /// framebuffer; also with a clear after the draws (then the draws are done first).
+    #[test]
+    fn reading_waiting_draws_band_by_band_is_drawing_then_reading() {
+        for (w, h) in [(70, 50), (33, 97), (64, 64), (1, 1), (5, 200)] {
+            for threads in [1, 2, 3] {
+                for case in 0..12 {
+                    let (shading, scissor, stencil) = (case % 3, case & 4 != 0, case & 8 != 0);
+                    let mut a = Context::with_threads(w, h, Some(threads));
+                    let mut b = Context::with_threads(w, h, Some(threads));
+                    frame(&mut a, shading, scissor, stencil);
+                    frame(&mut b, shading, scissor, stencil);
+                    assert!(!a.merged.is_empty(), "the last draw waits");
+                    let mut read = Vec::new();
+                    a.read_top_down(&mut read);
+                    assert!(a.merged.is_empty());
+                    let mut expected = Vec::new();
+                    b.framebuffer().read_top_down(&mut expected);
+                    let what = format!("{w}x{h} on {threads} threads, case {case}");
+                    assert_eq!(read, expected, "{what}");
+                    assert!(a.framebuffer() == b.framebuffer(), "{what}");
+                    // A full clear after the draws: drawn, cleared, then read.
+                    frame(&mut a, shading, scissor, stencil);
+                    a.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT | STENCIL_BUFFER_BIT);
+                    a.read_top_down(&mut read);
+                    let clear = illume_raster::rgba8(Vec4::new(0.1, 0.2, 0.3, 1.0));
+                    assert!(read.iter().all(|&p| p == clear), "{what}");
+                }
+            }
+        }
+    }
+}
