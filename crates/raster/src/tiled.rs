@@ -13,7 +13,8 @@
 //!    fragments of a serial draw, in the same order, whatever the thread
 //!    count or scheduling: the output is identical.
 //!
-//! A [`DrawState::clear_first`] is done in step 3, by each band before the first batch.
+//! A [`DrawState::clear_first`] is done in step 3, by each band before the first batch;
+//! [`draw_and_read_top_down`]'s read-back too, by each band after the last one.
 //!
 //! The thread count is the rayon pool's the call runs in (`ThreadPool::install`).
 
