@@ -4,7 +4,7 @@
 use illume_material::{Face, Specialised};
 use illume_math::{Vec3, Vec4};
 use illume_mesh::Mesh;
-use illume_raster::{Bins, DrawState, Framebuffer, Vertex};
+use illume_raster::{Bins, DrawState, Framebuffer, SpanShader, Varying, Vertex};
 
 use crate::draw::{VERTEX_CHUNK, clip_space, draw, drawn_colors, fill, vertex_colours};
 use crate::shaders::{Constant, Eval, PhongLanes, Smooth};
@@ -104,15 +104,37 @@ impl Waiting {
         let (Some(state), Some(plan)) = (self.state.take(), &self.plan) else {
             return false;
         };
-        let (vertices, triangles, bins) = (&self.vertices, &self.triangles, &mut self.bins);
         let shader = PhongLanes(plan);
-        match out {
-            Some(out) => illume_raster::draw_and_read_top_down(
-                fb, &state, vertices, triangles, &shader, bins, out,
-            ),
-            None => illume_raster::draw(fb, &state, vertices, triangles, &shader, bins),
-        }
+        rasterize(
+            fb,
+            &state,
+            &self.vertices,
+            &self.triangles,
+            &shader,
+            &mut self.bins,
+            out,
+        );
         true
+    }
+}
+
+/// [`illume_raster::draw`], or with `out` [`illume_raster::draw_and_read_top_down`].
+fn rasterize<V: Varying + Send + Sync, S: SpanShader<V>>(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    vertices: &[Vertex<V>],
+    triangles: &[[u32; 3]],
+    shader: &S,
+    bins: &mut Bins<V>,
+    out: Option<&mut Vec<[u8; 4]>>,
+) {
+    match out {
+        Some(out) => {
+            illume_raster::draw_and_read_top_down(
+                fb, state, vertices, triangles, shader, bins, out,
+            );
+        }
+        None => illume_raster::draw(fb, state, vertices, triangles, shader, bins),
     }
 }
 
@@ -176,27 +198,7 @@ impl Batch {
 impl Batch {
     /// Rasterizes the draws waiting in the batch (in the current rayon pool) and empties it.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
-        // At most one of the two waits: a Phong draw flushes merged draws before it
-        // waits, and a merged draw flushes a waiting Phong draw before it joins.
-        self.phong.flush(fb, None);
-        let Some(state) = self.state.take() else {
-            return;
-        };
-        let Batch {
-            flat,
-            vertices,
-            triangles,
-            bins,
-            ..
-        } = self;
-        if *flat {
-            let shader = Constant(|v: &Vec4, _| *v);
-            illume_raster::draw(fb, &state, vertices, triangles, &shader, bins);
-        } else {
-            illume_raster::draw(fb, &state, vertices, triangles, &Smooth, bins);
-        }
-        vertices.clear();
-        triangles.clear();
+        self.flush_reading(fb, None);
     }
 
     /// [`Batch::flush`], then [`Framebuffer::read_top_down`]`(out)`, in one pass over the
@@ -204,12 +206,21 @@ impl Batch {
     /// thread that drew it, while its rows are in that core's cache. The same bytes in
     /// `fb` and `out`; an empty batch just reads.
     pub fn flush_and_read_top_down(&mut self, fb: &mut Framebuffer, out: &mut Vec<[u8; 4]>) {
-        if self.phong.flush(fb, Some(&mut *out)) {
-            return;
+        if !self.flush_reading(fb, Some(&mut *out)) {
+            fb.read_top_down(out);
+        }
+    }
+
+    /// Rasterizes what waits, reading the frame into `out` in the same pass when given;
+    /// whether anything waited. At most one of the two waits (a Phong draw flushes the
+    /// merged draws before it waits, a merged draw flushes a waiting Phong draw first).
+    fn flush_reading(&mut self, fb: &mut Framebuffer, mut out: Option<&mut Vec<[u8; 4]>>) -> bool {
+        debug_assert!(self.state.is_none() || self.phong.state.is_none());
+        if self.phong.flush(fb, out.as_deref_mut()) {
+            return true;
         }
         let Some(state) = self.state.take() else {
-            fb.read_top_down(out);
-            return;
+            return false;
         };
         let Batch {
             flat,
@@ -220,16 +231,13 @@ impl Batch {
         } = self;
         if *flat {
             let shader = Constant(|v: &Vec4, _| *v);
-            illume_raster::draw_and_read_top_down(
-                fb, &state, vertices, triangles, &shader, bins, out,
-            );
+            rasterize(fb, &state, vertices, triangles, &shader, bins, out);
         } else {
-            illume_raster::draw_and_read_top_down(
-                fb, &state, vertices, triangles, &Smooth, bins, out,
-            );
+            rasterize(fb, &state, vertices, triangles, &Smooth, bins, out);
         }
         vertices.clear();
         triangles.clear();
+        true
     }
 
     /// [`draw`], merged with the draws waiting in the batch when it can be (lit,
