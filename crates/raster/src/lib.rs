@@ -98,7 +98,7 @@ pub use state::{
 };
 #[doc(hidden)]
 pub use tiled::set_up_only;
-pub use tiled::{BATCH, Bins, draw, draw_and_read_top_down};
+pub use tiled::{BATCH, Bins, draw, draw_reading};
 pub use varying::Varying;
 
 /// Which faces `glCullFace` discards (front faces wind counter-clockwise in window coordinates).

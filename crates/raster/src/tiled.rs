@@ -14,7 +14,7 @@
 //!    count or scheduling: the output is identical.
 //!
 //! A [`DrawState::clear_first`] is done in step 3, by each band before the first batch;
-//! [`draw_and_read_top_down`]'s read-back too, by each band after the last one.
+//! [`draw_reading`]'s read-back too, by each band after the last one.
 //!
 //! The thread count is the rayon pool's the call runs in (`ThreadPool::install`).
 
@@ -118,17 +118,17 @@ pub fn draw<V, S>(
     V: Varying + Send + Sync,
     S: SpanShader<V>,
 {
-    draw_then_read(fb, state, vertices, triangles, shader, bins, None);
+    draw_reading(fb, state, vertices, triangles, shader, bins, None);
 }
 
-/// [`draw`], then [`Framebuffer::read_top_down`]`(out)`: the same bytes in `fb` and in
-/// `out`, but each band is read out by the thread that drew it, right after its last
-/// triangle, while its rows are still in that core's cache (the last draw of a frame, when
-/// a program reads the frame back next).
+/// [`draw`], then, with `read`, [`Framebuffer::read_top_down`]`(read)`: the same bytes
+/// in `fb` and in the image, but each band is read out by the thread that drew it, right
+/// after its last triangle, while its rows are still in that core's cache (the last draw
+/// of a frame, when a program reads the frame back next). `None` is [`draw`].
 ///
 /// ```
 /// use illume_math::Vec4;
-/// use illume_raster::{Bins, DrawState, Framebuffer, Vertex, draw, draw_and_read_top_down};
+/// use illume_raster::{Bins, DrawState, Framebuffer, Vertex, draw, draw_reading};
 ///
 /// let v = |x: f32, y: f32| Vertex { clip: Vec4::new(x, y, 0.0, 1.0), varying: Vec4::new(x, y, 1.0, 1.0) };
 /// let verts = [v(-1.0, -1.0), v(1.0, -0.8), v(0.2, 1.0)];
@@ -136,35 +136,19 @@ pub fn draw<V, S>(
 /// let (mut a, mut b) = (Framebuffer::new(70, 50), Framebuffer::new(70, 50));
 /// let (mut bins, mut image) = (Bins::default(), Vec::new());
 /// draw(&mut a, &DrawState::default(), &verts, &[[0, 1, 2]], &shade, &mut bins);
-/// draw_and_read_top_down(&mut b, &DrawState::default(), &verts, &[[0, 1, 2]], &shade, &mut bins, &mut image);
+/// draw_reading(&mut b, &DrawState::default(), &verts, &[[0, 1, 2]], &shade, &mut bins, Some(&mut image));
 /// let mut expected = Vec::new();
 /// a.read_top_down(&mut expected);
 /// assert_eq!((a, image), (b, expected));
 /// ```
-pub fn draw_and_read_top_down<V, S>(
+pub fn draw_reading<V, S>(
     fb: &mut Framebuffer,
     state: &DrawState,
     vertices: &[Vertex<V>],
     triangles: &[[u32; 3]],
     shader: &S,
     bins: &mut Bins<V>,
-    out: &mut Vec<[u8; 4]>,
-) where
-    V: Varying + Send + Sync,
-    S: SpanShader<V>,
-{
-    draw_then_read(fb, state, vertices, triangles, shader, bins, Some(out));
-}
-
-/// [`draw`], and with `out` [`draw_and_read_top_down`].
-fn draw_then_read<V, S>(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    vertices: &[Vertex<V>],
-    triangles: &[[u32; 3]],
-    shader: &S,
-    bins: &mut Bins<V>,
-    out: Option<&mut Vec<[u8; 4]>>,
+    read: Option<&mut Vec<[u8; 4]>>,
 ) where
     V: Varying + Send + Sync,
     S: SpanShader<V>,
@@ -178,8 +162,8 @@ fn draw_then_read<V, S>(
         if let Some(c) = state.clear_first {
             fb.clear_rgba8(c);
         }
-        if let Some(out) = out {
-            fb.read_top_down(out);
+        if let Some(image) = read {
+            fb.read_top_down(image);
         }
         return;
     }
@@ -223,12 +207,12 @@ fn draw_then_read<V, S>(
             .with_max_len(1)
             .for_each(|(b, mut band)| band_work(b, &mut band, chunks, clear));
     };
-    // The last batch with `out`: band `b` (GL rows `32 b..`, bottom up) is the `b`-th
+    // The last batch with `read`: band `b` (GL rows `32 b..`, bottom up) is the `b`-th
     // chunk of the top-down image counted from its end, its rows in reverse order.
-    let draw_reading = |fb: &mut Framebuffer,
-                        chunks: &[Binned<V>],
-                        clear: Option<[u8; 4]>,
-                        out: &mut [[u8; 4]]| {
+    let draw_and_copy = |fb: &mut Framebuffer,
+                         chunks: &[Binned<V>],
+                         clear: Option<[u8; 4]>,
+                         out: &mut [[u8; 4]]| {
         let row = w as usize;
         fb.par_bands_writing(TILE_ROWS, writes_stencil)
             .zip(out.par_rchunks_mut(row * TILE_ROWS as usize))
@@ -265,10 +249,10 @@ fn draw_then_read<V, S>(
         n = m;
         clear = None;
     }
-    match out {
-        Some(out) => {
-            out.resize(fb.color().len(), [0; 4]);
-            draw_reading(fb, &current[..n], clear, out);
+    match read {
+        Some(image) => {
+            image.resize(fb.color().len(), [0; 4]);
+            draw_and_copy(fb, &current[..n], clear, image);
         }
         None => draw(fb, &current[..n], clear),
     }

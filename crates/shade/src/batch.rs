@@ -4,7 +4,7 @@
 use illume_material::{Face, Specialised};
 use illume_math::{Vec3, Vec4};
 use illume_mesh::Mesh;
-use illume_raster::{Bins, DrawState, Framebuffer, SpanShader, Varying, Vertex};
+use illume_raster::{Bins, DrawState, Framebuffer, Vertex};
 
 use crate::draw::{VERTEX_CHUNK, clip_space, draw, drawn_colors, fill, vertex_colours};
 use crate::shaders::{Constant, Eval, PhongLanes, Smooth};
@@ -105,7 +105,7 @@ impl Waiting {
             return false;
         };
         let shader = PhongLanes(plan);
-        rasterize(
+        illume_raster::draw_reading(
             fb,
             &state,
             &self.vertices,
@@ -115,26 +115,6 @@ impl Waiting {
             out,
         );
         true
-    }
-}
-
-/// [`illume_raster::draw`], or with `out` [`illume_raster::draw_and_read_top_down`].
-fn rasterize<V: Varying + Send + Sync, S: SpanShader<V>>(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    vertices: &[Vertex<V>],
-    triangles: &[[u32; 3]],
-    shader: &S,
-    bins: &mut Bins<V>,
-    out: Option<&mut Vec<[u8; 4]>>,
-) {
-    match out {
-        Some(out) => {
-            illume_raster::draw_and_read_top_down(
-                fb, state, vertices, triangles, shader, bins, out,
-            );
-        }
-        None => illume_raster::draw(fb, state, vertices, triangles, shader, bins),
     }
 }
 
@@ -202,7 +182,7 @@ impl Batch {
     }
 
     /// [`Batch::flush`], then [`Framebuffer::read_top_down`]`(out)`, in one pass over the
-    /// bands ([`illume_raster::draw_and_read_top_down`]): each band is read out by the
+    /// bands ([`illume_raster::draw_reading`]): each band is read out by the
     /// thread that drew it, while its rows are in that core's cache. The same bytes in
     /// `fb` and `out`; an empty batch just reads.
     pub fn flush_and_read_top_down(&mut self, fb: &mut Framebuffer, out: &mut Vec<[u8; 4]>) {
@@ -231,9 +211,9 @@ impl Batch {
         } = self;
         if *flat {
             let shader = Constant(|v: &Vec4, _| *v);
-            rasterize(fb, &state, vertices, triangles, &shader, bins, out);
+            illume_raster::draw_reading(fb, &state, vertices, triangles, &shader, bins, out);
         } else {
-            rasterize(fb, &state, vertices, triangles, &Smooth, bins, out);
+            illume_raster::draw_reading(fb, &state, vertices, triangles, &Smooth, bins, out);
         }
         vertices.clear();
         triangles.clear();

@@ -324,8 +324,8 @@ impl Context {
     /// The colour buffer as RGBA8 rows, top row first (image order), into `out`
     /// (resized; no allocation once it has the size).
     ///
-    /// When merged draws are waiting and no clear after them, they are drawn and read out
-    /// in one pass over the bands ([`illume_shade::Batch::flush_and_read_top_down`]):
+    /// When draws are waiting (merged ones, or a Phong draw alone) and no clear after
+    /// them, they are drawn and read out in one pass over the bands ([`illume_shade::Batch::flush_and_read_top_down`]):
     /// each band leaves the cache once, not twice.
     pub fn read_top_down(&mut self, out: &mut Vec<[u8; 4]>) {
         if self.pending_clear.is_none() && !self.merged.is_empty() {
