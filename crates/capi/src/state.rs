@@ -39,6 +39,19 @@ pub(crate) struct Current {
     /// said outside `glBegin`/`glEnd` ([`Current::refresh_enabled`]): `glArrayElement`
     /// runs inside them, where GL allows no query.
     pub(crate) enabled: [bool; 3],
+    /// The vertex, normal and colour arrays as packed floats, and `glDrawElements`'
+    /// indices as `u32`: rebuilt for each draw in buffers kept here, so that a program
+    /// drawing frame after frame allocates nothing per draw.
+    pub(crate) scratch: Scratch,
+}
+
+/// The buffers a draw through client arrays converts the program's arrays into.
+#[derive(Default)]
+pub(crate) struct Scratch {
+    /// One per client array: vertex, normal, colour.
+    pub(crate) floats: [Vec<f32>; 3],
+    /// `glDrawElements`' indices.
+    pub(crate) indices: Vec<u32>,
 }
 
 impl Current {
@@ -69,6 +82,7 @@ pub(crate) fn make_current(width: u32, height: u32) {
             gl: Context::new(width, height),
             arrays: [None; 3],
             enabled: [false; 3],
+            scratch: Scratch::default(),
         })
     });
 }

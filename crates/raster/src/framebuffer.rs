@@ -394,6 +394,23 @@ impl Framebuffer {
         &self.depth
     }
 
+    /// Whether every stencil value is known to be 0 (the framebuffer tracks it: nothing
+    /// has written a nonzero value since the last clear to 0), so that a clear of the
+    /// stencil to 0 may be skipped, or a clear that leaves the stencil alone treated as
+    /// one that clears it.
+    ///
+    /// ```
+    /// use illume_raster::Framebuffer;
+    /// let mut fb = Framebuffer::new(2, 1);
+    /// assert!(fb.stencil_known_zero());
+    /// fb.clear_stencil_masked(0x01, 0xFF);
+    /// assert!(!fb.stencil_known_zero());
+    /// ```
+    #[must_use]
+    pub fn stencil_known_zero(&self) -> bool {
+        self.stencil_zero
+    }
+
     /// The stencil buffer, bottom row first.
     #[must_use]
     pub fn stencil(&self) -> &[u8] {

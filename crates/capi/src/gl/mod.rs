@@ -550,14 +550,18 @@ exports! { IMPLEMENTED;
     }
     /// `glDrawElements(mode, count, type, indices)`.
     fn glDrawElements(mode: u32, count: i32, type_: u32, indices: *const c_void) {
-        with_current(|c| match read_indices(count, type_, indices) {
-            // GL checks the mode first.
-            Err(e) => c.gl.record_error(if mode > POLYGON { INVALID_ENUM } else { e }),
-            Ok(idx) => {
-                let n = idx.iter().max().map_or(0, |&m| m as usize + 1);
-                sync_arrays(c, n);
-                c.gl.draw_elements(mode, count, UNSIGNED_INT, &idx);
+        with_current(|c| {
+            let mut idx = std::mem::take(&mut c.scratch.indices);
+            match read_indices(count, type_, indices, &mut idx) {
+                // GL checks the mode first.
+                Err(e) => c.gl.record_error(if mode > POLYGON { INVALID_ENUM } else { e }),
+                Ok(()) => {
+                    let n = idx.iter().max().map_or(0, |&m| m as usize + 1);
+                    sync_arrays(c, n);
+                    c.gl.draw_elements(mode, count, UNSIGNED_INT, &idx);
+                }
             }
+            c.scratch.indices = idx;
         });
     }
     /// `glArrayElement(i)`: element `i` of each enabled array, as the current colour,

@@ -190,8 +190,19 @@ fn write_png(path: &str, width: u32, height: u32, pixels: &[[u8; 4]]) -> Result<
     writer.finish().map_err(|e| format!("{path}: {e}"))
 }
 
-/// A frame is shown: written to `ILLUME_OUT`, shown in the window, counted.
+/// A frame is shown: written to `ILLUME_OUT`, shown in the window, counted. Off-screen
+/// without `ILLUME_OUT` nothing looks at it: the frame's draws are done (as `glFinish`),
+/// not read back.
 fn show_frame() {
+    let seen =
+        glut(|g| g.out_pattern.is_some() || g.window.as_ref().is_some_and(|w| w.native.is_some()));
+    if !seen {
+        with_gl(|gl: &mut Context| {
+            gl.framebuffer();
+        });
+        glut(|g| g.frames += 1);
+        return;
+    }
     let mut pixels = glut(|g| std::mem::take(&mut g.pixels));
     let have = with_gl(|gl: &mut Context| {
         gl.read_top_down(&mut pixels);

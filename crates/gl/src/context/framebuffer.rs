@@ -25,7 +25,10 @@ impl Context {
         }
     }
 
-    /// `glClear(mask)`: a full clear of every buffer is kept pending (done by the next draw's threads); any other is done now.
+    /// `glClear(mask)`: a full clear of every buffer is kept pending (done by the next
+    /// draw's threads); so is a full clear of colour and depth that leaves a stencil
+    /// buffer known to be all 0 alone (`glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)`,
+    /// what most programs call: the same buffers after it). Any other is done now.
     pub(super) fn clear_buffers(&mut self, mask: u32) {
         if !self.outside() {
             return;
@@ -42,15 +45,21 @@ impl Context {
         let c8 = illume_raster::rgba8(self.clear_color);
         let rect = self.scissor_rect();
         let whole = rect.is_none_or(|r| r.intersect(&self.fb.rect()) == self.fb.rect());
+        // The stencil ends all 0 either way: cleared to 0 through a full write mask, or
+        // left alone when it is known to be 0 (a draw waiting before the clear is done
+        // first, and may write it: it is not waiting here, see `resolve_clear`).
+        let stencil_zero = if stencil {
+            self.clear_stencil & 0xFF == 0 && self.stencil.write_mask & 0xFF == 0xFF
+        } else {
+            self.merged.is_empty() && self.fb.stencil_known_zero()
+        };
         let everything = color
             && depth
-            && stencil
+            && stencil_zero
             && whole
             && self.color_mask == [true; 4]
             && self.depth_mask
-            && self.clear_depth == 1.0
-            && self.clear_stencil & 0xFF == 0
-            && self.stencil.write_mask & 0xFF == 0xFF;
+            && self.clear_depth == 1.0;
         if everything {
             self.pending_clear = Some(c8);
             return;
@@ -127,26 +136,40 @@ impl Context {
         }
         self.resolve_clear();
         let (fw, fh) = (i64::from(self.fb.width()), i64::from(self.fb.height()));
-        let (color, depths) = (self.fb.color(), self.fb.depth());
-        for r in 0..h {
+        // The columns of the framebuffer the rows read: `c0..c1` of each output row.
+        let c0 = (-i64::from(x)).clamp(0, w as i64) as usize;
+        let c1 = (fw - i64::from(x)).clamp(0, w as i64) as usize;
+        let fb = &self.fb;
+        let read_row = |(r, out): (usize, &mut [u8])| {
             let gy = i64::from(y) + r as i64;
-            if !(0..fh).contains(&gy) {
-                continue;
+            if !(0..fh).contains(&gy) || c0 >= c1 {
+                return;
             }
-            let out = &mut pixels[r * stride..r * stride + row];
-            for c in 0..w {
-                let gx = i64::from(x) + c as i64;
-                if !(0..fw).contains(&gx) {
-                    continue;
+            let first = (gy * fw + i64::from(x) + c0 as i64) as usize;
+            let (out, src) = (&mut out[..row], first..first + (c1 - c0));
+            if depth {
+                let dst = out[c0 * 4..c1 * 4].chunks_exact_mut(4);
+                for (d, &z) in dst.zip(&fb.depth()[src]) {
+                    d.copy_from_slice(&depth_uint(z).to_ne_bytes());
                 }
-                let i = (gy * fw + gx) as usize;
-                if depth {
-                    out[c * 4..(c + 1) * 4].copy_from_slice(&depth_uint(depths[i]).to_ne_bytes());
-                } else {
-                    out[c * bpp..(c + 1) * bpp].copy_from_slice(&color[i][..bpp]);
+            } else if bpp == 4 {
+                out[c0 * 4..c1 * 4].copy_from_slice(fb.color()[src].as_flattened());
+            } else {
+                let dst = out[c0 * 3..c1 * 3].chunks_exact_mut(3);
+                for (d, c) in dst.zip(&fb.color()[src]) {
+                    d.copy_from_slice(&c[..3]);
                 }
             }
-        }
+        };
+        // Rows on the context's threads, a few dozen to a task.
+        install(self.pool.as_ref(), || {
+            use rayon::prelude::*;
+            pixels[..need]
+                .par_chunks_mut(stride)
+                .enumerate()
+                .with_min_len(32)
+                .for_each(read_row);
+        });
     }
 }
 
@@ -251,5 +274,106 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// `glReadPixels` row by row on the threads gives what reading pixel by pixel gives:
+    /// every format, pack alignment and rectangle (partly or wholly outside the
+    /// framebuffer, negative corners), the pixels outside left as they were.
+    #[test]
+    fn read_pixels_is_the_per_pixel_read() {
+        let (w, h) = (37, 23);
+        let mut gl = Context::with_threads(w, h, Some(2));
+        frame(&mut gl, 0, false, true);
+        let fb = gl.framebuffer().clone();
+        let rects = [
+            (0, 0, 37, 23),
+            (5, 3, 10, 7),
+            (-4, -2, 12, 9),
+            (30, 18, 20, 20),
+            (-50, 0, 10, 5),
+            (0, 40, 5, 5),
+            (36, 22, 1, 1),
+            (-3, -3, 50, 40),
+        ];
+        for (format, bpp) in [(RGBA, 4), (RGB, 3), (DEPTH_COMPONENT, 4)] {
+            let type_ = if format == DEPTH_COMPONENT {
+                UNSIGNED_INT
+            } else {
+                UNSIGNED_BYTE
+            };
+            for align in [1, 2, 4, 8] {
+                gl.pixel_storei(PACK_ALIGNMENT, align);
+                for &(x, y, rw, rh) in &rects {
+                    let row = rw as usize * bpp;
+                    let stride = row.div_ceil(align as usize) * align as usize;
+                    let len = stride * (rh as usize - 1) + row;
+                    let mut expected = vec![0xAB; len];
+                    for r in 0..rh {
+                        for c in 0..rw {
+                            let (gx, gy) = (x + c, y + r);
+                            if gx < 0 || gy < 0 || gx >= w as i32 || gy >= h as i32 {
+                                continue;
+                            }
+                            let i = (gy * w as i32 + gx) as usize;
+                            let at = r as usize * stride + c as usize * bpp;
+                            let out = &mut expected[at..at + bpp];
+                            if format == DEPTH_COMPONENT {
+                                out.copy_from_slice(&depth_uint(fb.depth()[i]).to_ne_bytes());
+                            } else {
+                                out.copy_from_slice(&fb.color()[i][..bpp]);
+                            }
+                        }
+                    }
+                    let mut got = vec![0xAB; len];
+                    gl.read_pixels(x, y, rw, rh, format, type_, &mut got);
+                    assert_eq!(gl.get_error(), NO_ERROR);
+                    assert!(
+                        got == expected,
+                        "format {format:#x}, alignment {align}, rect {:?}",
+                        (x, y, rw, rh)
+                    );
+                }
+            }
+        }
+    }
+
+    /// `glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)` waits for the next draw, as a
+    /// clear of all three buffers does, while the stencil is known to be all 0, and gives
+    /// the same buffers as clearing at once; over a stencil a draw has written (here one
+    /// still waiting), it is done at once and the stencil is kept.
+    #[test]
+    fn a_colour_and_depth_clear_waits_while_the_stencil_is_zero() {
+        let (w, h) = (41, 29);
+        let mut a = Context::with_threads(w, h, Some(2));
+        let mut b = Context::with_threads(w, h, Some(2));
+        for gl in [&mut a, &mut b] {
+            frame(gl, 0, false, false);
+            gl.finish();
+            gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT);
+        }
+        assert!(
+            a.pending_clear.is_some(),
+            "the stencil is all 0: the clear waits"
+        );
+        // `b` clears now: a clear of part of the frame makes the waiting one happen.
+        b.resolve_clear();
+        assert!(b.pending_clear.is_none());
+        for gl in [&mut a, &mut b] {
+            frame(gl, 1, false, false);
+        }
+        assert!(a.framebuffer() == b.framebuffer());
+
+        // A stencilled frame leaves 3 where the spheres are (the draws still waiting).
+        frame(&mut a, 0, false, true);
+        a.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT);
+        assert!(
+            a.pending_clear.is_none(),
+            "the stencil is not all 0: cleared at once"
+        );
+        let fb = a.framebuffer();
+        assert!(fb.stencil().contains(&3), "the stencil is kept");
+        let clear = illume_raster::rgba8(Vec4::new(0.1, 0.2, 0.3, 1.0));
+        assert!(fb.color().iter().all(|&p| p == clear));
+        assert!(fb.depth().iter().all(|&d| d == illume_raster::DEPTH_MAX));
     }
 }
