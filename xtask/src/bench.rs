@@ -17,6 +17,8 @@
 //!    set-up floors, and its frame as a multiple of their sum.
 //! 5. **Idle gaps** (`--gap`, [`gap`]): the frame after gaps asleep and busy, its page
 //!    faults, and the thread pool's wake-up.
+//! 6. **C programs** (`--c-abi`, [`c_abi`]): the programs of `benches/c/`, one binary
+//!    each, on illume's libGL and on Mesa's, nothing else.
 
 use std::path::Path;
 use std::time::Instant;
@@ -27,6 +29,7 @@ use illume::scene::Scene;
 
 use crate::mesa::MesaTimer;
 
+mod c_abi;
 mod gap;
 mod limit;
 
@@ -157,6 +160,8 @@ pub struct Options {
     pub limit: bool,
     /// Also time frames after idle gaps ([`gap`]).
     pub gap: bool,
+    /// Only time the C programs of `benches/c/` on both libGLs ([`c_abi`]).
+    pub c_abi: bool,
 }
 
 /// The `bench` task.
@@ -167,6 +172,10 @@ pub fn run(root: &Path, opts: &Options) -> anyhow::Result<()> {
         memory,
         ..
     } = opts;
+    if opts.c_abi {
+        println!("Machine: {}.", machine());
+        return c_abi::table(root, frames, 3);
+    }
     let dir = root.join("benches/scenes");
     if memory {
         let mut scene = crate::render::load_scene(&dir.join("dense.toml"), Some(3840), Some(2160))?;

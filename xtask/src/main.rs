@@ -89,6 +89,10 @@ enum Task {
         /// page faults, and the thread pool's wake-up.
         #[arg(long)]
         gap: bool,
+        /// Only time the C programs of benches/c/ (one binary each) on illume's libGL and
+        /// on Mesa's, in three alternating rounds.
+        #[arg(long)]
+        c_abi: bool,
     },
     /// Regenerate the reference images in tests/reference/ through Mesa.
     Bless {
@@ -204,6 +208,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             no_mesa,
             limit,
             gap,
+            c_abi,
         } => bench::run(
             &workspace_root(),
             &bench::Options {
@@ -214,6 +219,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 mesa: !no_mesa,
                 limit,
                 gap,
+                c_abi,
             },
         ),
         Task::Bless { filter } => bless::run(&workspace_root(), filter.as_deref()),

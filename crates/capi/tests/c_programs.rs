@@ -78,14 +78,27 @@ fn libs() -> &'static Path {
 
 /// Compiles `tests/c/NAME.c` (once per test run) into the scratch directory.
 fn binary(name: &str) -> PathBuf {
-    static BUILT: OnceLock<std::sync::Mutex<Vec<String>>> = OnceLock::new();
-    let dir = scratch().join("bin");
+    binary_in(&manifest_dir().join("tests/c"), name)
+}
+
+/// Compiles `SOURCES/NAME.c` (once per test run) into the scratch directory, in a
+/// folder named after the last two components of `SOURCES` (`tests-c`, `benches-c`), so
+/// that two programs of one name do not meet.
+fn binary_in(sources: &Path, name: &str) -> PathBuf {
+    static BUILT: OnceLock<std::sync::Mutex<Vec<PathBuf>>> = OnceLock::new();
+    let folder = |p: &Path| p.file_name().unwrap().to_string_lossy().into_owned();
+    let full = sources.canonicalize().unwrap();
+    let dir = scratch().join("bin").join(format!(
+        "{}-{}",
+        folder(full.parent().unwrap()),
+        folder(&full)
+    ));
     std::fs::create_dir_all(&dir).unwrap();
     let exe = dir.join(name);
     let built = BUILT.get_or_init(Default::default);
     let mut built = built.lock().unwrap();
-    if !built.iter().any(|b| b == name) {
-        let source = manifest_dir().join("tests/c").join(format!("{name}.c"));
+    if !built.contains(&exe) {
+        let source = sources.join(format!("{name}.c"));
         let out = Command::new("gcc")
             .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-o"])
             .arg(&exe)
@@ -99,7 +112,7 @@ fn binary(name: &str) -> PathBuf {
             source.display(),
             String::from_utf8_lossy(&out.stderr)
         );
-        built.push(name.to_string());
+        built.push(exe.clone());
     }
     exe
 }
@@ -576,4 +589,34 @@ echo \"exit $status\"
         "the window shows the off-screen frame (max difference {})",
         c.max
     );
+}
+
+/// The C benchmarks of `benches/c/` (`cargo xtask bench --c-abi`) build with this test's
+/// flags and run on illume: one timed frame each, drawn by illume, the time printed as
+/// the bench task reads it.
+#[test]
+fn the_bench_programs_run_on_illume() {
+    let dir = manifest_dir().join("../../benches/c");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "c"))
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert!(names.len() >= 2, "{names:?}");
+    for name in names {
+        let out = on_illume(&binary_in(&dir, &name), &["1"], &[]);
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(
+            stdout.starts_with("illume (CPU, fixed function): ")
+                && stdout.contains(" ms/frame (median of 1;"),
+            "{name}: {stdout}"
+        );
+    }
 }
