@@ -36,6 +36,47 @@ pub(super) struct StageWork {
     pub(super) plan: Option<illume_material::Specialised>,
 }
 
+/// What a draw's vertices share, found in one pass that also copies out their positions
+/// and normals (what the fast path draws), so that a large `glBegin`/`glEnd` draw reads
+/// its vertices once instead of once per question. (`benches/c/immediate.c`, 786,432
+/// vertices of 48 bytes a frame: `perf` counted the calling thread at 47 ms a frame when
+/// they were read five times, 30 ms after.)
+struct Alike {
+    /// Every vertex has the first one's material index.
+    material: bool,
+    /// Every vertex has the first one's colour.
+    color: bool,
+    /// Every vertex has `w = 1`.
+    w_one: bool,
+}
+
+impl Alike {
+    /// `verts` summarised, and their `xyz` and normals into `positions` and `normals`
+    /// (cleared first). All true for no vertices.
+    fn of(verts: &[Vtx], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) -> Alike {
+        positions.clear();
+        normals.clear();
+        let mut alike = Alike {
+            material: true,
+            color: true,
+            w_one: true,
+        };
+        let Some(first) = verts.first() else {
+            return alike;
+        };
+        positions.reserve(verts.len());
+        normals.reserve(verts.len());
+        for v in verts {
+            alike.material &= v.material == first.material;
+            alike.color &= v.color == first.color;
+            alike.w_one &= v.position.w == 1.0;
+            positions.push(v.position.truncate());
+            normals.push(v.normal);
+        }
+        alike
+    }
+}
+
 impl Context {
     /// Whether a vertex of `tris` lies outside GL's view volume (`|x|, |y|, |z| <= w`
     /// in clip space, before the viewport), so that Mesa's draw module sends the whole
@@ -111,8 +152,8 @@ impl Context {
         };
         let lit = self.caps.lighting;
         let two_side = lit && self.model.two_side;
-        let one_material =
-            materials.len() <= 1 || verts.iter().all(|v| v.material == verts[0].material);
+        let alike = Alike::of(verts, &mut mesh.positions, &mut mesh.normals);
+        let one_material = materials.len() <= 1 || alike.material;
         // Materials that differ only by the colour COLOR_MATERIAL tracks: the shade path
         // with the colours as a per-vertex input (per pixel, ILLUME_PHONG, the general path
         // keeps the provoking vertex's material).
@@ -121,19 +162,12 @@ impl Context {
             && self.caps.color_material
             && self.shade_model_of_draw() != ShadeModel::Phong
             && (known_tracked || self.tracks_colors_only(verts, materials));
-        let one_color = verts.iter().all(|v| v.color == verts[0].color);
-        let w_one = verts.iter().all(|v| v.position.w == 1.0);
         let fast = (one_material || tracked)
-            && w_one
-            && (lit || one_color)
+            && alike.w_one
+            && (lit || alike.color)
             && (!self.caps.rescale_normal || self.caps.normalize)
             && (!two_side || self.front_ccw);
         if fast {
-            mesh.positions.clear();
-            mesh.positions
-                .extend(verts.iter().map(|v| v.position.truncate()));
-            mesh.normals.clear();
-            mesh.normals.extend(verts.iter().map(|v| v.normal));
             let material = verts
                 .first()
                 .and_then(|v| materials.get(v.material as usize))

@@ -200,3 +200,38 @@ fn a_material_change_between_vertices_keeps_the_general_path() {
     draw_immediate(&mut gl, &sphere, &colors);
     assert_eq!(gl.shade_draws, 1);
 }
+
+/// [`Alike::of`] answers each question as asking it alone does, and copies the
+/// positions and normals out in order.
+#[test]
+fn alike_is_each_question_asked_alone() {
+    let v = |i: u32, material: u32, color: f32, w: f32| Vtx {
+        position: Vec4::new(i as f32, 1.0, 2.0, w),
+        normal: Vec3::new(0.0, i as f32, 1.0),
+        color: Vec4::new(color, 0.5, 0.5, 1.0),
+        material,
+    };
+    let cases: Vec<Vec<Vtx>> = vec![
+        vec![],
+        vec![v(0, 0, 0.1, 1.0)],
+        (0..9).map(|i| v(i, 0, 0.1, 1.0)).collect(),
+        (0..9).map(|i| v(i, i / 8, 0.1, 1.0)).collect(),
+        (0..9)
+            .map(|i| v(i, 0, if i == 4 { 0.2 } else { 0.1 }, 1.0))
+            .collect(),
+        (0..9)
+            .map(|i| v(i, 0, 0.1, if i == 8 { 2.0 } else { 1.0 }))
+            .collect(),
+    ];
+    let (mut positions, mut normals) = (vec![Vec3::ONE], vec![Vec3::ONE]);
+    for verts in cases {
+        let a = Alike::of(&verts, &mut positions, &mut normals);
+        let all = |f: &dyn Fn(&Vtx) -> bool| verts.iter().all(f);
+        assert_eq!(a.material, all(&|x| x.material == verts[0].material));
+        assert_eq!(a.color, all(&|x| x.color == verts[0].color));
+        assert_eq!(a.w_one, all(&|x| x.position.w == 1.0));
+        let xyz: Vec<Vec3> = verts.iter().map(|x| x.position.truncate()).collect();
+        let n: Vec<Vec3> = verts.iter().map(|x| x.normal).collect();
+        assert_eq!((positions.clone(), normals.clone()), (xyz, n));
+    }
+}
