@@ -490,11 +490,6 @@ impl Framebuffer {
         self.bands_writing(rows, true)
     }
 
-    /// Whether every stencil value is known to be 0, so that a clear may skip it.
-    pub(crate) fn stencil_zero(&self) -> bool {
-        self.stencil_zero
-    }
-
     /// Records that every stencil value is 0 (a draw cleared every band, stencil included,
     /// and wrote no stencil).
     pub(crate) fn mark_stencil_zero(&mut self) {

@@ -192,7 +192,7 @@ pub fn draw_reading<V, S>(
     // Stencil rows are cleared only if something may have written them since the last
     // clear; a draw without a stencil test never writes them.
     let writes_stencil = state.stencil.is_some();
-    let stencil_dirty = !fb.stencil_zero();
+    let stencil_dirty = !fb.stencil_known_zero();
     let band_work = |b: usize, band: &mut Target<'_>, chunks: &[Binned<V>], clear| {
         if let Some(c) = clear {
             band.clear_rgba8(c, stencil_dirty);
