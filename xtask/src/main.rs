@@ -91,7 +91,7 @@ enum Task {
         gap: bool,
         /// Only time the C programs of benches/c/ (one binary each) on illume's libGL and
         /// on Mesa's, in three alternating rounds.
-        #[arg(long)]
+        #[arg(long, conflicts_with_all = ["scaling", "memory", "only", "no_mesa", "limit", "gap"])]
         c_abi: bool,
     },
     /// Regenerate the reference images in tests/reference/ through Mesa.

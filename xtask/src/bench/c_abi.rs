@@ -101,6 +101,13 @@ pub fn table(root: &Path, frames: u32, rounds: u32) -> anyhow::Result<()> {
     let capi = root.join("target/capi");
     crate::capi::run(&capi)?;
     let programs = compile(root, &root.join("target/bench-c"))?;
+    // Mesa's side needs an X server: say so, rather than panic in `Display`.
+    let xvfb = Command::new("Xvfb").arg("-help").output();
+    ensure!(
+        xvfb.is_ok(),
+        "bench --c-abi runs Mesa's side under Xvfb, which is not installed (apt-get install xvfb; \
+         cargo xtask test installs it)"
+    );
     let display = illume_testkit::xvfb::Display::with_screen(1920, 1080);
     let lib = capi.to_string_lossy().into_owned();
     println!(
