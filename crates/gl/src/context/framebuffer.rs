@@ -46,8 +46,8 @@ impl Context {
         let rect = self.scissor_rect();
         let whole = rect.is_none_or(|r| r.intersect(&self.fb.rect()) == self.fb.rect());
         // The stencil ends all 0 either way: cleared to 0 through a full write mask, or
-        // left alone when it is known to be 0 (a draw waiting before the clear is done
-        // first, and may write it: it is not waiting here, see `resolve_clear`).
+        // left alone while the framebuffer knows it is all 0 and no draw waits (a
+        // waiting draw may still write it).
         let stencil_zero = if stencil {
             self.clear_stencil & 0xFF == 0 && self.stencil.write_mask & 0xFF == 0xFF
         } else {
