@@ -39,8 +39,9 @@ pub(super) struct StageWork {
 /// What a draw's vertices share, found in one pass that also copies out their positions
 /// and normals (what the fast path draws), so that a large `glBegin`/`glEnd` draw reads
 /// its vertices once instead of once per question. (`benches/c/immediate.c`, 786,432
-/// vertices of 48 bytes a frame: `perf` counted the calling thread at 47 ms a frame when
-/// they were read five times, 30 ms after.)
+/// vertices of 48 bytes a frame before they were shared ([`super::vertices::Recent`]): `perf`
+/// counted the calling thread at 47 ms a frame when they were read five times, 30 ms
+/// after.)
 struct Alike {
     /// Every vertex has the first one's material index.
     material: bool,

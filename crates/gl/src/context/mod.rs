@@ -130,8 +130,12 @@ pub struct Context {
     colour_per_vertex: bool,
     /// The primitive of the `glBegin` in progress.
     begin: Option<u32>,
-    /// The vertices since `glBegin`.
+    /// The distinct vertices since `glBegin` ([`vertices::Recent`]).
     batch: Vec<Vtx>,
+    /// The index in `batch` of each `glVertex` call's vertex since `glBegin`.
+    batch_elements: Vec<u32>,
+    /// Where `glVertex` looks for an equal vertex in `batch`.
+    recent: vertices::Recent,
     /// The material pairs of this draw; `Vtx::material` indexes it.
     materials: Vec<[Material; 2]>,
     /// The material attributes `glMaterial` added to Mesa's vertex format since
@@ -266,6 +270,8 @@ impl Context {
             begin: None,
             colour_per_vertex: false,
             batch: Vec::new(),
+            batch_elements: Vec::new(),
+            recent: vertices::Recent::default(),
             materials: Vec::new(),
             format_materials: 0,
             wraps: Vec::new(),

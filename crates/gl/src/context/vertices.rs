@@ -32,12 +32,88 @@ pub(super) struct Vtx {
     pub(super) material: u32,
 }
 
+impl Vtx {
+    /// Whether `self` and `other` have the same bits in every field (so `-0.0` and `0.0`
+    /// differ, and a NaN equals itself).
+    #[inline(always)]
+    fn same_bits(&self, other: &Vtx) -> bool {
+        let b4 = |v: Vec4| v.to_array().map(f32::to_bits);
+        let b3 = |v: Vec3| v.to_array().map(f32::to_bits);
+        b4(self.position) == b4(other.position)
+            && b3(self.normal) == b3(other.normal)
+            && b4(self.color) == b4(other.color)
+            && self.material == other.material
+    }
+}
+
+/// The slots of [`Recent`]: 16 KB of indices, a power of two.
+const RECENT: usize = 4096;
+
+/// The vertices of the `glBegin` in progress each stored once: a table of the distinct
+/// vertices seen most recently, by a hash of their position and normal.
+///
+/// A mesh drawn in immediate mode names each of its vertices once per triangle that
+/// uses it (six times in a sphere's grid), and the vertex stage and the set-up would
+/// light, transform and read each copy. Equal vertices (the same bits: position, normal,
+/// colour and material) give the same lit and transformed vertex, so the primitive is
+/// drawn the same from one copy and an index per `glVertex` call. The table only says
+/// where to look: a vertex is shared when the one its slot names has the same bits,
+/// else it is stored anew (a slot overwritten by another vertex, or left from an
+/// earlier primitive, costs a copy, never a wrong vertex).
+pub(super) struct Recent {
+    slots: Box<[u32; RECENT]>,
+    /// Tests turn sharing off, to draw each `glVertex` call's own copy.
+    #[cfg(test)]
+    pub(super) off: bool,
+}
+
+impl Default for Recent {
+    fn default() -> Self {
+        Recent {
+            slots: Box::new([u32::MAX; RECENT]),
+            #[cfg(test)]
+            off: false,
+        }
+    }
+}
+
+impl Recent {
+    /// The index in `verts` of a vertex with `v`'s bits: the one `v`'s slot names if it
+    /// has them, else `v` pushed onto `verts` (and named by the slot).
+    #[inline(always)]
+    pub(super) fn index(&mut self, verts: &mut Vec<Vtx>, v: Vtx) -> u32 {
+        #[cfg(test)]
+        if self.off {
+            verts.push(v);
+            return verts.len() as u32 - 1;
+        }
+        // A multiplicative hash of the position's and the normal's first bits: the top
+        // bits of each product depend on all the bits of its word.
+        let (p, n) = (v.position, v.normal);
+        let h = |x: f32, k: u64| u64::from(x.to_bits()).wrapping_mul(k);
+        let h = h(p.x, 0x9e37_79b9_7f4a_7c15)
+            ^ h(p.y, 0xc2b2_ae3d_27d4_eb4f)
+            ^ h(p.z, 0x1656_67b1_9e37_79f9)
+            ^ h(n.x, 0xd6e8_feb8_6659_fd93);
+        let slot = (h >> (64 - RECENT.trailing_zeros())) as usize;
+        let i = self.slots[slot];
+        if verts.get(i as usize).is_some_and(|w| w.same_bits(&v)) {
+            return i;
+        }
+        let i = verts.len() as u32;
+        self.slots[slot] = i;
+        verts.push(v);
+        i
+    }
+}
+
 /// The memory the draw calls work in, kept by the context between draws so that drawing
 /// the same frame again allocates nothing (every buffer is cleared and refilled, never
 /// dropped).
 #[derive(Default)]
 pub(super) struct Work {
-    /// The element indices of `glEnd` (`0..n`) and `glDrawArrays` (`first..first + count`).
+    /// The element indices of `glDrawArrays` (`first..first + count`), and the segments of
+    /// a line loop Mesa cut ([`wraps::line_loop_segments`]).
     pub(super) elements: Vec<u32>,
     /// The indices of a mesh drawn through the client arrays.
     pub(super) mesh_indices: Vec<u32>,
@@ -215,6 +291,7 @@ impl Context {
         self.begin = Some(mode);
         self.colour_per_vertex = false;
         self.batch.clear();
+        self.batch_elements.clear();
         self.materials.clear();
         self.materials.push(self.material);
         self.format_materials = 0;
@@ -228,43 +305,44 @@ impl Context {
             return;
         };
         let verts = std::mem::take(&mut self.batch);
+        let elements = std::mem::take(&mut self.batch_elements);
         let materials = std::mem::take(&mut self.materials);
         let mut work = std::mem::take(&mut self.work);
-        work.elements.clear();
         // A line loop Mesa cut at a `glMaterial` is drawn as the segments Mesa draws.
-        let mode = if mode == LINE_LOOP && !self.wraps.is_empty() {
-            wraps::line_loop_segments(verts.len() as u32, &self.wraps, &mut work.elements);
-            LINES
+        let (mode, indices) = if mode == LINE_LOOP && !self.wraps.is_empty() {
+            let segments = &mut work.elements;
+            wraps::line_loop_segments(elements.len() as u32, &self.wraps, segments);
+            // The segments' ends count `glVertex` calls: each call's vertex.
+            for e in segments.iter_mut() {
+                *e = elements[*e as usize];
+            }
+            (LINES, &work.elements)
         } else {
-            work.elements.extend(0..verts.len() as u32);
-            mode
+            (mode, &elements)
         };
-        self.draw(
-            mode,
-            &verts,
-            &work.elements,
-            &materials,
-            false,
-            &mut work.draw,
-        );
+        self.draw(mode, &verts, indices, &materials, false, &mut work.draw);
         self.work = work;
         self.batch = verts;
+        self.batch_elements = elements;
         self.materials = materials;
     }
 
     /// `glVertex4f`: a vertex with the current normal, colour and material (ignored outside begin/end, as Mesa).
+    #[inline]
     pub(super) fn add_vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
         if self.begin.is_none() {
             // Outside begin/end a vertex is undefined in GL; Mesa ignores it.
             return;
         }
         let material = (self.materials.len() - 1) as u32;
-        self.batch.push(Vtx {
+        let v = Vtx {
             position: Vec4::new(x, y, z, w),
             normal: self.normal,
             color: self.color,
             material,
-        });
+        };
+        let i = self.recent.index(&mut self.batch, v);
+        self.batch_elements.push(i);
     }
 
     /// `glDrawArrays(mode, first, count)`.
@@ -453,3 +531,6 @@ pub(super) fn triangles(mode: u32, idx: &[u32], split: QuadSplit, out: &mut Vec<
 pub(super) fn is_primitive(mode: u32) -> bool {
     mode <= POLYGON
 }
+
+#[cfg(test)]
+mod tests;

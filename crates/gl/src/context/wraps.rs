@@ -29,7 +29,7 @@ impl Context {
         let bit = attribute_bit(property, face);
         if self.format_materials & bit == 0 {
             self.format_materials |= bit;
-            self.wraps.push(self.batch.len() as u32);
+            self.wraps.push(self.batch_elements.len() as u32);
         }
     }
 }
