@@ -50,7 +50,7 @@ impl Vtx {
 const RECENT: usize = 4096;
 
 /// The vertices of the `glBegin` in progress each stored once: a table of the distinct
-/// vertices seen most recently, by a hash of their position and normal.
+/// vertices seen most recently, by a hash of their position and their normal's `x`.
 ///
 /// A mesh drawn in immediate mode names each of its vertices once per triangle that
 /// uses it (six times in a sphere's grid), and the vertex stage and the set-up would
@@ -87,8 +87,8 @@ impl Recent {
             verts.push(v);
             return verts.len() as u32 - 1;
         }
-        // A multiplicative hash of the position's and the normal's first bits: the top
-        // bits of each product depend on all the bits of its word.
+        // A multiplicative hash of the bits of `x, y, z` and the normal's `x` (the top
+        // bits of each product depend on all the bits of its word), its top bits the slot.
         let (p, n) = (v.position, v.normal);
         let h = |x: f32, k: u64| u64::from(x.to_bits()).wrapping_mul(k);
         let h = h(p.x, 0x9e37_79b9_7f4a_7c15)
