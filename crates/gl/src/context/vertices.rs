@@ -60,21 +60,16 @@ const RECENT: usize = 4096;
 /// where to look: a vertex is shared when the one its slot names has the same bits,
 /// else it is stored anew (a slot overwritten by another vertex, or left from an
 /// earlier primitive, costs a copy, never a wrong vertex).
+///
+/// The table is allocated at its first use, so that a default one (the work memory a
+/// draw takes out of its context and puts back) costs nothing.
+#[derive(Default)]
 pub(super) struct Recent {
-    slots: Box<[u32; RECENT]>,
+    /// [`RECENT`] slots once used, each `u32::MAX` or an index some vertex was stored at.
+    slots: Vec<u32>,
     /// Tests turn sharing off, to draw each `glVertex` call's own copy.
     #[cfg(test)]
     pub(super) off: bool,
-}
-
-impl Default for Recent {
-    fn default() -> Self {
-        Recent {
-            slots: Box::new([u32::MAX; RECENT]),
-            #[cfg(test)]
-            off: false,
-        }
-    }
 }
 
 impl Recent {
@@ -96,6 +91,9 @@ impl Recent {
             ^ h(p.z, 0x1656_67b1_9e37_79f9)
             ^ h(n.x, 0xd6e8_feb8_6659_fd93);
         let slot = (h >> (64 - RECENT.trailing_zeros())) as usize;
+        if self.slots.is_empty() {
+            self.slots = vec![u32::MAX; RECENT];
+        }
         let i = self.slots[slot];
         if verts.get(i as usize).is_some_and(|w| w.same_bits(&v)) {
             return i;
@@ -134,6 +132,10 @@ pub(super) struct Gathered {
     /// The materials are the current one with each vertex's colour tracked under
     /// COLOR_MATERIAL (a colour array, lit): they differ by the tracked colour only.
     pub(super) tracked_colors: bool,
+    /// Where a shared gather ([`Context::gather`]'s `share`) looks for an equal vertex.
+    pub(super) recent: Recent,
+    /// The index in `verts` of each element of a shared gather.
+    pub(super) remap: Vec<u32>,
 }
 
 impl Context {
@@ -142,7 +144,12 @@ impl Context {
     /// Elements up to the largest index are gathered once each (vertices are shared
     /// between the primitives that index them); an index past the vertex array's end
     /// points at one extra NaN vertex, so the raster drops the primitives using it.
-    pub(super) fn gather(&self, indices: &[u32], out: &mut Gathered) {
+    ///
+    /// With `share`, elements with the same bits are also stored once, as immediate
+    /// mode's vertices are ([`Recent`]): for `glDrawArrays`, whose arrays name a
+    /// vertex once per primitive using it (a triangle soup), not for `glDrawElements`,
+    /// whose indices already share them.
+    pub(super) fn gather(&self, indices: &[u32], share: bool, out: &mut Gathered) {
         let a = &self.vertex_array;
         let elements = if a.data.len() < a.size {
             0
@@ -162,7 +169,10 @@ impl Context {
             indices: gathered,
             materials,
             tracked_colors,
+            recent,
+            remap,
         } = out;
+        remap.clear();
         // `self.material` is already the current colour's tracked material, and every
         // material pushed below is `tracked(self.material, color)`.
         *tracked_colors = per_vertex_material;
@@ -220,14 +230,21 @@ impl Context {
                 0
             };
             let position = if missing { Vec4::NAN } else { position };
-            verts.push(Vtx {
+            let v = Vtx {
                 position,
                 normal,
                 color,
                 material,
-            });
+            };
+            if share {
+                remap.push(recent.index(verts, v));
+            } else {
+                verts.push(v);
+            }
         }
         let past_end = n as u32;
+        // The NaN vertex's index.
+        let nan = verts.len() as u32;
         if indices.iter().any(|&i| i >= past_end) {
             verts.push(Vtx {
                 position: Vec4::NAN,
@@ -237,7 +254,12 @@ impl Context {
             });
         }
         gathered.clear();
-        gathered.extend(indices.iter().map(|&i| i.min(past_end)));
+        if share {
+            let at = |i: u32| remap.get(i as usize).copied().unwrap_or(nan);
+            gathered.extend(indices.iter().map(|&i| at(i)));
+        } else {
+            gathered.extend(indices.iter().map(|&i| i.min(past_end)));
+        }
     }
 
     /// Validates a client array pointer: FLOAT, a stride that is a non-negative multiple
@@ -414,7 +436,7 @@ impl Context {
                 if kept.is_empty() {
                     continue;
                 }
-                self.gather(&kept, &mut work.gathered);
+                self.gather(&kept, false, &mut work.gathered);
                 let g = &work.gathered;
                 work.draw.tracked_colors = g.tracked_colors;
                 self.draw(
@@ -428,7 +450,7 @@ impl Context {
             }
             return;
         }
-        self.gather(indices, &mut work.gathered);
+        self.gather(indices, !indexed, &mut work.gathered);
         let g = &work.gathered;
         work.draw.tracked_colors = g.tracked_colors;
         self.draw(

@@ -1,6 +1,6 @@
-//! Immediate mode's shared vertices ([`Recent`]): each `glVertex` call's index names a
-//! vertex with its bits, and a primitive drawn from shared vertices gives the pixels of
-//! one drawn from a copy per call.
+//! Shared vertices ([`Recent`]) of immediate mode and `glDrawArrays`: each call's or
+//! element's index names a vertex with its bits, and a primitive drawn from shared
+//! vertices gives the pixels of one drawn from a copy per call or element.
 
 use super::*;
 use crate::Gl;
@@ -125,11 +125,12 @@ fn grid(mode: u32, n: usize) -> Vec<(Vec4, Vec3)> {
     out
 }
 
-/// The pixels of `mode`'s grid drawn in immediate mode, with sharing on or off; how many
-/// vertices the last primitive stored.
-fn draw(mode: u32, variant: usize, share: bool) -> (Vec<[u8; 4]>, usize) {
+/// The pixels of `mode`'s grid drawn in immediate mode (or by `glDrawArrays` from client
+/// arrays), with sharing on or off; how many vertices the draw stored.
+fn draw(mode: u32, variant: usize, arrays: bool, share: bool) -> (Vec<[u8; 4]>, usize) {
     let mut gl = Context::new(96, 80);
     gl.recent.off = !share;
+    gl.work.gathered.recent.off = !share;
     gl.enable(DEPTH_TEST);
     gl.enable(LIGHTING);
     gl.enable(LIGHT0);
@@ -149,6 +150,31 @@ fn draw(mode: u32, variant: usize, share: bool) -> (Vec<[u8; 4]>, usize) {
     }
     gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT);
     let verts = grid(mode, 9);
+    if arrays {
+        // Variant 3: w = 2; variant 4: a colour array under colour material.
+        let w = if variant == 3 { 2.0 } else { 1.0 };
+        let p: Vec<f32> = verts
+            .iter()
+            .flat_map(|(p, _)| (*p * w).to_array())
+            .collect();
+        let n: Vec<f32> = verts.iter().flat_map(|(_, n)| n.to_array()).collect();
+        let c: Vec<f32> = (0..verts.len())
+            .flat_map(|k| [0.3 + 0.6 * (k % 2) as f32, 0.5, 0.2, 1.0])
+            .collect();
+        gl.enable_client_state(VERTEX_ARRAY);
+        gl.enable_client_state(NORMAL_ARRAY);
+        gl.vertex_pointer(4, FLOAT, 0, &p);
+        gl.normal_pointer(FLOAT, 0, &n);
+        if variant == 4 {
+            gl.enable(COLOR_MATERIAL);
+            gl.enable_client_state(COLOR_ARRAY);
+            gl.color_pointer(4, FLOAT, 0, &c);
+        }
+        gl.draw_arrays(mode, 0, verts.len() as i32);
+        let mut px = Vec::new();
+        gl.read_top_down(&mut px);
+        return (px, gl.work.gathered.verts.len());
+    }
     gl.begin(mode);
     for (k, &(p, n)) in verts.iter().enumerate() {
         // Variant 3: w = 2 (the general vertex stage); variant 4: a colour change and
@@ -168,7 +194,7 @@ fn draw(mode: u32, variant: usize, share: bool) -> (Vec<[u8; 4]>, usize) {
 }
 
 #[test]
-fn shared_vertices_draw_the_pixels_of_a_copy_per_call() {
+fn shared_vertices_draw_the_pixels_of_a_copy_per_vertex() {
     let modes = [
         TRIANGLES,
         TRIANGLE_STRIP,
@@ -180,16 +206,23 @@ fn shared_vertices_draw_the_pixels_of_a_copy_per_call() {
         LINE_STRIP,
         POINTS,
     ];
-    for mode in modes {
-        for variant in 0..5 {
-            let (shared, stored) = draw(mode, variant, true);
-            let (copied, calls) = draw(mode, variant, false);
-            assert!(shared == copied, "mode {mode:#x}, variant {variant}");
-            assert!(
-                shared.iter().any(|&p| p != [0, 0, 0, 0]),
-                "mode {mode:#x} drew nothing"
-            );
-            assert!(stored < calls, "mode {mode:#x}: {stored} of {calls} stored");
+    for arrays in [false, true] {
+        for mode in modes {
+            for variant in 0..5 {
+                let (shared, stored) = draw(mode, variant, arrays, true);
+                let (copied, calls) = draw(mode, variant, arrays, false);
+                let case = format!("mode {mode:#x}, variant {variant}, arrays {arrays}");
+                assert!(shared == copied, "{case}");
+                assert!(
+                    shared.iter().any(|&p| p != [0, 0, 0, 0]),
+                    "{case}: nothing drawn"
+                );
+                // A colour array under colour material gives each run of equal colours a
+                // material of its own, so its vertices (alternating colours) share none.
+                if !(arrays && variant == 4) {
+                    assert!(stored < calls, "{case}: {stored} of {calls} stored");
+                }
+            }
         }
     }
 }
