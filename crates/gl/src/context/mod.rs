@@ -139,7 +139,7 @@ pub struct Context {
     /// The material pairs of this draw; `Vtx::material` indexes it.
     materials: Vec<[Material; 2]>,
     /// The material attributes `glMaterial` added to Mesa's vertex format since
-    /// `glBegin`, and the vertex counts where each addition cut Mesa's draw (`wraps`).
+    /// `glBegin`, and the `glVertex` call counts where each addition cut Mesa's draw (`wraps`).
     format_materials: u16,
     wraps: Vec<u32>,
     vertex_array: Array,

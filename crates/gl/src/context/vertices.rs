@@ -49,14 +49,16 @@ impl Vtx {
 /// The slots of [`Recent`]: 16 KB of indices, a power of two.
 const RECENT: usize = 4096;
 
-/// The vertices of the `glBegin` in progress each stored once: a table of the distinct
-/// vertices seen most recently, by a hash of their position and their normal's `x`.
+/// The vertices of the `glBegin` in progress (or of a `glDrawArrays`) each stored once: a
+/// table of the distinct vertices seen most recently, by a hash of their position and
+/// their normal's `x`.
 ///
-/// A mesh drawn in immediate mode names each of its vertices once per triangle that
-/// uses it (six times in a sphere's grid), and the vertex stage and the set-up would
-/// light, transform and read each copy. Equal vertices (the same bits: position, normal,
-/// colour and material) give the same lit and transformed vertex, so the primitive is
-/// drawn the same from one copy and an index per `glVertex` call. The table only says
+/// A mesh drawn in immediate mode (or as a triangle soup in client arrays) names each of
+/// its vertices once per triangle that uses it (six times in a sphere's grid), and the
+/// vertex stage and the set-up would light, transform and read each copy. Equal vertices
+/// (the same bits: position, normal, colour and material) give the same lit and
+/// transformed vertex, so the primitive is drawn the same from one copy and an index per
+/// `glVertex` call or array element. The table only says
 /// where to look: a vertex is shared when the one its slot names has the same bits,
 /// else it is stored anew (a slot overwritten by another vertex, or left from an
 /// earlier primitive, costs a copy, never a wrong vertex).
