@@ -75,6 +75,9 @@ struct Draw {
     cull: CullFace,
     /// `None`: unlit (or a shadow caster).
     lit: Option<Lit>,
+    /// A shadow caster: drawn with the depth test off and no depth writes (and under
+    /// its shadow matrix), so it hides no fragment of a later draw.
+    caster: bool,
 }
 
 struct Lit {
@@ -183,6 +186,7 @@ fn draws(scene: &Scene) -> Vec<Draw> {
             modelview: view * objects[i],
             cull: o.cull,
             lit,
+            caster: false,
         }
     };
     let mut receiver = vec![false; scene.objects.len()];
@@ -196,6 +200,7 @@ fn draws(scene: &Scene) -> Vec<Draw> {
     for s in &scene.shadows {
         out.extend(s.casters.iter().map(|&i| Draw {
             cull: CullFace::None,
+            caster: true,
             ..draw(i, false)
         }));
     }
@@ -216,6 +221,10 @@ fn shaded_points(draws: &[Draw], projection: Mat4, w: u32, h: u32) -> Vec<u64> {
     draws
         .iter()
         .map(|d| {
+            if d.caster {
+                // Its depth test is off and it writes no depth: it changes no count.
+                return 0;
+            }
             let Some(lit) = &d.lit else {
                 let verts = clip_vertices(d, projection, |_| ());
                 illume::raster::draw(
@@ -391,6 +400,30 @@ mod tests {
         let vertices = one.objects[0].mesh.positions.len() as u64;
         assert_eq!(floors(&one, 1).points, vertices);
         assert_eq!(floors(&scene("smooth", true), 1).points, 2 * vertices);
+    }
+
+    #[test]
+    fn a_shadow_caster_hides_none_of_its_object() {
+        // A Phong floor and sphere, with and without the sphere's shadow on the floor: the
+        // flattened caster is drawn without depth, so the lit sphere drawn after it shades
+        // the same fragments.
+        let text = |shadow: &str| {
+            format!(
+                "[output]\nwidth = 64\nheight = 48\n[[light]]\nid = 0\nposition = [0.5, 4.0, 1.0, 1.0]\n\
+                 [[object]]\nname = \"floor\"\nmesh = {{ shape = \"plane\", size = 6.0 }}\nshading = \"phong\"\n\
+                 [[object]]\nmesh = {{ shape = \"sphere\" }}\ntransform = [{{ translate = [0.0, 1.0, 0.0] }}]\n\
+                 shading = \"phong\"\n[camera]\neye = [0.0, 3.0, 5.0]\ncenter = [0.0, 0.5, 0.0]\n{shadow}"
+            )
+        };
+        let parse =
+            |t: String| illume::scene::parse(&t, std::path::Path::new("limit.toml")).unwrap();
+        let plain = floors(&parse(text("")), 1).points;
+        let shadowed = floors(
+            &parse(text("[[shadow]]\nreceiver = \"floor\"\nlight = 0\n")),
+            1,
+        )
+        .points;
+        assert_eq!(shadowed, plain);
     }
 
     #[test]
