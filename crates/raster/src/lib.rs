@@ -91,7 +91,9 @@ pub use framebuffer::{
 };
 pub use lines::draw_lines;
 pub use points::draw_points;
-pub use raster::{Fragment, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex};
+pub use raster::{
+    Fragment, INPUTS, Inputs, Packer, SUBPIXEL_BITS, SetupTriangle, Span, SpanShader, Vertex,
+};
 pub use state::{
     BlendFactor, BlendFunc, DepthFunc, DrawState, StencilFunc, StencilOp, StencilState,
     blend_src_alpha,

@@ -4,7 +4,7 @@
 use illume_material::{Face, Lighting, Specialised, Tracking};
 use illume_math::lanes::{F32s, LANES, Lane, U32s, V3s, load3, renormalize3};
 use illume_math::{Vec3, Vec4};
-use illume_raster::{Fragment, Span, SpanShader, Varying};
+use illume_raster::{Fragment, Inputs, Packer, Span, SpanShader, Varying};
 use rayon::prelude::*;
 
 use crate::draw::VERTEX_CHUNK;
@@ -83,7 +83,12 @@ impl<V: Varying, F: Fn(&V, bool) -> Vec4 + Sync> SpanShader<V> for Constant<F> {
 /// Phong with the lane kernel: position and normal combined in lanes, the normal
 /// renormalised as [`renormalize`] does ([`renormalize3`]), then
 /// [`Specialised::eval_lanes_with`], which asks for the normal only where a light
-/// reaches the group (outside a spotlight's cone it is neither combined nor renormalised).
+/// reaches the group (outside a spotlight's cone it is neither renormalised, nor, in
+/// `span`, combined).
+///
+/// It is also its own [`Packer`]: the inputs are the combined position and normal, so the
+/// rasterizer gathers the live lanes of partly live groups (a small triangle's, a row's
+/// end) into full groups for the kernel, about 1,750 instructions a group on AVX2.
 pub(crate) struct PhongLanes<'a>(pub(crate) &'a Specialised);
 
 impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
@@ -96,26 +101,47 @@ impl SpanShader<(Vec3, Vec3)> for PhongLanes<'_> {
     fn span(&self, s: &Span<'_, (Vec3, Vec3)>) -> [[f32; LANES]; 4] {
         let [a, b, c] = s.varying;
         let w = load3(&s.weights);
-        // Masked-out lanes repeat a live one, so that they cannot send the group to the
-        // scalar fallback.
-        let all = (1u32 << LANES) - 1;
-        let fill = (s.live != 0 && s.live & all != all).then(|| {
-            let live = s.live.trailing_zeros() as usize;
-            let keep: [u32; LANES] = core::array::from_fn(|k| if s.is_live(k) { !0 } else { 0 });
-            (U32s::from_array(keep), live)
-        });
-        let filled = |mut v: V3s| {
-            if let Some((keep, live)) = fill {
-                for c in &mut v {
-                    *c = keep.select(*c, F32s::splat(c.to_array()[live]));
-                }
-            }
-            v
-        };
-        let p = filled(combine3([&a.0, &b.0, &c.0], &w));
-        let n = || renormalize3(&filled(combine3([&a.1, &b.1, &c.1], &w)));
+        let p = filled(s.live, combine3([&a.0, &b.0, &c.0], &w));
+        let n = || renormalize3(&filled(s.live, combine3([&a.1, &b.1, &c.1], &w)));
         self.0.eval_lanes_with(p, n, face_of(s.front_facing))
     }
+    fn packer(&self) -> Option<&dyn Packer<(Vec3, Vec3)>> {
+        Some(self)
+    }
+}
+
+impl Packer<(Vec3, Vec3)> for PhongLanes<'_> {
+    /// The eye position (0..3) and the normal before renormalising (3..6), combined as
+    /// `span` combines them.
+    fn inputs(&self, s: &Span<'_, (Vec3, Vec3)>) -> Inputs {
+        let [a, b, c] = s.varying;
+        let w = load3(&s.weights);
+        let p = combine3([&a.0, &b.0, &c.0], &w);
+        let n = combine3([&a.1, &b.1, &c.1], &w);
+        [p[0], p[1], p[2], n[0], n[1], n[2]].map(F32s::to_array)
+    }
+    fn shade(&self, inputs: &Inputs, live: u32, front_facing: bool) -> [[f32; LANES]; 4] {
+        let v = |i: usize| -> V3s { core::array::from_fn(|j| F32s::from_array(inputs[i + j])) };
+        let p = filled(live, v(0));
+        let n = || renormalize3(&filled(live, v(3)));
+        self.0.eval_lanes_with(p, n, face_of(front_facing))
+    }
+}
+
+/// `v` with the lanes not in `live` set to the first live lane's value, so that a lane
+/// not shaded cannot send the group to the kernel's scalar fallback.
+#[inline(always)]
+fn filled(live: u32, mut v: V3s) -> V3s {
+    let all = (1u32 << LANES) - 1;
+    if live != 0 && live & all != all {
+        let first = live.trailing_zeros() as usize;
+        let keep: [u32; LANES] = core::array::from_fn(|k| if live >> k & 1 == 1 { !0 } else { 0 });
+        let keep = U32s::from_array(keep);
+        for c in &mut v {
+            *c = keep.select(*c, F32s::splat(c.to_array()[first]));
+        }
+    }
+    v
 }
 
 /// The colours [`Specialised::eval_lanes`] gives the points `eyes` (eye position, normal)
@@ -224,6 +250,166 @@ impl<'a> Eval<'a> {
             Eval::General(l, Some(t)) => l.eval_tracked(p, n, face, *t, color),
             Eval::General(l, None) => l.eval(p, n, face),
             Eval::Specialised(s) => s.eval_tracked(p, n, color, face),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use illume_light::Light;
+    use illume_material::{LightModel, Material};
+    use illume_math::Mat4;
+    use illume_raster::{Bins, CullFace, DrawState, Framebuffer, Vertex};
+    use illume_testkit::Rng;
+
+    /// [`PhongLanes`] without its packer: each lane group one `span` call.
+    struct Unpacked<'a>(PhongLanes<'a>);
+
+    impl SpanShader<(Vec3, Vec3)> for Unpacked<'_> {
+        fn fragment(&self, f: &Fragment<(Vec3, Vec3)>) -> Vec4 {
+            self.0.fragment(f)
+        }
+        fn span(&self, s: &Span<'_, (Vec3, Vec3)>) -> [Lane; 4] {
+            self.0.span(s)
+        }
+    }
+
+    /// Two-sided, a local viewer, a spotlight, an attenuated point light and a directional one.
+    fn lighting() -> Lighting {
+        let model = LightModel {
+            two_side: true,
+            local_viewer: true,
+            ..LightModel::default()
+        };
+        let front = Material {
+            diffuse: Vec4::new(0.7, 0.4, 0.2, 1.0),
+            specular: Vec4::new(0.9, 0.9, 0.9, 1.0),
+            shininess: 40.0,
+            ..Material::default()
+        };
+        let back = Material {
+            diffuse: Vec4::new(0.1, 0.5, 0.8, 1.0),
+            specular: Vec4::new(0.5, 0.5, 0.5, 1.0),
+            shininess: 7.5,
+            ..Material::default()
+        };
+        let mut l = Lighting::new(model, front, back);
+        let spot = Light {
+            position: Vec4::new(0.5, 2.0, 0.0, 1.0),
+            spot_direction: Vec3::new(-0.2, -1.0, -1.0),
+            spot_cutoff: 40.0,
+            spot_exponent: 6.0,
+            ..Light::gl_default(0)
+        };
+        let point = Light {
+            position: Vec4::new(-1.0, 0.5, -1.0, 1.0),
+            linear_attenuation: 0.3,
+            ..Light::gl_default(1)
+        };
+        let sun = Light {
+            position: Vec4::new(0.3, 0.5, 1.0, 0.0),
+            ..Light::gl_default(1)
+        };
+        for light in [spot, point, sun] {
+            l.add_light(&light, Mat4::IDENTITY);
+        }
+        l
+    }
+
+    /// Small triangles of both facings over each other (most lane groups partly live,
+    /// pixels reached by several triangles), drawn with the packer and without: the same
+    /// bytes, on one thread and on three.
+    #[test]
+    fn packed_phong_gives_the_bytes_of_unpacked() {
+        let (w, h) = (93u32, 61u32);
+        let mut rng = Rng::new(0x9a11_7e57);
+        let mut verts = Vec::new();
+        for _ in 0..3 * 900 {
+            let (x, y) = (rng.range_f32(-1.1, 1.1), rng.range_f32(-1.1, 1.1));
+            // Triangles a few pixels across: corners near a centre that changes every 3.
+            let eye = Vec3::new(x * 1.5, y, -2.5 + rng.range_f32(-0.5, 0.5));
+            let n = Vec3::new(
+                rng.range_f32(-1.0, 1.0),
+                rng.range_f32(-1.0, 1.0),
+                rng.range_f32(0.2, 1.0),
+            );
+            verts.push((eye, n));
+        }
+        for t in verts.chunks_mut(3) {
+            let c = t[0].0;
+            for v in &mut t[1..] {
+                v.0 = c + (v.0 - c) * 0.15;
+            }
+        }
+        // gluPerspective(57.3 degrees, 1.5, 0.5, 10) written out.
+        let (f, near, far) = (1.0 / 0.5f32.tan(), 0.5f32, 10.0f32);
+        let proj = Mat4::from_cols(
+            Vec4::new(f / 1.5, 0.0, 0.0, 0.0),
+            Vec4::new(0.0, f, 0.0, 0.0),
+            Vec4::new(0.0, 0.0, (far + near) / (near - far), -1.0),
+            Vec4::new(0.0, 0.0, 2.0 * far * near / (near - far), 0.0),
+        );
+        let vertices: Vec<Vertex<(Vec3, Vec3)>> = verts
+            .iter()
+            .map(|&(p, n)| Vertex {
+                clip: proj * p.extend(1.0),
+                varying: (p, n),
+            })
+            .collect();
+        let tris: Vec<[u32; 3]> = (0..900).map(|t| [3 * t, 3 * t + 1, 3 * t + 2]).collect();
+        let plan = Specialised::new(&lighting());
+        let state = DrawState {
+            cull: CullFace::None,
+            ..DrawState::default()
+        };
+        let draw = |shader: &dyn Fn(&mut Framebuffer)| {
+            let mut fb = Framebuffer::new(w, h);
+            fb.clear(Vec4::new(0.0, 0.0, 0.0, 1.0));
+            shader(&mut fb);
+            fb
+        };
+        for threads in [1, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("a pool");
+            let (packed, unpacked) = pool.install(|| {
+                (
+                    draw(&|fb| {
+                        let shader = PhongLanes(&plan);
+                        illume_raster::draw(
+                            fb,
+                            &state,
+                            &vertices,
+                            &tris,
+                            &shader,
+                            &mut Bins::default(),
+                        )
+                    }),
+                    draw(&|fb| {
+                        let shader = Unpacked(PhongLanes(&plan));
+                        illume_raster::draw(
+                            fb,
+                            &state,
+                            &vertices,
+                            &tris,
+                            &shader,
+                            &mut Bins::default(),
+                        )
+                    }),
+                )
+            });
+            let drawn = packed
+                .color()
+                .iter()
+                .filter(|c| **c != [0, 0, 0, 255])
+                .count();
+            assert!(drawn > 1000, "{drawn} pixels drawn");
+            assert!(
+                packed == unpacked,
+                "{threads} threads: packed Phong differs"
+            );
         }
     }
 }

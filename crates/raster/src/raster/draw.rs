@@ -17,7 +17,7 @@ use illume_math::lanes::LANES;
 use super::coverage::{cover_group, edge_start, span};
 use super::lanes::{BLOCK, RowPlanes, block_lanes};
 use super::setup::SetupTriangle;
-use super::spans::{LaneGroup, SpanShader, Triangle, span_group};
+use super::spans::{LaneGroup, Pending, SpanShader, Triangle, span_group};
 use crate::framebuffer::{Rect, Target};
 use crate::{DepthFunc, DrawState, Varying};
 
@@ -52,19 +52,41 @@ pub(crate) fn rasterize_all<'t, V: Varying + 't, S: SpanShader<V>>(
     if rect.is_empty() {
         return;
     }
+    let packer = shader.packer();
+    let pending = &mut Pending::new();
     if is_fast(state) {
         for tri in tris {
             let r = rect.intersect(&tri.bounds);
             if !r.is_empty() {
-                rasterize_rows::<true, V, S>(target, r, &Triangle { tri, state, shader });
+                let t = &Triangle {
+                    tri,
+                    state,
+                    shader,
+                    packer,
+                };
+                rasterize_rows::<true, V, S>(target, r, t, pending);
+                pending.next_triangle();
             }
+        }
+        if let Some(packer) = packer {
+            pending.flush::<true, V>(target, state, packer);
         }
     } else {
         for tri in tris {
             let r = rect.intersect(&tri.bounds);
             if !r.is_empty() {
-                rasterize_rows::<false, V, S>(target, r, &Triangle { tri, state, shader });
+                let t = &Triangle {
+                    tri,
+                    state,
+                    shader,
+                    packer,
+                };
+                rasterize_rows::<false, V, S>(target, r, t, pending);
+                pending.next_triangle();
             }
+        }
+        if let Some(packer) = packer {
+            pending.flush::<false, V>(target, state, packer);
         }
     }
 }
@@ -82,10 +104,13 @@ fn is_fast(state: &DrawState) -> bool {
 }
 
 /// One triangle of [`rasterize_all`] over the non-empty rectangle `r`; `FAST` when [`is_fast`]`(state)`.
+///
+/// A [`super::spans::Packer`]'s partly live groups wait in `pending` ([`span_group`]).
 fn rasterize_rows<const FAST: bool, V: Varying, S: SpanShader<V>>(
     target: &mut Target<'_>,
     r: Rect,
     t: &Triangle<'_, V, S>,
+    pending: &mut Pending,
 ) {
     let tri = t.tri;
     // Edge functions at the centre of pixel (r.x0, r.y0), and their steps.
@@ -108,7 +133,13 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: SpanShader<V>>(
                         rows: rows as usize,
                         cover,
                     };
-                    span_group::<FAST, BLOCK, V, S>(target, t, &group, &block_lanes(tri, bx, by));
+                    span_group::<FAST, BLOCK, V, S>(
+                        target,
+                        t,
+                        &group,
+                        &block_lanes(tri, bx, by),
+                        pending,
+                    );
                 }
             }
         }
@@ -126,7 +157,7 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: SpanShader<V>>(
                     rows: 1,
                     cover,
                 };
-                span_group::<FAST, LANES, V, S>(target, t, &group, &rp.lanes(tri, r.x0));
+                span_group::<FAST, LANES, V, S>(target, t, &group, &rp.lanes(tri, r.x0), pending);
             }
         } else if let Some((k0, k1)) = span(&row, &step_x, cols) {
             // Every pixel of the span is inside all three edges: no per-pixel edge tests,
@@ -141,7 +172,7 @@ fn rasterize_rows<const FAST: bool, V: Varying, S: SpanShader<V>>(
                     rows: 1,
                     cover: (1u32 << n) - 1,
                 };
-                span_group::<FAST, LANES, V, S>(target, t, &group, &rp.lanes(tri, x));
+                span_group::<FAST, LANES, V, S>(target, t, &group, &rp.lanes(tri, x), pending);
                 x += n;
             }
         }

@@ -32,4 +32,4 @@ pub(crate) use lanes::RowPlanes;
 pub(crate) use setup::{FIXED_ONE, VertexTable, Viewport, Window, setup_each};
 pub use setup::{SUBPIXEL_BITS, SetupTriangle, Vertex};
 pub(crate) use spans::weights;
-pub use spans::{Fragment, Span, SpanShader};
+pub use spans::{Fragment, INPUTS, Inputs, Packer, Span, SpanShader};

@@ -144,6 +144,38 @@ pub trait SpanShader<V>: Sync {
     fn fragment(&self, f: &Fragment<V>) -> Vec4;
     /// The colours of the live lanes of `span` (other lanes are ignored).
     fn span(&self, span: &Span<'_, V>) -> [Lane; 4];
+    /// The shading in two halves ([`Packer`]), for a shader whose `span` costs far more
+    /// than moving a lane's inputs (a lighting kernel per pixel): the rasterizer then
+    /// gathers the live lanes of partly live groups, of any of the draw's triangles, into
+    /// full [`Packer::shade`] calls. `None` (the default): each lane group is one `span`
+    /// call, as for a shader that is a few multiply-adds a lane.
+    fn packer(&self) -> Option<&dyn Packer<V>> {
+        None
+    }
+}
+
+/// Numbers per lane in [`Inputs`]: enough for an eye position and a normal.
+pub const INPUTS: usize = 6;
+
+/// What a [`Packer`] shades a lane from: [`INPUTS`] numbers per lane, one array each.
+pub type Inputs = [Lane; INPUTS];
+
+/// A [`SpanShader`]'s shading split at its lanes' inputs, so that lanes of different
+/// lane groups and triangles can share one call of the costly half.
+///
+/// For every span `s`, `shade(&inputs(s), s.live, s.front_facing)` must give each live
+/// lane the colour `span(s)` gives it: the same bits where `span` is lane by lane, or
+/// within `span`'s own documented bound where a group's result depends on its other
+/// lanes (a lane kernel's scalar fallback). A lane's inputs must depend on its own
+/// weights and the span's varyings only.
+pub trait Packer<V>: Sync {
+    /// Each lane's inputs: its varyings combined with its weights (lanes not live may
+    /// hold anything).
+    fn inputs(&self, span: &Span<'_, V>) -> Inputs;
+    /// The colours of the lanes with bit `k` of `live` set, each from its lane of
+    /// `inputs`, all of a triangle facing as `front_facing` says (other lanes are
+    /// ignored; they may hold the inputs of earlier calls).
+    fn shade(&self, inputs: &Inputs, live: u32, front_facing: bool) -> [Lane; 4];
 }
 
 impl<V: Varying, F: Fn(&Fragment<V>) -> Vec4 + Sync> SpanShader<V> for F {
@@ -162,6 +194,8 @@ pub(crate) struct Triangle<'a, V, S> {
     pub(crate) tri: &'a SetupTriangle<V>,
     pub(crate) state: &'a DrawState,
     pub(crate) shader: &'a S,
+    /// The shader's [`SpanShader::packer`].
+    pub(crate) packer: Option<&'a dyn Packer<V>>,
 }
 
 /// Where a lane group lies: lane `k` is pixel `(x + k % COLS, y + k / COLS)` of a group
@@ -192,12 +226,17 @@ pub(crate) fn weights<V>(q: [f32; 3], inv: f32, tri: &SetupTriangle<V>) -> [f32;
 ///
 /// The same framebuffer as the reference's fragment-by-fragment loop, because the
 /// shader sees neither the framebuffer nor the other pixels.
+///
+/// With a [`Packer`], a group whose lanes are not all live is gathered into `pending`
+/// instead of shaded; so is a full group while lanes of an earlier triangle wait, and
+/// else a full group is shaded at once.
 #[inline(always)]
 pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: SpanShader<V>>(
     target: &mut Target<'_>,
     t: &Triangle<'_, V, S>,
     group: &LaneGroup,
     lanes: &Lanes,
+    pending: &mut Pending,
 ) {
     let (tri, state) = (t.tri, t.state);
     let &LaneGroup { x, y, rows, cover } = group;
@@ -261,6 +300,14 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
         provoking: &tri.provoking,
         front_facing: tri.front_facing,
     };
+    if let Some(packer) = t.packer {
+        // A full group waits too when lanes of an earlier triangle, perhaps at its
+        // pixels, wait before it (they fill the next call; then its own lanes wait).
+        if live != FULL || pending.older {
+            pending.push::<FAST, V>(target, t.state, packer, &span, index);
+            return;
+        }
+    }
     let c = t.shader.span(&span);
     let px = rgba8_lanes(&c);
     if simd_store {
@@ -285,5 +332,97 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
                 store::<FAST>(target, index(k), px[k].to_le_bytes(), state);
             }
         }
+    }
+}
+
+/// Every lane of a group live.
+const FULL: u32 = ((1u64 << LANES) - 1) as u32;
+
+/// The live lanes of partly live lane groups, gathered for a [`Packer`]: each lane's
+/// inputs and framebuffer index, in the order the groups came (their tests are done and
+/// written already; their colours are not).
+///
+/// The colours are written in that order, one lane after the other, so a pixel two
+/// triangles reached gets the later one's colour (blended over the earlier one's), as
+/// in GL's order. They are written when [`LANES`] lanes wait, when the facing changes,
+/// and when the draw of the band ends; a full group shaded at once never overtakes a
+/// waiting lane of an earlier triangle ([`Pending::older`]).
+pub(crate) struct Pending {
+    n: usize,
+    inputs: Inputs,
+    index: [usize; LANES],
+    front_facing: bool,
+    /// Some waiting lane is of a triangle before the one being drawn.
+    pub(crate) older: bool,
+}
+
+impl Pending {
+    pub(crate) fn new() -> Self {
+        Pending {
+            n: 0,
+            inputs: [[0.0; LANES]; INPUTS],
+            index: [0; LANES],
+            front_facing: true,
+            older: false,
+        }
+    }
+
+    /// Marks the waiting lanes as an earlier triangle's: call between triangles.
+    #[inline(always)]
+    pub(crate) fn next_triangle(&mut self) {
+        self.older = self.n != 0;
+    }
+
+    /// Gathers the live lanes of `span`, whose lane `k` is at framebuffer index
+    /// `index(k)`, shading whenever [`LANES`] wait.
+    #[inline]
+    fn push<const FAST: bool, V>(
+        &mut self,
+        target: &mut Target<'_>,
+        state: &DrawState,
+        packer: &dyn Packer<V>,
+        span: &Span<'_, V>,
+        index: impl Fn(usize) -> usize,
+    ) {
+        if self.n != 0 && self.front_facing != span.front_facing {
+            self.flush::<FAST, V>(target, state, packer);
+        }
+        self.front_facing = span.front_facing;
+        let inputs = packer.inputs(span);
+        let mut bits = span.live;
+        while bits != 0 {
+            let k = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let n = self.n;
+            for i in 0..INPUTS {
+                self.inputs[i][n] = inputs[i][k];
+            }
+            self.index[n] = index(k);
+            self.n = n + 1;
+            if self.n == LANES {
+                self.flush::<FAST, V>(target, state, packer);
+            }
+        }
+    }
+
+    /// Shades the waiting lanes in one [`Packer::shade`] call and writes their colours in
+    /// order; nothing when none waits.
+    #[inline]
+    pub(crate) fn flush<const FAST: bool, V>(
+        &mut self,
+        target: &mut Target<'_>,
+        state: &DrawState,
+        packer: &dyn Packer<V>,
+    ) {
+        if self.n == 0 {
+            return;
+        }
+        let live = ((1u64 << self.n) - 1) as u32;
+        let px = rgba8_lanes(&packer.shade(&self.inputs, live, self.front_facing)).to_array();
+        for (&idx, px) in self.index.iter().zip(px).take(self.n) {
+            store::<FAST>(target, idx, px.to_le_bytes(), state);
+        }
+        self.n = 0;
+        self.older = false;
     }
 }

@@ -3,19 +3,23 @@
 use illume_math::Vec4;
 
 use super::*;
-use crate::{CullFace, Fragment, Span, StencilFunc, StencilOp, StencilState, reference};
+use crate::{
+    CullFace, Fragment, INPUTS, Inputs, Packer, Span, StencilFunc, StencilOp, StencilState,
+    reference,
+};
 use illume_math::lanes::LANES;
 use illume_testkit::Rng;
 
 /// Colour from the varying; `span` is the per-fragment reference, or (`lanes`) the
-/// same weighted sum written per channel over the lanes.
-struct Colour {
+/// same weighted sum written per channel over the lanes. `PACK`: it has a [`Packer`] whose
+/// inputs are the lanes' colours, so the rasterizer gathers its partly live groups.
+struct Colour<const PACK: bool> {
     lanes: bool,
 }
 
-impl SpanShader<Vec4> for Colour {
+impl<const PACK: bool> SpanShader<Vec4> for Colour<PACK> {
     fn fragment(&self, f: &Fragment<Vec4>) -> Vec4 {
-        f.varying
+        colour(f)
     }
     fn span(&self, s: &Span<'_, Vec4>) -> [[f32; LANES]; 4] {
         if !self.lanes {
@@ -23,14 +27,61 @@ impl SpanShader<Vec4> for Colour {
         }
         let [a, b, c] = s.varying;
         let w = &s.weights;
+        let at: [Vec4; LANES] = core::array::from_fn(|k| {
+            let f = s.fragment(k);
+            offset(f.x, f.y)
+        });
+        let face = facing(s.front_facing);
         core::array::from_fn(|i| {
-            core::array::from_fn(|k| a[i] * w[0][k] + b[i] * w[1][k] + c[i] * w[2][k])
+            core::array::from_fn(|k| {
+                ((a[i] * w[0][k] + b[i] * w[1][k] + c[i] * w[2][k]) + at[k][i]) + face[i]
+            })
         })
+    }
+    fn packer(&self) -> Option<&dyn Packer<Vec4>> {
+        PACK.then_some(self)
     }
 }
 
-/// Draws `tris` over `start` three ways (the reference, spans shaded per fragment,
-/// spans shaded in lanes) and asserts that the three framebuffers are equal.
+impl<const PACK: bool> Packer<Vec4> for Colour<PACK> {
+    /// The colour but for the facing term, which [`Packer::shade`] adds.
+    fn inputs(&self, s: &Span<'_, Vec4>) -> Inputs {
+        let [a, b, c] = s.varying;
+        let w = &s.weights;
+        let mut out = [[0.0; LANES]; INPUTS];
+        for k in 0..LANES {
+            let f = s.fragment(k);
+            let at = offset(f.x, f.y);
+            for i in 0..4 {
+                out[i][k] = (a[i] * w[0][k] + b[i] * w[1][k] + c[i] * w[2][k]) + at[i];
+            }
+        }
+        out
+    }
+    fn shade(&self, inputs: &Inputs, _: u32, front_facing: bool) -> [[f32; LANES]; 4] {
+        let face = facing(front_facing);
+        core::array::from_fn(|i| core::array::from_fn(|k| inputs[i][k] + face[i]))
+    }
+}
+
+/// The varying plus a term of the pixel's position and one of the facing: what
+/// [`Colour`] gives a fragment.
+fn colour(f: &Fragment<Vec4>) -> Vec4 {
+    (f.varying + offset(f.x, f.y)) + facing(f.front_facing)
+}
+
+/// `(0, 0, 1/4, 0)` for a back-facing triangle, else 0.
+fn facing(front_facing: bool) -> Vec4 {
+    Vec4::new(0.0, 0.0, if front_facing { 0.0 } else { 0.25 }, 0.0)
+}
+
+/// `(x mod 3, y mod 3, 0, 0) / 4`.
+fn offset(x: u32, y: u32) -> Vec4 {
+    Vec4::new((x % 3) as f32 * 0.25, (y % 3) as f32 * 0.25, 0.0, 0.0)
+}
+
+/// Draws `tris` over `start` five ways (the reference; spans shaded per fragment and in
+/// lanes, each as they come and packed) and asserts that the framebuffers are equal.
 fn assert_spans_match(
     start: &Framebuffer,
     state: &DrawState,
@@ -38,15 +89,20 @@ fn assert_spans_match(
     tris: &[[u32; 3]],
     context: &str,
 ) {
-    let (mut want, mut got, mut lanes) = (start.clone(), start.clone(), start.clone());
-    reference::draw(&mut want, state, verts, tris, |f| f.varying);
-    draw_new(&mut got, state, verts, tris, &Colour { lanes: false });
-    draw_new(&mut lanes, state, verts, tris, &Colour { lanes: true });
-    assert!(
-        got == want,
-        "{context}, {state:?}: per-fragment spans differ"
-    );
-    assert!(lanes == want, "{context}, {state:?}: lane spans differ");
+    let mut want = start.clone();
+    reference::draw(&mut want, state, verts, tris, colour);
+    for (lanes, packed) in [(false, false), (true, false), (false, true), (true, true)] {
+        let mut got = start.clone();
+        if packed {
+            draw_new(&mut got, state, verts, tris, &Colour::<true> { lanes });
+        } else {
+            draw_new(&mut got, state, verts, tris, &Colour::<false> { lanes });
+        }
+        assert!(
+            got == want,
+            "{context}, {state:?}: spans (lanes {lanes}, packed {packed}) differ"
+        );
+    }
 }
 
 /// [`draw`] in new memory.
@@ -323,13 +379,13 @@ fn clear_first_is_a_clear_then_the_draw() {
         for tris in [&tris[..], &tris[..0], &tris[..3]] {
             let mut want = dirty.clone();
             want.clear_rgba8(c);
-            reference::draw(&mut want, &state, &verts, tris, |f| f.varying);
+            reference::draw(&mut want, &state, &verts, tris, colour);
             let fused = DrawState {
                 clear_first: Some(c),
                 ..state
             };
             let mut serial = dirty.clone();
-            reference::draw(&mut serial, &fused, &verts, tris, |f| f.varying);
+            reference::draw(&mut serial, &fused, &verts, tris, colour);
             assert!(
                 serial == want,
                 "serial, {} triangles, {state:?}",
@@ -342,10 +398,14 @@ fn clear_first_is_a_clear_then_the_draw() {
                     .expect("a pool");
                 let (mut tiled, mut spans) = (dirty.clone(), dirty.clone());
                 pool.install(|| {
-                    draw_new(&mut tiled, &fused, &verts, tris, &|f: &Fragment<Vec4>| {
-                        f.varying
-                    });
-                    draw_new(&mut spans, &fused, &verts, tris, &Colour { lanes: true });
+                    draw_new(&mut tiled, &fused, &verts, tris, &colour);
+                    draw_new(
+                        &mut spans,
+                        &fused,
+                        &verts,
+                        tris,
+                        &Colour::<false> { lanes: true },
+                    );
                 });
                 let what = format!("{threads} threads, {} triangles, {state:?}", tris.len());
                 assert!(tiled == want, "tiled, {what}");
@@ -396,14 +456,14 @@ fn reused_bins_give_the_bytes_of_new_ones() {
             &state,
             &verts,
             &tris[..count],
-            &Colour { lanes: true },
+            &Colour::<false> { lanes: true },
         );
         draw(
             &mut reused,
             &state,
             &verts,
             &tris[..count],
-            &Colour { lanes: true },
+            &Colour::<false> { lanes: true },
             &mut bins,
         );
         assert!(fresh == reused, "draw {k}: {w}x{h}, {count} triangles");
@@ -429,17 +489,15 @@ fn clears_zero_the_stencil_whatever_wrote_it() {
         depth_test: false,
         ..DrawState::default()
     };
-    let shader = |f: &Fragment<Vec4>| f.varying;
+    let shader = colour;
     type Write = fn(&mut Framebuffer, &DrawState, &[Vertex<Vec4>], &[[u32; 3]]);
     let writes: [(&str, Write); 4] = [
-        ("tiled", |fb, st, v, t| {
-            draw_new(fb, st, v, t, &|f: &Fragment<Vec4>| f.varying)
-        }),
+        ("tiled", |fb, st, v, t| draw_new(fb, st, v, t, &colour)),
         ("spans", |fb, st, v, t| {
-            draw_new(fb, st, v, t, &Colour { lanes: true })
+            draw_new(fb, st, v, t, &Colour::<false> { lanes: true })
         }),
         ("serial", |fb, st, v, t| {
-            reference::draw(fb, st, v, t, |f| f.varying)
+            reference::draw(fb, st, v, t, colour)
         }),
         ("masked clear", |fb, _, _, _| {
             fb.clear_stencil_masked(0xFF, 0x81)
@@ -454,14 +512,14 @@ fn clears_zero_the_stencil_whatever_wrote_it() {
                 clear_first: Some([0; 4]),
                 ..DrawState::default()
             };
-            draw_new(fb, &st, v, &t[..1], &|f: &Fragment<Vec4>| f.varying);
+            draw_new(fb, &st, v, &t[..1], &colour);
         }),
         ("serial clear_first", |fb, v, t| {
             let st = DrawState {
                 clear_first: Some([0; 4]),
                 ..DrawState::default()
             };
-            reference::draw(fb, &st, v, &t[..1], |f| f.varying);
+            reference::draw(fb, &st, v, &t[..1], colour);
         }),
     ];
     for (wname, write) in writes {
