@@ -275,6 +275,21 @@ mod tests {
         }
     }
 
+    /// A shader behind a reference to the trait, packer and all.
+    struct Dyn<'a>(&'a dyn SpanShader<(Vec3, Vec3)>);
+
+    impl SpanShader<(Vec3, Vec3)> for Dyn<'_> {
+        fn fragment(&self, f: &Fragment<(Vec3, Vec3)>) -> Vec4 {
+            self.0.fragment(f)
+        }
+        fn span(&self, s: &Span<'_, (Vec3, Vec3)>) -> [Lane; 4] {
+            self.0.span(s)
+        }
+        fn packer(&self) -> Option<&dyn Packer<(Vec3, Vec3)>> {
+            self.0.packer()
+        }
+    }
+
     /// Two-sided, a local viewer, a spotlight, an attenuated point light and a directional one.
     fn lighting() -> Lighting {
         let model = LightModel {
@@ -363,10 +378,11 @@ mod tests {
             cull: CullFace::None,
             ..DrawState::default()
         };
-        let draw = |shader: &dyn Fn(&mut Framebuffer)| {
+        let draw = |shader: &dyn SpanShader<(Vec3, Vec3)>| {
             let mut fb = Framebuffer::new(w, h);
             fb.clear(Vec4::new(0.0, 0.0, 0.0, 1.0));
-            shader(&mut fb);
+            let mut bins = Bins::default();
+            illume_raster::draw(&mut fb, &state, &vertices, &tris, &Dyn(shader), &mut bins);
             fb
         };
         for threads in [1, 3] {
@@ -374,32 +390,8 @@ mod tests {
                 .num_threads(threads)
                 .build()
                 .expect("a pool");
-            let (packed, unpacked) = pool.install(|| {
-                (
-                    draw(&|fb| {
-                        let shader = PhongLanes(&plan);
-                        illume_raster::draw(
-                            fb,
-                            &state,
-                            &vertices,
-                            &tris,
-                            &shader,
-                            &mut Bins::default(),
-                        )
-                    }),
-                    draw(&|fb| {
-                        let shader = Unpacked(PhongLanes(&plan));
-                        illume_raster::draw(
-                            fb,
-                            &state,
-                            &vertices,
-                            &tris,
-                            &shader,
-                            &mut Bins::default(),
-                        )
-                    }),
-                )
-            });
+            let (packed, unpacked) =
+                pool.install(|| (draw(&PhongLanes(&plan)), draw(&Unpacked(PhongLanes(&plan)))));
             let drawn = packed
                 .color()
                 .iter()
