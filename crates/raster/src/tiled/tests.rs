@@ -202,15 +202,21 @@ fn small_triangles_in_blocks_give_the_per_fragment_bytes() {
         let mut verts: Vec<Vertex<Vec4>> = Vec::new();
         let mut tris: Vec<[u32; 3]> = Vec::new();
         for t in 0..400u32 {
-            // A centre anywhere (also just outside), corners within `size` pixels.
+            // A centre anywhere (also just outside), corners within `size` pixels; a
+            // third of them wide and low, a third narrow and tall.
             let size = 0.3 + 7.0 * rng(&mut seed);
+            let (sx, sy) = match t % 3 {
+                0 => (size, size),
+                1 => (size * 2.0, size * 0.4),
+                _ => (size * 0.4, size * 2.0),
+            };
             let (cx, cy) = (
                 rng(&mut seed) * (w as f32 + 8.0) - 4.0,
                 rng(&mut seed) * (h as f32 + 8.0) - 4.0,
             );
             for _ in 0..3 {
-                let x = cx + (rng(&mut seed) - 0.5) * size;
-                let y = cy + (rng(&mut seed) - 0.5) * size;
+                let x = cx + (rng(&mut seed) - 0.5) * sx;
+                let y = cy + (rng(&mut seed) - 0.5) * sy;
                 let ww = 0.5 + rng(&mut seed);
                 verts.push(Vertex {
                     clip: Vec4::new(
