@@ -179,6 +179,27 @@ pub(crate) fn rgba8_lanes(c: &[Lane; 4]) -> U32s {
     byte(0) | (byte(1) << 8) | (byte(2) << 16) | (byte(3) << 24)
 }
 
+/// [`crate::blend_src_alpha`] of [`LANES`] source and destination colours (little-endian
+/// `[r, g, b, a]` in each `u32`), in lanes: per channel
+/// `min(255, mul(s, a) + mul(d, 255 - a))` with `mul(p, q) = (pq + (pq >> 8) + 128) >> 8`,
+/// the same bytes.
+#[inline(always)]
+pub(crate) fn blend_src_alpha_lanes(src: U32s, dst: U32s) -> U32s {
+    let byte = U32s::splat(0xff);
+    let a = src >> 24;
+    let inv = byte - a;
+    let mul = |p: U32s, q: U32s| -> U32s {
+        let pq = p * q;
+        (pq + (pq >> 8) + U32s::splat(128)) >> 8
+    };
+    let mut out = U32s::ZERO;
+    for shift in [0, 8, 16, 24] {
+        let (s, d) = ((src >> shift) & byte, (dst >> shift) & byte);
+        out |= (mul(s, a) + mul(d, inv)).min(byte) << shift;
+    }
+    out
+}
+
 /// [`tests`] for the covered lanes of a group (`covered`: all-ones lanes), in lanes: lane
 /// `k` is pixel `start + (k / COLS) * width + k % COLS`, only the first `rows` rows exist.
 /// The same stencil and depth updates as [`tests`] pixel by pixel (lanes not covered are

@@ -9,10 +9,10 @@ use illume_math::lanes::{F32s, I32s, LANES, Lane, U32s};
 
 use super::coverage::LANE_BIT;
 use super::draw::{store, tests};
-use super::lanes::{Lanes, bit_select, rgba8_lanes, tests_lanes};
+use super::lanes::{Lanes, bit_select, blend_src_alpha_lanes, rgba8_lanes, tests_lanes};
 use super::setup::SetupTriangle;
 use crate::framebuffer::Target;
-use crate::{DrawState, Varying};
+use crate::{BlendFunc, DrawState, Varying};
 
 /// What the fragment callback sees for one covered pixel that passed the stencil and depth tests.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -250,7 +250,13 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
     // (`pass`: the all-ones mask of the lanes that passed), and so does the colour write
     // unless blending.
     let simd = x as usize + COLS <= width;
-    let simd_store = simd && state.color_mask == [true; 4] && state.blend.is_none();
+    // `GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA` (a planar shadow's) blends in lanes too.
+    let blend = match state.blend {
+        None => Some(false),
+        Some(BlendFunc::SRC_ALPHA) => Some(true),
+        Some(_) => None,
+    };
+    let simd_store = simd && state.color_mask == [true; 4] && blend.is_some();
     let mut pass = I32s::ZERO;
     if simd {
         let bit = LANE_BIT;
@@ -317,7 +323,13 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
                 *o = u32::from_le_bytes(*c);
             }
         }
-        let out = bit_select(pass, px.cast_signed(), U32s::from_array(old).cast_signed())
+        let old = U32s::from_array(old);
+        let px = if blend == Some(true) {
+            blend_src_alpha_lanes(px, old)
+        } else {
+            px
+        };
+        let out = bit_select(pass, px.cast_signed(), old.cast_signed())
             .cast_unsigned()
             .to_array();
         for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {

@@ -1,10 +1,11 @@
 //! The lane and span helpers against their scalar rules.
 
 use illume_math::Vec4;
-use illume_math::lanes::{F32s, LANES};
+use illume_math::lanes::{F32s, LANES, U32s};
 
 use super::coverage::span;
-use super::lanes::{depth24_lanes, fma_lanes, rgba8_lanes};
+use super::lanes::{blend_src_alpha_lanes, depth24_lanes, fma_lanes, rgba8_lanes};
+use crate::blend_src_alpha;
 use crate::framebuffer::{depth24, rgba8};
 
 /// `span` is the set of `k` in `0..cols` where every `e_i + k step_i >= 0`, from small
@@ -155,4 +156,36 @@ fn fma_lanes_is_mul_add() {
         fused_differs > 1000,
         "{fused_differs} cases tell fused from unfused"
     );
+}
+
+/// The lane blend gives [`blend_src_alpha`]'s bytes for every source alpha, source and
+/// destination value (each channel its own value: the red channel takes every source and
+/// destination, the others the same values mixed).
+#[test]
+fn blend_src_alpha_lanes_is_the_scalar_blend() {
+    for a in 0..=255u32 {
+        for s in 0..=255u32 {
+            for d0 in (0..256u32).step_by(LANES) {
+                let src: [u32; LANES] = core::array::from_fn(|k| {
+                    s | (255 - s) << 8 | ((s + 7 * k as u32) & 255) << 16 | a << 24
+                });
+                let dst: [u32; LANES] = core::array::from_fn(|k| {
+                    let d = d0 + k as u32;
+                    d | (255 - d) << 8 | ((d * 3) & 255) << 16 | ((d + a) & 255) << 24
+                });
+                let got =
+                    blend_src_alpha_lanes(U32s::from_array(src), U32s::from_array(dst)).to_array();
+                for k in 0..LANES {
+                    let want = blend_src_alpha(src[k].to_le_bytes(), dst[k].to_le_bytes());
+                    assert_eq!(
+                        got[k].to_le_bytes(),
+                        want,
+                        "src {:08x} dst {:08x}",
+                        src[k],
+                        dst[k]
+                    );
+                }
+            }
+        }
+    }
 }
