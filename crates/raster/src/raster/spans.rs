@@ -248,9 +248,9 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
     let mut live = 0u32;
     // When each row of the group has COLS pixels from x on, the tests run in lanes
     // (`pass`: the all-ones mask of the lanes that passed), and so does the colour write
-    // unless blending.
+    // under a full colour mask, unblended or blended with `GL_SRC_ALPHA,
+    // GL_ONE_MINUS_SRC_ALPHA` (a planar shadow's; `Some(true)` below).
     let simd = x as usize + COLS <= width;
-    // `GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA` (a planar shadow's) blends in lanes too.
     let blend = match state.blend {
         None => Some(false),
         Some(BlendFunc::SRC_ALPHA) => Some(true),
