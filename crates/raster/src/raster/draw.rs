@@ -52,42 +52,41 @@ pub(crate) fn rasterize_all<'t, V: Varying + 't, S: SpanShader<V>>(
     if rect.is_empty() {
         return;
     }
+    if is_fast(state) {
+        rasterize_each::<true, V, S>(target, rect, tris, state, shader);
+    } else {
+        rasterize_each::<false, V, S>(target, rect, tris, state, shader);
+    }
+}
+
+/// [`rasterize_all`]'s loop over the triangles, `FAST` when [`is_fast`]`(state)`; a
+/// [`super::spans::Packer`]'s waiting lanes are marked between triangles and shaded at
+/// the end.
+#[inline(always)]
+fn rasterize_each<'t, const FAST: bool, V: Varying + 't, S: SpanShader<V>>(
+    target: &mut Target<'_>,
+    rect: Rect,
+    tris: impl Iterator<Item = &'t SetupTriangle<V>>,
+    state: &DrawState,
+    shader: &S,
+) {
     let packer = shader.packer();
     let pending = &mut Pending::new();
-    if is_fast(state) {
-        for tri in tris {
-            let r = rect.intersect(&tri.bounds);
-            if !r.is_empty() {
-                let t = &Triangle {
-                    tri,
-                    state,
-                    shader,
-                    packer,
-                };
-                rasterize_rows::<true, V, S>(target, r, t, pending);
-                pending.next_triangle();
-            }
+    for tri in tris {
+        let r = rect.intersect(&tri.bounds);
+        if !r.is_empty() {
+            let t = &Triangle {
+                tri,
+                state,
+                shader,
+                packer,
+            };
+            rasterize_rows::<FAST, V, S>(target, r, t, pending);
+            pending.next_triangle();
         }
-        if let Some(packer) = packer {
-            pending.flush::<true, V>(target, state, packer);
-        }
-    } else {
-        for tri in tris {
-            let r = rect.intersect(&tri.bounds);
-            if !r.is_empty() {
-                let t = &Triangle {
-                    tri,
-                    state,
-                    shader,
-                    packer,
-                };
-                rasterize_rows::<false, V, S>(target, r, t, pending);
-                pending.next_triangle();
-            }
-        }
-        if let Some(packer) = packer {
-            pending.flush::<false, V>(target, state, packer);
-        }
+    }
+    if let Some(packer) = packer {
+        pending.flush::<FAST, V>(target, state, packer);
     }
 }
 

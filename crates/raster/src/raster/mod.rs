@@ -9,7 +9,8 @@
 //! - [`lanes`]: the planes, depth and colour conversions and the stencil and depth tests
 //!   of [`illume_math::lanes::LANES`] pixels at once;
 //! - [`spans`]: what a shader sees ([`Fragment`], [`Span`], [`SpanShader`]) and the lane
-//!   group that calls it between the tests and the writes;
+//!   group that calls it between the tests and the writes; a costly shader's [`Packer`],
+//!   whose partly live groups wait in `Pending` to be shaded in full ones;
 //! - [`draw`]: the per-triangle loop choosing blocks, rows or spans, and the per-pixel
 //!   tests and writes.
 //!

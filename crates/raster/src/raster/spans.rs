@@ -249,14 +249,11 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
     // When each row of the group has COLS pixels from x on, the tests run in lanes
     // (`pass`: the all-ones mask of the lanes that passed), and so does the colour write
     // under a full colour mask, unblended or blended with `GL_SRC_ALPHA,
-    // GL_ONE_MINUS_SRC_ALPHA` (a planar shadow's; `Some(true)` below).
+    // GL_ONE_MINUS_SRC_ALPHA` (a planar shadow's: `blend_lanes`).
     let simd = x as usize + COLS <= width;
-    let blend = match state.blend {
-        None => Some(false),
-        Some(BlendFunc::SRC_ALPHA) => Some(true),
-        Some(_) => None,
-    };
-    let simd_store = simd && state.color_mask == [true; 4] && blend.is_some();
+    let blend_lanes = state.blend == Some(BlendFunc::SRC_ALPHA);
+    let simd_store =
+        simd && state.color_mask == [true; 4] && (state.blend.is_none() || blend_lanes);
     let mut pass = I32s::ZERO;
     if simd {
         let bit = LANE_BIT;
@@ -324,7 +321,7 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
             }
         }
         let old = U32s::from_array(old);
-        let px = if blend == Some(true) {
+        let px = if blend_lanes {
             blend_src_alpha_lanes(px, old)
         } else {
             px
