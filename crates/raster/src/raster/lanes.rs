@@ -281,7 +281,16 @@ pub(crate) fn tests_lanes<const FAST: bool, const COLS: usize>(
         _ => covered & depth_pass,
     };
     if depth_write {
-        let out = bit_select(pass, new, old).cast_unsigned().to_array();
+        // The fast state's depth test is `GL_LESS`, so the row written back is
+        // `min(new, old)` where covered; a minimum rather than a select of `old` (see
+        // `merge`).
+        let out = if FAST {
+            covered.select(new, I32s::splat(i32::MAX)).min(old)
+        } else {
+            bit_select(pass, new, old)
+        }
+        .cast_unsigned()
+        .to_array();
         for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
             target.depth[start + r * width..][..COLS].copy_from_slice(o);
         }
@@ -295,6 +304,20 @@ pub(crate) fn tests_lanes<const FAST: bool, const COLS: usize>(
 #[inline(always)]
 pub(crate) fn bit_select(mask: I32s, t: I32s, f: I32s) -> I32s {
     (t & mask) | (f & (mask ^ I32s::splat(-1)))
+}
+
+/// `mask ? t : f` per lane, as [`bit_select`], written `f ^ ((f ^ t) & mask)` for a row
+/// `f` loaded from where the result is stored back.
+///
+/// Not a select there: LLVM 22 turns the store of `select(mask, t, load p)` to `p` into
+/// a masked store (`vpmaskmovd`), which AMD's Zen 1-3 run as microcode
+/// (llvm-project#213195, fixed in LLVM 23); this form stays a plain load and store (the
+/// colour rows of a lane group; the fast depth rows are a minimum, [`tests_lanes`]).
+/// On this Zen 3 machine the masked stores took a third of the raster loop's samples;
+/// without them eight-lights' and gouraud-3lights' frames are a quarter shorter.
+#[inline(always)]
+pub(crate) fn merge(mask: I32s, t: I32s, f: I32s) -> I32s {
+    f ^ ((f ^ t) & mask)
 }
 
 /// [`StencilFunc::passes`] in lanes (stencil values `0..=255`): all-ones where it passes.

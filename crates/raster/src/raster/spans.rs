@@ -9,7 +9,7 @@ use illume_math::lanes::{F32s, I32s, LANES, Lane, U32s};
 
 use super::coverage::LANE_BIT;
 use super::draw::{store, tests};
-use super::lanes::{Lanes, bit_select, blend_src_alpha_lanes, rgba8_lanes, tests_lanes};
+use super::lanes::{Lanes, blend_src_alpha_lanes, merge, rgba8_lanes, tests_lanes};
 use super::setup::SetupTriangle;
 use crate::framebuffer::Target;
 use crate::{BlendFunc, DrawState, Varying};
@@ -326,7 +326,7 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
         } else {
             px
         };
-        let out = bit_select(pass, px.cast_signed(), old.cast_signed())
+        let out = merge(pass, px.cast_signed(), old.cast_signed())
             .cast_unsigned()
             .to_array();
         for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
