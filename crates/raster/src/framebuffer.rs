@@ -1,4 +1,5 @@
-//! The framebuffer: RGBA8 colour, 24-bit depth and 8-bit stencil, rows bottom-up as in GL.
+//! The framebuffer: RGBA8 colour, 24-bit depth and 8-bit stencil, rows bottom-up as in GL
+//! (or top-down, as an image is, for a frame handed out without a copy).
 
 use illume_math::Vec4;
 
@@ -173,12 +174,18 @@ impl Rect {
 
 /// Colour (RGBA8), depth (24-bit values in a `u32`) and stencil (`u8`) buffers.
 ///
-/// Pixel `(x, y)` is GL's window pixel: row 0 is the bottom row, and rows are
-/// stored bottom-up (index `y * width + x`), as GL does.
+/// Pixel `(x, y)` is GL's window pixel: row 0 is the bottom row. Rows are stored
+/// bottom-up (index `y * width + x`), as GL does, or, in a framebuffer made by
+/// [`Self::new_top_down`], top-down (index `(height - 1 - y) * width + x`), as an image
+/// is, so that its colour buffer can be handed out as the image
+/// ([`Self::exchange_color`]) instead of copied. [`Self::row_start`] says where a row is;
+/// the pixels drawn are the same either way (tested).
 #[derive(Clone, Debug)]
 pub struct Framebuffer {
     width: u32,
     height: u32,
+    /// Rows stored top row first.
+    top_down: bool,
     color: Vec<[u8; 4]>,
     depth: Vec<u32>,
     stencil: Vec<u8>,
@@ -192,6 +199,7 @@ impl PartialEq for Framebuffer {
     fn eq(&self, other: &Self) -> bool {
         self.width == other.width
             && self.height == other.height
+            && self.top_down == other.top_down
             && self.color == other.color
             && self.depth == other.depth
             && self.stencil == other.stencil
@@ -215,11 +223,76 @@ impl Framebuffer {
         Framebuffer {
             width,
             height,
+            top_down: false,
             color: vec![[0; 4]; n],
             depth: vec![DEPTH_MAX; n],
             stencil: vec![0; n],
             stencil_zero: true,
         }
+    }
+
+    /// [`Self::new`] with its rows stored top row first: GL row `y` at index
+    /// `(height - 1 - y) * width`, so that [`Self::color`] is the frame in image order
+    /// and [`Self::exchange_color`] hands it out without a copy.
+    ///
+    /// ```
+    /// use illume_raster::Framebuffer;
+    /// let mut fb = Framebuffer::new_top_down(2, 3);
+    /// fb.clear_region(illume_raster::Rect::new(0, 2, 1, 3), Some(([9; 4], [true; 4])), None, None);
+    /// assert_eq!(fb.color_at(0, 2), Some([9; 4]));
+    /// assert_eq!((fb.row_start(2), fb.color()[0]), (0, [9; 4]), "GL's top row comes first");
+    /// ```
+    ///
+    /// # Panics
+    /// When `width` or `height` exceeds [`MAX_DIMENSION`].
+    #[must_use]
+    pub fn new_top_down(width: u32, height: u32) -> Self {
+        Framebuffer {
+            top_down: true,
+            ..Framebuffer::new(width, height)
+        }
+    }
+
+    /// Whether rows are stored top row first ([`Self::new_top_down`]).
+    #[must_use]
+    pub fn is_top_down(&self) -> bool {
+        self.top_down
+    }
+
+    /// The index in [`Self::color`], [`Self::depth`] and [`Self::stencil`] of pixel
+    /// `(0, y)`: `y * width`, or `(height - 1 - y) * width` when top-down (`y` below
+    /// the height; a row's pixels follow left to right).
+    #[must_use]
+    pub fn row_start(&self, y: u32) -> usize {
+        let row = if self.top_down {
+            self.height - 1 - y
+        } else {
+            y
+        };
+        row as usize * self.width as usize
+    }
+
+    /// Exchanges the colour buffer with `pixels`, rows in this framebuffer's storage
+    /// order ([`Self::row_start`]), without copying: `pixels` is first resized to
+    /// `width * height` (new pixels `[0; 4]`). On a top-down framebuffer, `pixels` then
+    /// holds the frame in image order; exchanging again with the same vector restores
+    /// the buffer.
+    ///
+    /// ```
+    /// use illume_math::Vec4;
+    /// use illume_raster::Framebuffer;
+    /// let mut fb = Framebuffer::new_top_down(2, 2);
+    /// fb.clear(Vec4::ONE);
+    /// let mut image = Vec::new();
+    /// fb.exchange_color(&mut image);
+    /// assert_eq!(image, [[255; 4]; 4]);
+    /// assert_eq!(fb.color(), [[0; 4]; 4]);
+    /// fb.exchange_color(&mut image);
+    /// assert_eq!(fb.color_at(1, 1), Some([255; 4]));
+    /// ```
+    pub fn exchange_color(&mut self, pixels: &mut Vec<[u8; 4]>) {
+        pixels.resize(self.color.len(), [0; 4]);
+        std::mem::swap(&mut self.color, pixels);
     }
 
     /// Width in pixels.
@@ -331,14 +404,13 @@ impl Framebuffer {
         if r.is_empty() {
             return;
         }
-        let w = self.width as usize;
         if let Some((v, m)) = stencil
             && v & m != 0
         {
             self.stencil_zero = false;
         }
         for y in r.y0..r.y1 {
-            let row = y as usize * w;
+            let row = self.row_start(y);
             let span = row + r.x0 as usize..row + r.x1 as usize;
             if let Some((c, mask)) = color {
                 for px in &mut self.color[span.clone()] {
@@ -361,7 +433,7 @@ impl Framebuffer {
     }
 
     fn index(&self, x: u32, y: u32) -> Option<usize> {
-        (x < self.width && y < self.height).then(|| y as usize * self.width as usize + x as usize)
+        (x < self.width && y < self.height).then(|| self.row_start(y) + x as usize)
     }
 
     /// The RGBA8 colour of window pixel `(x, y)`, or `None` outside the framebuffer.
@@ -382,13 +454,14 @@ impl Framebuffer {
         self.index(x, y).map(|i| self.stencil[i])
     }
 
-    /// The colour buffer, bottom row first (index `y * width + x`).
+    /// The colour buffer, bottom row first (index `y * width + x`), or top row first in a
+    /// top-down framebuffer ([`Self::row_start`]).
     #[must_use]
     pub fn color(&self) -> &[[u8; 4]] {
         &self.color
     }
 
-    /// The depth buffer, bottom row first.
+    /// The depth buffer, in the colour buffer's order ([`Self::row_start`]).
     #[must_use]
     pub fn depth(&self) -> &[u32] {
         &self.depth
@@ -411,7 +484,7 @@ impl Framebuffer {
         self.stencil_zero
     }
 
-    /// The stencil buffer, bottom row first.
+    /// The stencil buffer, in the colour buffer's order ([`Self::row_start`]).
     #[must_use]
     pub fn stencil(&self) -> &[u8] {
         &self.stencil
@@ -426,6 +499,10 @@ impl Framebuffer {
         let w = self.width as usize;
         let mut out = Vec::with_capacity(self.color.len() * 4);
         if w == 0 {
+            return out;
+        }
+        if self.top_down {
+            out.extend_from_slice(self.color.as_flattened());
             return out;
         }
         for row in self.color.chunks_exact(w).rev() {
@@ -457,6 +534,13 @@ impl Framebuffer {
         if w == 0 {
             return;
         }
+        if self.top_down {
+            out.par_chunks_mut(w)
+                .zip(self.color.par_chunks_exact(w))
+                .with_min_len(64)
+                .for_each(|(dst, src)| dst.copy_from_slice(src));
+            return;
+        }
         out.par_chunks_mut(w)
             .zip(self.color.par_chunks_exact(w).rev())
             .with_min_len(64)
@@ -475,13 +559,15 @@ impl Framebuffer {
             width: self.width,
             y0: 0,
             rows: self.height,
+            top_down: self.top_down,
             color: &mut self.color,
             depth: &mut self.depth,
             stencil: &mut self.stencil,
         }
     }
 
-    /// Disjoint mutable views of consecutive bands of `rows` full-width rows, bottom band first.
+    /// Disjoint mutable views of consecutive bands of `rows` full-width rows, bottom band
+    /// first (in a top-down framebuffer too: band `i` holds GL rows `i rows..`).
     ///
     /// For rendering in parallel (e.g. with rayon): each band is rasterized
     /// independently with [`crate::reference::rasterize`]. The last band may be shorter;
@@ -502,16 +588,29 @@ impl Framebuffer {
         rows: u32,
         stencil: bool,
     ) -> impl rayon::iter::IndexedParallelIterator<Item = (usize, Target<'_>)> {
+        use rayon::iter::Either;
         use rayon::prelude::*;
         self.stencil_zero &= !stencil;
         let rows = rows.max(1);
-        let width = self.width;
+        let (width, top_down) = (self.width, self.top_down);
         let w = (self.width as usize).max(1);
         let chunk = w * rows as usize;
-        self.color
-            .par_chunks_mut(chunk)
-            .zip(self.depth.par_chunks_mut(chunk))
-            .zip(self.stencil.par_chunks_mut(chunk))
+        let (color, depth, stencil) = (&mut self.color, &mut self.depth, &mut self.stencil);
+        // Top-down, GL's band `i` is the `i`-th chunk from the end.
+        let chunks = if top_down {
+            Either::Right(
+                (color.par_rchunks_mut(chunk))
+                    .zip(depth.par_rchunks_mut(chunk))
+                    .zip(stencil.par_rchunks_mut(chunk)),
+            )
+        } else {
+            Either::Left(
+                (color.par_chunks_mut(chunk))
+                    .zip(depth.par_chunks_mut(chunk))
+                    .zip(stencil.par_chunks_mut(chunk)),
+            )
+        };
+        chunks
             .enumerate()
             .map(move |(i, ((color, depth), stencil))| {
                 (
@@ -520,6 +619,7 @@ impl Framebuffer {
                         width,
                         y0: i as u32 * rows,
                         rows: (color.len() / w) as u32,
+                        top_down,
                         color,
                         depth,
                         stencil,
@@ -538,16 +638,28 @@ impl Framebuffer {
         if w == 0 {
             return out;
         }
-        let iter = self
-            .color
-            .chunks_mut(chunk)
-            .zip(self.depth.chunks_mut(chunk))
-            .zip(self.stencil.chunks_mut(chunk));
+        let (width, top_down) = (self.width, self.top_down);
+        let (color, depth, stencil) = (&mut self.color, &mut self.depth, &mut self.stencil);
+        let iter: Box<dyn Iterator<Item = _>> = if top_down {
+            // GL's band `i` is the `i`-th chunk from the end.
+            Box::new(
+                (color.rchunks_mut(chunk))
+                    .zip(depth.rchunks_mut(chunk))
+                    .zip(stencil.rchunks_mut(chunk)),
+            )
+        } else {
+            Box::new(
+                (color.chunks_mut(chunk))
+                    .zip(depth.chunks_mut(chunk))
+                    .zip(stencil.chunks_mut(chunk)),
+            )
+        };
         for (i, ((color, depth), stencil)) in iter.enumerate() {
             out.push(Target {
-                width: self.width,
+                width,
                 y0: i as u32 * rows,
                 rows: (color.len() / w) as u32,
+                top_down,
                 color,
                 depth,
                 stencil,
@@ -560,12 +672,15 @@ impl Framebuffer {
 /// A mutable view of the full-width rows `[y0, y0 + rows)` of a [`Framebuffer`].
 ///
 /// Rasterizing into a target touches only its rows; targets from
-/// [`Framebuffer::bands`] are disjoint and can be filled in parallel.
+/// [`Framebuffer::bands`] are disjoint and can be filled in parallel. Its slices hold
+/// the rows in the framebuffer's order: bottom-up, or top-down ([`Target::row_start`]).
 #[derive(Debug)]
 pub struct Target<'a> {
     pub(crate) width: u32,
     pub(crate) y0: u32,
     pub(crate) rows: u32,
+    /// The rows are stored top row first ([`Framebuffer::new_top_down`]).
+    pub(crate) top_down: bool,
     pub(crate) color: &'a mut [[u8; 4]],
     pub(crate) depth: &'a mut [u32],
     pub(crate) stencil: &'a mut [u8],
@@ -578,6 +693,25 @@ impl Target<'_> {
         Rect::new(0, self.y0, self.width, self.y0 + self.rows)
     }
 
+    /// The index in the target's slices of pixel `(0, y)`, for a row `y` of the target:
+    /// `(y - y0) width`, or `(y0 + rows - 1 - y) width` when top-down.
+    #[inline(always)]
+    pub(crate) fn row_start(&self, y: u32) -> usize {
+        let row = if self.top_down {
+            self.y0 + self.rows - 1 - y
+        } else {
+            y - self.y0
+        };
+        row as usize * self.width as usize
+    }
+
+    /// The index `r` rows above index `i` (GL's `y + r`): `i + r width`, or `i - r width`
+    /// when top-down.
+    #[inline(always)]
+    pub(crate) fn up(&self, i: usize, r: usize) -> usize {
+        row_up(self.top_down, self.width as usize, i, r)
+    }
+
     /// [`Framebuffer::clear_rgba8`] of this target's rows only; the stencil rows only if
     /// `stencil` (they are known to be 0 otherwise).
     pub(crate) fn clear_rgba8(&mut self, c: [u8; 4], stencil: bool) {
@@ -587,6 +721,14 @@ impl Target<'_> {
             self.stencil.fill(0);
         }
     }
+}
+
+/// [`Target::up`] from a target's `top_down` and `width`, for a closure that must not
+/// borrow the target.
+#[inline(always)]
+pub(crate) fn row_up(top_down: bool, width: usize, i: usize, r: usize) -> usize {
+    let step = r * width;
+    if top_down { i - step } else { i + step }
 }
 
 /// `buf.fill(value)`, faster for large buffers not in the cache: the first

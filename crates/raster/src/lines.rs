@@ -577,11 +577,10 @@ fn rasterize_line<V: Varying>(
         let bias = i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0));
         *e = (dcdx, dcdy, dcdx * x[i] - dcdy * y[i] + bias);
     }
-    let width = target.width as usize;
     // Bottom-up in GL rows, left to right.
     for r in (r0..=r1).rev() {
         let gl_y = (height - 1 - r) as u32;
-        let base = (gl_y - target.y0) as usize * width;
+        let base = target.row_start(gl_y);
         for c in c0..=c1 {
             let (px, py) = (c * one, r * one);
             if !edges

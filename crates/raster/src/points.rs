@@ -95,7 +95,7 @@ pub fn draw_points<V: Varying>(
         if x < rect.x0 || x >= rect.x1 || y < rect.y0 || y >= rect.y1 {
             continue;
         }
-        let idx = y as usize * width as usize + x as usize;
+        let idx = target.row_start(y) + x as usize;
         shade_pixel(
             &mut target,
             idx,

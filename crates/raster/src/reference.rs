@@ -147,7 +147,7 @@ fn fragment<V: Varying, F: FnMut(&Fragment<V>) -> Vec4>(
     y: u32,
 ) {
     let (z, q, inv) = RowPlanes::new(tri, y).at(tri, x);
-    let idx = (y - target.y0) as usize * target.width as usize + x as usize;
+    let idx = target.row_start(y) + x as usize;
     if !tests::<false>(target, idx, depth24(z), state) {
         return;
     }

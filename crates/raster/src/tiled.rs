@@ -208,7 +208,8 @@ pub fn draw_reading<V, S>(
             .for_each(|(b, mut band)| band_work(b, &mut band, chunks, clear));
     };
     // The last batch with `read`: band `b` (GL rows `32 b..`, bottom up) is the `b`-th
-    // chunk of the top-down image counted from its end, its rows in reverse order.
+    // chunk of the top-down image counted from its end, its rows in reverse order (in
+    // the band's order when the framebuffer is top-down too).
     let draw_and_copy = |fb: &mut Framebuffer,
                          chunks: &[Binned<V>],
                          clear: Option<[u8; 4]>,
@@ -219,6 +220,10 @@ pub fn draw_reading<V, S>(
             .with_max_len(1)
             .for_each(|((b, mut band), image)| {
                 band_work(b, &mut band, chunks, clear);
+                if band.top_down {
+                    image.copy_from_slice(band.color);
+                    return;
+                }
                 for (dst, src) in image
                     .chunks_exact_mut(row)
                     .zip(band.color.chunks_exact(row).rev())

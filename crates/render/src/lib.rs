@@ -79,9 +79,14 @@ pub fn render(scene: &Scene) -> Image {
 }
 
 /// Renders frame after frame: [`draw_scene`] on one [`illume_gl::Context`] kept from
-/// frame to frame ([`illume_gl::Context::with_threads`]: its buffers, working memory and
-/// thread pool made at the first frame),
-/// read back top row first into one kept [`Image`].
+/// frame to frame ([`illume_gl::Context::with_threads_top_down`]: its buffers, working
+/// memory and thread pool made at the first frame), its frame handed out as one kept
+/// [`Image`] without a copy.
+///
+/// The context stores its rows top row first, as an image does, and its colour buffer
+/// and the image's pixels are exchanged ([`illume_gl::Context::exchange_frame`]) after
+/// each frame and back before the next: the frame is never copied out (on this
+/// project's machine the copy was 8% of a Gouraud frame's time).
 ///
 /// A frame of a scene the size of the previous one allocates nothing of its own; a scene
 /// of another `[output]` size makes a new context at that size. Every frame starts from
@@ -109,6 +114,9 @@ pub struct Renderer {
     /// The context of the last frame's size; `None` before the first frame.
     gl: Option<Context>,
     image: Image,
+    /// `image.pixels` holds the context's colour buffer (exchanged after the last
+    /// frame), to be exchanged back before the next.
+    lent: bool,
 }
 
 impl Renderer {
@@ -119,6 +127,7 @@ impl Renderer {
             options,
             gl: None,
             image: Image::default(),
+            lent: false,
         }
     }
 
@@ -128,20 +137,26 @@ impl Renderer {
         self.options
     }
 
-    /// Draws `scene` at its `[output]` size ([`draw_scene`]) and reads it back: the
-    /// image, valid until the next frame.
+    /// Draws `scene` at its `[output]` size ([`draw_scene`]): the image, top row first,
+    /// valid until the next frame.
     pub fn render(&mut self, scene: &Scene) -> &Image {
         let (width, height) = (scene.output.width, scene.output.height);
         if (self.gl.as_ref()).is_some_and(|gl| (gl.width(), gl.height()) != (width, height)) {
+            // A new context starts from GL's cleared buffers, not the last frame's.
             self.gl = None;
+            self.lent = false;
         }
         let threads = self.options.threads;
         let gl = self
             .gl
-            .get_or_insert_with(|| Context::with_threads(width, height, threads));
+            .get_or_insert_with(|| Context::with_threads_top_down(width, height, threads));
+        if self.lent {
+            gl.exchange_frame(&mut self.image.pixels);
+        }
         gl.set_kernel(self.options.kernel);
         draw_scene(gl, scene);
-        gl.read_top_down(&mut self.image.pixels);
+        gl.exchange_frame(&mut self.image.pixels);
+        self.lent = true;
         self.image.width = width;
         self.image.height = height;
         &self.image
@@ -155,10 +170,10 @@ mod tests {
     use illume_raster::{DrawState, Framebuffer, StencilFunc, StencilOp, StencilState};
 
     /// A framebuffer as a previous frame may leave it: every pixel coloured, at depth 0
-    /// (nothing passes `GL_LESS`), with stencil 0x5A.
+    /// (nothing passes `GL_LESS`), with stencil 0x5A; top-down, as a [`Renderer`]'s is.
     fn dirty(width: u32, height: u32) -> Framebuffer {
         use illume_raster::Vertex;
-        let mut fb = Framebuffer::new(width, height);
+        let mut fb = Framebuffer::new_top_down(width, height);
         let v = |x: f32, y: f32| Vertex {
             clip: Vec4::new(x, y, -1.0, 1.0),
             varying: (),

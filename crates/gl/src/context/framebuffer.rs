@@ -145,7 +145,7 @@ impl Context {
             if !(0..fh).contains(&gy) || c0 >= c1 {
                 return;
             }
-            let first = (gy * fw + i64::from(x) + c0 as i64) as usize;
+            let first = fb.row_start(gy as u32) + (i64::from(x) + c0 as i64) as usize;
             let (out, src) = (&mut out[..row], first..first + (c1 - c0));
             if depth {
                 let dst = out[c0 * 4..c1 * 4].chunks_exact_mut(4);
@@ -333,6 +333,57 @@ mod tests {
                         (x, y, rw, rh)
                     );
                 }
+            }
+        }
+    }
+
+    /// A context whose framebuffer is stored top row first gives every read the bytes of
+    /// one stored bottom-up: `glReadPixels` in every format over rectangles in and out
+    /// of the framebuffer, `read_top_down` (waiting draws read band by band), and its
+    /// `exchange_frame` hands out that frame.
+    #[test]
+    fn a_top_down_context_reads_what_a_bottom_up_one_does() {
+        for (w, h) in [(37, 23), (33, 97), (64, 64)] {
+            for case in 0..12 {
+                let (shading, scissor, stencil) = (case % 3, case & 4 != 0, case & 8 != 0);
+                let what = format!("{w}x{h}, case {case}");
+                let mut a = Context::with_threads(w, h, Some(2));
+                let mut b = Context::with_threads_top_down(w, h, Some(2));
+                assert!(b.framebuffer().is_top_down());
+                frame(&mut a, shading, scissor, stencil);
+                frame(&mut b, shading, scissor, stencil);
+                a.pixel_storei(PACK_ALIGNMENT, 1);
+                b.pixel_storei(PACK_ALIGNMENT, 1);
+                for (format, type_, bpp) in [
+                    (RGBA, UNSIGNED_BYTE, 4),
+                    (RGB, UNSIGNED_BYTE, 3),
+                    (DEPTH_COMPONENT, UNSIGNED_INT, 4),
+                ] {
+                    for (x, y, rw, rh) in
+                        [(0, 0, w as i32, h as i32), (-3, 5, 20, 40), (4, -2, 9, 7)]
+                    {
+                        let len = (rw * rh) as usize * bpp;
+                        let (mut pa, mut pb) = (vec![0xAB; len], vec![0xAB; len]);
+                        a.read_pixels(x, y, rw, rh, format, type_, &mut pa);
+                        b.read_pixels(x, y, rw, rh, format, type_, &mut pb);
+                        assert!(
+                            pa == pb,
+                            "{what}: format {format:#x}, rect {:?}",
+                            (x, y, rw, rh)
+                        );
+                    }
+                }
+                frame(&mut a, shading, scissor, stencil);
+                frame(&mut b, shading, scissor, stencil);
+                let (mut ra, mut rb) = (Vec::new(), Vec::new());
+                a.read_top_down(&mut ra);
+                b.read_top_down(&mut rb);
+                assert_eq!(ra, rb, "{what}: read_top_down");
+                let mut frame_b = Vec::new();
+                b.exchange_frame(&mut frame_b);
+                assert_eq!(frame_b, ra, "{what}: exchange_frame");
+                assert_eq!(a.get_error(), NO_ERROR);
+                assert_eq!(b.get_error(), NO_ERROR);
             }
         }
     }

@@ -174,6 +174,19 @@ impl Context {
     /// same for every count.
     #[must_use]
     pub fn with_threads(width: u32, height: u32, threads: Option<usize>) -> Context {
+        Context::with_storage(width, height, threads, false)
+    }
+
+    /// [`Context::with_threads`] whose framebuffer stores its rows top row first
+    /// ([`Framebuffer::new_top_down`]): the same pixels and the same answers to every
+    /// call, but [`Context::exchange_frame`] hands its frame out in image order without
+    /// a copy (what [`Context::read_top_down`] copies).
+    #[must_use]
+    pub fn with_threads_top_down(width: u32, height: u32, threads: Option<usize>) -> Context {
+        Context::with_storage(width, height, threads, true)
+    }
+
+    fn with_storage(width: u32, height: u32, threads: Option<usize>, top_down: bool) -> Context {
         let (w, h) = (
             width.clamp(1, illume_raster::MAX_DIMENSION),
             height.clamp(1, illume_raster::MAX_DIMENSION),
@@ -189,7 +202,12 @@ impl Context {
             // one-time set-up never falls in a later frame.
             p.broadcast(|_| ());
         }
-        Context::with_parts(Framebuffer::new(w, h), pool)
+        let fb = if top_down {
+            Framebuffer::new_top_down(w, h)
+        } else {
+            Framebuffer::new(w, h)
+        };
+        Context::with_parts(fb, pool)
     }
 
     /// A context drawing into `fb`, whose contents it keeps as its buffers' contents, in
@@ -344,6 +362,34 @@ impl Context {
         self.resolve_clear();
         let fb = &self.fb;
         install(self.pool.as_ref(), || fb.read_top_down(out));
+    }
+
+    /// Does every command so far (waiting draws, a pending clear), then exchanges the
+    /// colour buffer with `pixels` without copying ([`Framebuffer::exchange_color`]:
+    /// `pixels` is resized to `width * height` first, rows in the framebuffer's order).
+    ///
+    /// On a context made by [`Context::with_threads_top_down`], `pixels` then holds the
+    /// frame top row first, as [`Context::read_top_down`] would have copied it, and the
+    /// colour buffer holds what `pixels` held: exchanging the same vector back before
+    /// the next command restores it, so that a program drawing frame after frame hands
+    /// each frame out for free (`illume_render::Renderer` does).
+    ///
+    /// ```
+    /// use illume_gl::*;
+    /// let mut gl = Context::with_threads_top_down(3, 2, Some(1));
+    /// gl.clear_color(0.0, 1.0, 0.0, 1.0);
+    /// gl.clear(COLOR_BUFFER_BIT);
+    /// let mut want = Vec::new();
+    /// gl.read_top_down(&mut want);
+    /// let mut frame = Vec::new();
+    /// gl.exchange_frame(&mut frame);
+    /// assert_eq!(frame, want);
+    /// gl.exchange_frame(&mut frame);
+    /// assert_eq!(frame, [[0; 4]; 6], "the context had the first (new) vector's pixels");
+    /// ```
+    pub fn exchange_frame(&mut self, pixels: &mut Vec<[u8; 4]>) {
+        self.resolve_clear();
+        self.fb.exchange_color(pixels);
     }
 
     // ---- GL's error model -------------------------------------------------------------

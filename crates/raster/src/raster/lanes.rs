@@ -201,7 +201,7 @@ pub(crate) fn blend_src_alpha_lanes(src: U32s, dst: U32s) -> U32s {
 }
 
 /// [`tests`] for the covered lanes of a group (`covered`: all-ones lanes), in lanes: lane
-/// `k` is pixel `start + (k / COLS) * width + k % COLS`, only the first `rows` rows exist.
+/// `k` is pixel `target.up(start, k / COLS) + k % COLS`, only the first `rows` rows exist.
 /// The same stencil and depth updates as [`tests`] pixel by pixel (lanes not covered are
 /// left alone); returns the all-ones mask of the lanes that passed.
 #[inline(always)]
@@ -213,7 +213,6 @@ pub(crate) fn tests_lanes<const FAST: bool, const COLS: usize>(
     depth: U32s,
     state: &DrawState,
 ) -> I32s {
-    let width = target.width as usize;
     // Depths are below 2^24, so signed comparisons are the unsigned ones.
     let new = depth.cast_signed();
     let depth_test = FAST || state.depth_test;
@@ -221,7 +220,8 @@ pub(crate) fn tests_lanes<const FAST: bool, const COLS: usize>(
     let old = if depth_test {
         let mut old = [0u32; LANES];
         for (r, o) in old.chunks_exact_mut(COLS).enumerate().take(rows) {
-            o.copy_from_slice(&target.depth[start + r * width..][..COLS]);
+            let i = target.up(start, r);
+            o.copy_from_slice(&target.depth[i..][..COLS]);
         }
         U32s::from_array(old).cast_signed()
     } else {
@@ -250,10 +250,8 @@ pub(crate) fn tests_lanes<const FAST: bool, const COLS: usize>(
         (false, Some(st)) => {
             let mut s = [0i32; LANES];
             for (r, o) in s.chunks_exact_mut(COLS).enumerate().take(rows) {
-                for (o, v) in o
-                    .iter_mut()
-                    .zip(&target.stencil[start + r * width..][..COLS])
-                {
+                let i = target.up(start, r);
+                for (o, v) in o.iter_mut().zip(&target.stencil[i..][..COLS]) {
                     *o = i32::from(*v);
                 }
             }
@@ -268,10 +266,8 @@ pub(crate) fn tests_lanes<const FAST: bool, const COLS: usize>(
             );
             let out = covered.select(updated, s).to_array();
             for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
-                for (v, o) in target.stencil[start + r * width..][..COLS]
-                    .iter_mut()
-                    .zip(o)
-                {
+                let i = target.up(start, r);
+                for (v, o) in target.stencil[i..][..COLS].iter_mut().zip(o) {
                     // 0..=255 by construction.
                     *v = *o as u8;
                 }
@@ -292,7 +288,8 @@ pub(crate) fn tests_lanes<const FAST: bool, const COLS: usize>(
         .cast_unsigned()
         .to_array();
         for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
-            target.depth[start + r * width..][..COLS].copy_from_slice(o);
+            let i = target.up(start, r);
+            target.depth[i..][..COLS].copy_from_slice(o);
         }
     }
     pass

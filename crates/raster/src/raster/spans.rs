@@ -11,7 +11,7 @@ use super::coverage::LANE_BIT;
 use super::draw::{store, tests};
 use super::lanes::{Lanes, blend_src_alpha_lanes, merge, rgba8_lanes, tests_lanes};
 use super::setup::SetupTriangle;
-use crate::framebuffer::Target;
+use crate::framebuffer::{Target, row_up};
 use crate::{BlendFunc, DrawState, Varying};
 
 /// What the fragment callback sees for one covered pixel that passed the stencil and depth tests.
@@ -240,10 +240,10 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
 ) {
     let (tri, state) = (t.tri, t.state);
     let &LaneGroup { x, y, rows, cover } = group;
-    let width = target.width as usize;
-    let start = (y - target.y0) as usize * width + x as usize;
+    let (width, top_down) = (target.width as usize, target.top_down);
+    let start = target.row_start(y) + x as usize;
     // The framebuffer index of lane k.
-    let index = |k: usize| start + (k / COLS) * width + k % COLS;
+    let index = move |k: usize| row_up(top_down, width, start, k / COLS) + k % COLS;
     // Bit k: lane k passed its tests.
     let mut live = 0u32;
     // When each row of the group has COLS pixels from x on, the tests run in lanes
@@ -316,7 +316,8 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
     if simd_store {
         let mut old = [0u32; LANES];
         for (r, o) in old.chunks_exact_mut(COLS).enumerate().take(rows) {
-            for (o, c) in o.iter_mut().zip(&target.color[start + r * width..][..COLS]) {
+            let i = target.up(start, r);
+            for (o, c) in o.iter_mut().zip(&target.color[i..][..COLS]) {
                 *o = u32::from_le_bytes(*c);
             }
         }
@@ -330,7 +331,8 @@ pub(crate) fn span_group<const FAST: bool, const COLS: usize, V: Varying, S: Spa
             .cast_unsigned()
             .to_array();
         for (r, o) in out.chunks_exact(COLS).enumerate().take(rows) {
-            for (c, o) in target.color[start + r * width..][..COLS].iter_mut().zip(o) {
+            let i = target.up(start, r);
+            for (c, o) in target.color[i..][..COLS].iter_mut().zip(o) {
                 *c = o.to_le_bytes();
             }
         }
