@@ -2,7 +2,7 @@
 //!
 //! 1. **Side by side.** Each scene is rendered at its size (1920x1080) by
 //!    illume ([`Renderer`]: one GL context and one image kept, all cores, the default
-//!    lane kernel, read back top-down) and by Mesa through the project's GL backend
+//!    lane kernel, its frame handed out top-down without a copy) and by Mesa through the project's GL backend
 //!    ([`MesaTimer`]: one context, warm-up frame, `glFinish` per frame)
 //!    in the same run. Each times `--frames` frames in a row after one warm-up (the
 //!    steady state of a program drawing frame after frame), and the speed-up is the
@@ -37,8 +37,9 @@ mod limit;
 ///
 /// Like Mesa's timing (one context, its buffers allocated once), every frame is
 /// drawn by one [`Renderer`] made before the clock starts (its GL context, buffers and
-/// pool made at the warm-up frame): clear, all passes, then read back top-down into its
-/// one image (rows on all cores), as OSMesa copies its frame into the caller's buffer.
+/// pool made at the warm-up frame): clear, all passes, then the frame handed out as its
+/// one image, top row first (its context's rows are stored top-down and exchanged with
+/// the image's, no copy), as OSMesa leaves its frame in the caller's buffer.
 struct IllumeTimer<'a> {
     scene: &'a Scene,
     renderer: Renderer,
@@ -55,7 +56,7 @@ impl<'a> IllumeTimer<'a> {
         timer
     }
 
-    /// The ms one frame takes, copy-out included.
+    /// The ms one frame takes, the frame handed out included.
     fn frame(&mut self) -> f64 {
         let start = Instant::now();
         let image = self.renderer.render(std::hint::black_box(self.scene));
@@ -66,7 +67,9 @@ impl<'a> IllumeTimer<'a> {
 
 /// Frames of one scene drawn as a program calls GL: `illume::render::draw_scene` on one
 /// `illume::gl::Context` kept from frame to frame (its buffers and thread pool made
-/// once), the frame read back with `Context::read_top_down` into one reused buffer.
+/// once, its rows stored top-down), the frame handed out with `Context::exchange_frame`
+/// into one reused buffer and exchanged back before the next (no copy, as `Renderer`
+/// does).
 struct GlTimer<'a> {
     scene: &'a Scene,
     gl: illume::gl::Context,
@@ -79,18 +82,21 @@ impl<'a> GlTimer<'a> {
         let (w, h) = (scene.output.width, scene.output.height);
         let mut timer = GlTimer {
             scene,
-            gl: illume::gl::Context::new(w, h),
-            out: vec![[0; 4]; w as usize * h as usize],
+            gl: illume::gl::Context::with_threads_top_down(w, h, None),
+            out: Vec::new(),
         };
         timer.frame();
         timer
     }
 
-    /// The ms one frame takes, read-back included.
+    /// The ms one frame takes, the frame handed out included.
     fn frame(&mut self) -> f64 {
         let start = Instant::now();
+        if !self.out.is_empty() {
+            self.gl.exchange_frame(&mut self.out);
+        }
         illume::render::draw_scene(&mut self.gl, std::hint::black_box(self.scene));
-        self.gl.read_top_down(&mut self.out);
+        self.gl.exchange_frame(&mut self.out);
         std::hint::black_box(&self.out);
         start.elapsed().as_secs_f64() * 1e3
     }
