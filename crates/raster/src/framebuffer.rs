@@ -673,7 +673,7 @@ impl Framebuffer {
 ///
 /// Rasterizing into a target touches only its rows; targets from
 /// [`Framebuffer::bands`] are disjoint and can be filled in parallel. Its slices hold
-/// the rows in the framebuffer's order: bottom-up, or top-down ([`Target::row_start`]).
+/// the rows in the framebuffer's order: bottom-up, or top-down ([`Framebuffer::row_start`]).
 #[derive(Debug)]
 pub struct Target<'a> {
     pub(crate) width: u32,
