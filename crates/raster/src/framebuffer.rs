@@ -3,6 +3,14 @@
 
 use illume_math::Vec4;
 
+mod fill;
+mod target;
+
+use fill::fill_fast;
+
+pub use target::Target;
+pub(crate) use target::row_up;
+
 /// The largest framebuffer width or height accepted (llvmpipe's own limit is 16384).
 ///
 /// It bounds the snapped coordinates to 2^23 and so every edge-function
@@ -666,106 +674,5 @@ impl Framebuffer {
             });
         }
         out
-    }
-}
-
-/// A mutable view of the full-width rows `[y0, y0 + rows)` of a [`Framebuffer`].
-///
-/// Rasterizing into a target touches only its rows; targets from
-/// [`Framebuffer::bands`] are disjoint and can be filled in parallel. Its slices hold
-/// the rows in the framebuffer's order: bottom-up, or top-down ([`Framebuffer::row_start`]).
-#[derive(Debug)]
-pub struct Target<'a> {
-    pub(crate) width: u32,
-    pub(crate) y0: u32,
-    pub(crate) rows: u32,
-    /// The rows are stored top row first ([`Framebuffer::new_top_down`]).
-    pub(crate) top_down: bool,
-    pub(crate) color: &'a mut [[u8; 4]],
-    pub(crate) depth: &'a mut [u32],
-    pub(crate) stencil: &'a mut [u8],
-}
-
-impl Target<'_> {
-    /// The pixels this target covers: `[0, width) x [y0, y0 + rows)`.
-    #[must_use]
-    pub fn rect(&self) -> Rect {
-        Rect::new(0, self.y0, self.width, self.y0 + self.rows)
-    }
-
-    /// The index in the target's slices of pixel `(0, y)`, for a row `y` of the target:
-    /// `(y - y0) width`, or `(y0 + rows - 1 - y) width` when top-down.
-    #[inline(always)]
-    pub(crate) fn row_start(&self, y: u32) -> usize {
-        let row = if self.top_down {
-            self.y0 + self.rows - 1 - y
-        } else {
-            y - self.y0
-        };
-        row as usize * self.width as usize
-    }
-
-    /// The index `r` rows above index `i` (GL's `y + r`): `i + r width`, or `i - r width`
-    /// when top-down.
-    #[inline(always)]
-    pub(crate) fn up(&self, i: usize, r: usize) -> usize {
-        row_up(self.top_down, self.width as usize, i, r)
-    }
-
-    /// [`Framebuffer::clear_rgba8`] of this target's rows only; the stencil rows only if
-    /// `stencil` (they are known to be 0 otherwise).
-    pub(crate) fn clear_rgba8(&mut self, c: [u8; 4], stencil: bool) {
-        fill_fast(self.color, c);
-        fill_fast(self.depth, DEPTH_MAX);
-        if stencil {
-            self.stencil.fill(0);
-        }
-    }
-}
-
-/// [`Target::up`] from a target's `top_down` and `width`, for a closure that must not
-/// borrow the target.
-#[inline(always)]
-pub(crate) fn row_up(top_down: bool, width: usize, i: usize, r: usize) -> usize {
-    let step = r * width;
-    if top_down { i - step } else { i + step }
-}
-
-/// `buf.fill(value)`, faster for large buffers not in the cache: the first
-/// [`FILL_RUN`] elements are filled, then copied over the rest run by run
-/// (`copy_from_slice`, a `memcpy`).
-///
-/// The same bytes as `fill`. It is about 1.5x faster on memory not in the cache (measured
-/// with a C loop on the 1080p band size): `fill` is a loop of vector stores, each of which first
-/// reads its cache line from memory, while a `memcpy` of a few KB (`rep movsb` in glibc)
-/// writes whole lines without reading them, and leaves them in the cache for the draw
-/// that follows a clear.
-fn fill_fast<T: Copy>(buf: &mut [T], value: T) {
-    let (first, rest) = buf.split_at_mut(FILL_RUN.min(buf.len()));
-    first.fill(value);
-    for run in rest.chunks_mut(FILL_RUN) {
-        run.copy_from_slice(&first[..run.len()]);
-    }
-}
-
-/// Elements [`fill_fast`] fills directly: 8 KB of `u32`, copied from L1.
-const FILL_RUN: usize = 2048;
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn fill_fast_is_fill() {
-        for len in [0, 1, FILL_RUN - 1, FILL_RUN, FILL_RUN + 1, 3 * FILL_RUN + 7] {
-            let mut a: Vec<u32> = (0..len as u32).collect();
-            let mut b = a.clone();
-            a.fill(0x00FF_FFFF);
-            fill_fast(&mut b, 0x00FF_FFFF);
-            assert_eq!(a, b, "length {len}");
-            let mut c = vec![[1u8, 2, 3, 4]; len];
-            fill_fast(&mut c, [9, 8, 7, 6]);
-            assert!(c.iter().all(|&p| p == [9, 8, 7, 6]), "length {len}");
-        }
     }
 }
