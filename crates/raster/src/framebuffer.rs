@@ -638,41 +638,9 @@ impl Framebuffer {
 
     /// [`Self::bands`] for a draw that writes the stencil buffer only if `stencil`.
     pub(crate) fn bands_writing(&mut self, rows: u32, stencil: bool) -> Vec<Target<'_>> {
-        self.stencil_zero &= !stencil;
-        let rows = rows.max(1);
-        let w = self.width as usize;
-        let chunk = (w * rows as usize).max(1);
-        let mut out = Vec::new();
-        if w == 0 {
-            return out;
-        }
-        let (width, top_down) = (self.width, self.top_down);
-        let (color, depth, stencil) = (&mut self.color, &mut self.depth, &mut self.stencil);
-        let iter: Box<dyn Iterator<Item = _>> = if top_down {
-            // GL's band `i` is the `i`-th chunk from the end.
-            Box::new(
-                (color.rchunks_mut(chunk))
-                    .zip(depth.rchunks_mut(chunk))
-                    .zip(stencil.rchunks_mut(chunk)),
-            )
-        } else {
-            Box::new(
-                (color.chunks_mut(chunk))
-                    .zip(depth.chunks_mut(chunk))
-                    .zip(stencil.chunks_mut(chunk)),
-            )
-        };
-        for (i, ((color, depth), stencil)) in iter.enumerate() {
-            out.push(Target {
-                width,
-                y0: i as u32 * rows,
-                rows: (color.len() / w) as u32,
-                top_down,
-                color,
-                depth,
-                stencil,
-            });
-        }
-        out
+        use rayon::prelude::*;
+        (self.par_bands_writing(rows, stencil))
+            .map(|(_, band)| band)
+            .collect()
     }
 }

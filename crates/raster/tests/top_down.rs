@@ -210,3 +210,25 @@ fn exchanging_the_colour_of_a_top_down_framebuffer_hands_out_its_image() {
     assert!(fb == before, "exchanging back restores the buffer");
     assert_eq!(image.len(), (w * h) as usize);
 }
+
+#[test]
+fn the_bands_of_a_top_down_framebuffer_hold_the_rows_of_a_bottom_up_ones() {
+    let mut rng = Rng::new(0xba2d);
+    for (w, h, band) in [(30, 70, 32), (16, 32, 8), (21, 9, 4), (40, 45, 100)] {
+        let verts = random_vertices(&mut rng, 24);
+        let tris: Vec<[u32; 3]> = (0..8).map(|i| [i, i + 8, i + 16]).collect();
+        let state = DrawState::default();
+        let set_up = reference::setup(w, h, state.cull, &verts, &tris);
+        let (mut a, mut b) = (Framebuffer::new(w, h), Framebuffer::new_top_down(w, h));
+        for fb in [&mut a, &mut b] {
+            let mut shader = colour;
+            for mut target in fb.bands(band) {
+                let rect = target.rect();
+                for t in &set_up {
+                    reference::rasterize(&mut target, rect, t, &state, &mut shader);
+                }
+            }
+        }
+        assert_same(&a, &b, &format!("{w}x{h} in bands of {band} rows"));
+    }
+}
