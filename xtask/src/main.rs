@@ -4,6 +4,7 @@ mod bench;
 mod bless;
 mod capi;
 mod code;
+mod codegen;
 mod conform;
 mod diff;
 mod gallery;

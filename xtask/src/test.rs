@@ -14,6 +14,8 @@
 //!    tutor's build adds the `wasm32-unknown-unknown` target with rustup when missing.
 //! 2. `cargo fmt --check`, `cargo clippy --workspace --all-targets -D warnings`,
 //!    `cargo doc --workspace --no-deps` with warnings denied, `cargo test --workspace`.
+//! 3. On x86-64 with AVX2 (not AVX-512): no masked store in illume's machine code
+//!    ([`crate::codegen`]: they are microcode on AMD Zen 1-3).
 
 use std::process::Command;
 
@@ -160,5 +162,6 @@ pub fn run(quick: bool) -> anyhow::Result<()> {
             .env("RUSTDOCFLAGS", "-D warnings"))?;
     }
     sh(Command::new(&cargo).args(["test", "--workspace"]))?;
+    crate::codegen::check_no_masked_stores()?;
     Ok(())
 }
