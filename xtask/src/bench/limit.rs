@@ -8,8 +8,10 @@
 //! - **memory**: the frame's traffic with nothing else: the colour and depth buffers
 //!   cleared, each pixel's colour and depth written once more (as the one fragment that
 //!   survives per pixel writes them; timed as a second clear, illume's fastest store),
-//!   and the frame copied out top-down ([`Framebuffer::read_top_down`]), as every frame
-//!   of `bench` is.
+//!   and the frame copied out top-down ([`Framebuffer::read_top_down`]), as the issue
+//!   that asked for the floors defines it. Since session 14 `bench`'s frames hand the
+//!   frame out without that copy (`Context::exchange_frame`), so on this one count the
+//!   floor is above what a frame must do.
 //! - **arithmetic**: the lane lighting kernel ([`Specialised::eval_lanes`], the default
 //!   kernel's) of each lit object over as many points as the frame shades, with no
 //!   rasterization: the object's unique vertices (per face drawn: two with two-sided
